@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.20)
+project(swish VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWISH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SWISH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Warnings and flags for every swish target, in one place.
+# -ffp-contract=off keeps floating-point results identical whatever the
+# compiler decides about fused multiply-adds: determinism is a feature.
+add_library(swish_flags INTERFACE)
+target_compile_options(swish_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -ffp-contract=off -fno-math-errno
+  $<$<CONFIG:Release>:-O2>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(SWISH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

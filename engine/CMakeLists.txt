@@ -1,0 +1,17 @@
+# The physics: Eigen only, so a stray include of anything else fails the build.
+add_library(swish_engine STATIC
+  model.cpp
+  state.cpp
+  net_builder.cpp
+  derivative.cpp
+  collisions.cpp
+  integrators.cpp
+  implicit_euler.cpp
+  energy.cpp
+  thrower.cpp
+  stability.cpp
+  simulation.cpp)
+target_include_directories(swish_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE swish_flags)
+
+add_subdirectory(scene)

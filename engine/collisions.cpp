@@ -1,0 +1,255 @@
+#include "collisions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "derivative.hpp"
+
+namespace swish {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// The ball side of a contact: its index, and what it needs for impulses.
+struct BallBody {
+  Eigen::Index b;
+  double w;       // inverse mass, 1/kg
+  double radius;  // m
+  double inertia; // kg m^2
+};
+
+BallBody ball_body(const Model& m, Eigen::Index b) {
+  const Throw& t = m.throws[static_cast<std::size_t>(b)];
+  return {b, 1.0 / t.mass_kg, t.radius_m, ball_inertia(t.mass_kg, t.radius_m)};
+}
+
+// Normal impulse magnitude for a closing speed vn < 0 between bodies of total
+// inverse mass w_sum; speeds below the rest speed do not bounce.
+double normal_impulse(double vn, double w_sum, double restitution, double rest_speed) {
+  const double e = -vn < rest_speed ? 0.0 : restitution;
+  return -(1.0 + e) * vn / w_sum;
+}
+
+// Coulomb friction impulse at a ball's contact point, for ball_spin: it
+// removes as much of the sliding velocity `slide` (contact point relative to
+// the other body, tangential) as the normal impulse jn allows. `w_other` is the
+// other body's inverse mass at the contact. Returns the impulse on the ball.
+Vec3 friction_impulse(const BallBody& ball, const Vec3& slide, double w_other, double jn, double mu) {
+  const double speed = slide.norm();
+  if (speed <= 0.0) return Vec3::Zero();
+  // A tangential impulse J at the contact changes the slide by J (w + r^2/I + w_other).
+  const double k = ball.w + ball.radius * ball.radius / ball.inertia + w_other;
+  const double j = std::min(speed / k, mu * jn);
+  return (-j / speed) * slide;
+}
+
+void apply_ball_impulse(State& s, const BallBody& ball, const Vec3& n, const Vec3& impulse) {
+  s.bv.col(ball.b) += ball.w * impulse;
+  s.bw.col(ball.b) += ((-ball.radius * n).cross(impulse)) / ball.inertia;
+}
+
+Vec3 contact_slide(const State& s, const BallBody& ball, const Vec3& n, const Vec3& v_other) {
+  const Vec3 vc = s.bv.col(ball.b) + s.bw.col(ball.b).cross(-ball.radius * n) - v_other;
+  return vc - vc.dot(n) * n;
+}
+
+// Particles and the ground plane: reflect the approaching normal velocity with
+// restitution, and project any particle below the plane back onto it.
+void net_ground(const Model& m, State& s, Profile& profile) {
+  const double reach = m.ground_y_m + m.epsilon_m;
+  for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
+    if (m.inv_mass[p] == 0.0 || s.x(1, p) >= reach) continue;
+    if (s.v(1, p) < 0.0) {
+      s.v(1, p) = -s.v(1, p) < m.rest_speed_m_s ? 0.0 : -m.restitution * s.v(1, p);
+      ++profile.contacts;
+    }
+    if (s.x(1, p) < m.ground_y_m) s.x(1, p) = m.ground_y_m;
+  }
+  profile.count(Effect::kNetGround, s.x.cols());
+}
+
+void ball_ground(const Model& m, State& s, Profile& profile) {
+  const bool spin = m.has(Effect::kBallSpin);
+  const Vec3 n(0.0, 1.0, 0.0);
+  for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
+    const BallBody ball = ball_body(m, b);
+    const double gap = s.bx(1, b) - ball.radius - m.ground_y_m;
+    if (gap >= m.epsilon_m) continue;
+    const double vn = s.bv(1, b);
+    if (vn < 0.0) {
+      const double jn = normal_impulse(vn, ball.w, m.ball_restitution, m.rest_speed_m_s);
+      Vec3 impulse = jn * n;
+      if (spin) impulse += friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, jn, m.ball_friction);
+      apply_ball_impulse(s, ball, n, impulse);
+      ++profile.contacts;
+    }
+    if (gap < 0.0) s.bx(1, b) -= gap;
+  }
+  profile.count(Effect::kBallGround, s.bx.cols());
+}
+
+void ball_ball(const Model& m, State& s, Profile& profile) {
+  const bool spin = m.has(Effect::kBallSpin);
+  const Eigen::Index nb = s.bx.cols();
+  for (Eigen::Index a = 0; a < nb; ++a)
+    for (Eigen::Index c = a + 1; c < nb; ++c) {
+      const BallBody A = ball_body(m, a), C = ball_body(m, c);
+      const Vec3 d = s.bx.col(a) - s.bx.col(c);
+      const double reach = A.radius + C.radius + m.epsilon_m;
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= reach * reach) continue;
+      const double dist = std::sqrt(dist2);
+      // Coincident centres have no normal; pick +y so they part deterministically.
+      const Vec3 n = dist > 0.0 ? Vec3(d / dist) : Vec3(0.0, 1.0, 0.0);
+      const double vn = (s.bv.col(a) - s.bv.col(c)).dot(n);
+      if (vn < 0.0) {
+        const double jn = normal_impulse(vn, A.w + C.w, m.ball_restitution, m.rest_speed_m_s);
+        Vec3 impulse = jn * n;
+        if (spin) {
+          // Slide of A's contact point against C's, both spinning.
+          const Vec3 vc_other = s.bv.col(c) + s.bw.col(c).cross(C.radius * n);
+          const double w_other = C.w + C.radius * C.radius / C.inertia;
+          impulse += friction_impulse(A, contact_slide(s, A, n, vc_other), w_other, jn, m.ball_friction);
+        }
+        apply_ball_impulse(s, A, n, impulse);
+        apply_ball_impulse(s, C, -n, -impulse);
+        ++profile.contacts;
+      }
+      const double depth = A.radius + C.radius - dist;
+      if (depth > 0.0) {
+        s.bx.col(a) += depth * A.w / (A.w + C.w) * n;
+        s.bx.col(c) -= depth * C.w / (A.w + C.w) * n;
+      }
+    }
+  profile.count(Effect::kBallBall, nb * (nb - 1) / 2);
+}
+
+// Closest point on segment a-b to p, as the parameter s in [0, 1].
+double closest_on_segment(const Vec3& a, const Vec3& b, const Vec3& p) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (len2 <= 0.0) return 0.0;
+  return std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+}
+
+void ball_frame(const Model& m, State& s, Profile& profile) {
+  const bool spin = m.has(Effect::kBallSpin);
+  for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
+    const BallBody ball = ball_body(m, b);
+    for (const Capsule& cap : m.capsules) {
+      const Vec3 c = s.bx.col(b);
+      const Vec3 p = cap.a + closest_on_segment(cap.a, cap.b, c) * (cap.b - cap.a);
+      const Vec3 d = c - p;
+      const double reach = ball.radius + cap.radius_m;
+      const double dist = d.norm();
+      if (dist >= reach + m.epsilon_m || dist <= 0.0) continue;
+      const Vec3 n = d / dist;
+      const double vn = s.bv.col(b).dot(n);
+      if (vn < 0.0) {
+        const double jn = normal_impulse(vn, ball.w, m.ball_restitution, m.rest_speed_m_s);
+        Vec3 impulse = jn * n;
+        if (spin) impulse += friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, jn, m.ball_friction);
+        apply_ball_impulse(s, ball, n, impulse);
+        ++profile.contacts;
+      }
+      if (dist < reach) s.bx.col(b) += (reach - dist) * n;
+    }
+  }
+  profile.count(Effect::kBallFrame, s.bx.cols() * static_cast<Eigen::Index>(m.capsules.size()));
+}
+
+// One contact of a ball with the point p = (1-t) x_i + t x_j of a string (t = 0
+// for a lone knot, j unused). The impulse on the string point goes to its two
+// ends by their weights (1-t) and t, so the point's inverse mass is
+// (1-t)^2 w_i + t^2 w_j.
+void ball_string_contact(const Model& m, State& s, const BallBody& ball, std::int32_t i, std::int32_t j,
+                         double t, Profile& profile) {
+  const double wi = m.inv_mass[i] * (1.0 - t), wj = j >= 0 ? m.inv_mass[j] * t : 0.0;
+  const Vec3 p = j >= 0 ? Vec3((1.0 - t) * s.x.col(i) + t * s.x.col(j)) : Vec3(s.x.col(i));
+  const Vec3 vp = j >= 0 ? Vec3((1.0 - t) * s.v.col(i) + t * s.v.col(j)) : Vec3(s.v.col(i));
+  const Vec3 d = s.bx.col(ball.b) - p;
+  const double dist = d.norm();
+  if (dist >= ball.radius + m.epsilon_m || dist <= 0.0) return;
+  const Vec3 n = d / dist;
+  const double w_point = (1.0 - t) * wi + t * wj;  // = (1-t)^2 w_i + t^2 w_j
+  const double w_sum = ball.w + w_point;
+  const double vn = (s.bv.col(ball.b) - vp).dot(n);
+  if (vn < 0.0) {
+    const double jn = normal_impulse(vn, w_sum, m.ball_restitution, m.rest_speed_m_s);
+    Vec3 impulse = jn * n;
+    if (m.has(Effect::kBallSpin))
+      impulse += friction_impulse(ball, contact_slide(s, ball, n, vp), w_point, jn, m.ball_friction);
+    apply_ball_impulse(s, ball, n, impulse);
+    s.v.col(i) -= wi * impulse;
+    if (j >= 0) s.v.col(j) -= wj * impulse;
+    ++profile.contacts;
+  }
+  // Push apart what has sunk in, shared by inverse mass.
+  const double depth = ball.radius - dist;
+  if (depth > 0.0) {
+    const double share = depth / w_sum;
+    s.bx.col(ball.b) += share * ball.w * n;
+    s.x.col(i) -= share * wi * n;
+    if (j >= 0) s.x.col(j) -= share * wj * n;
+  }
+}
+
+void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile) {
+  const auto& strings = m.springs[static_cast<int>(SpringKind::kStructural)];
+  if (buf.max_string_m < 0.0) {
+    buf.max_string_m = 0.0;
+    for (double l : strings.rest_m) buf.max_string_m = std::max(buf.max_string_m, l);
+  }
+  const Eigen::Index np = s.x.cols();
+  buf.is_near.assign(static_cast<std::size_t>(np), 0);
+  std::int64_t tests = 0;
+  for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
+    const BallBody ball = ball_body(m, b);
+    // Broad phase: knots within reach of the ball, allowing for stretched strings.
+    const double reach = ball.radius + m.epsilon_m + 2.0 * buf.max_string_m;
+    buf.near.clear();
+    const Vec3 c = s.bx.col(b);
+    for (Eigen::Index p = 0; p < np; ++p)
+      if ((s.x.col(p) - c).squaredNorm() < reach * reach) {
+        buf.near.push_back(static_cast<std::int32_t>(p));
+        buf.is_near[static_cast<std::size_t>(p)] = 1;
+      }
+    tests += np;
+    if (buf.near.empty()) continue;
+    // Knots first, then strings: a knot hit has already turned the ball, so the
+    // approaching test keeps the strings at that knot from answering twice.
+    // Impulses applied one after another favour whichever comes first, so the
+    // order flips every step; otherwise a ball on a symmetric net drifts
+    // towards the higher indices.
+    const bool reverse = (s.steps & 1) != 0;
+    const std::size_t nk = buf.near.size(), ns = strings.size();
+    for (std::size_t q = 0; q < nk; ++q)
+      ball_string_contact(m, s, ball, buf.near[reverse ? nk - 1 - q : q], -1, 0.0, profile);
+    for (std::size_t q = 0; q < ns; ++q) {
+      const std::size_t k = reverse ? ns - 1 - q : q;
+      const std::int32_t i = strings.i[k], j = strings.j[k];
+      if (!buf.is_near[static_cast<std::size_t>(i)] && !buf.is_near[static_cast<std::size_t>(j)]) continue;
+      ++tests;
+      const double t = closest_on_segment(s.x.col(i), s.x.col(j), s.bx.col(b));
+      if (t > 0.0 && t < 1.0) ball_string_contact(m, s, ball, i, j, t, profile);
+    }
+    for (std::int32_t p : buf.near) buf.is_near[static_cast<std::size_t>(p)] = 0;
+    tests += static_cast<std::int64_t>(buf.near.size());
+  }
+  profile.count(Effect::kBallNet, tests);
+}
+
+}  // namespace
+
+void respond_to_collisions(const Model& m, State& s, CollisionBuffers& buf, Profile& profile) {
+  if (m.has(Effect::kNetGround)) net_ground(m, s, profile);
+  const bool balls = s.bx.cols() > 0;
+  if (!balls) return;
+  if (m.has(Effect::kBallGround)) ball_ground(m, s, profile);
+  if (m.has(Effect::kBallBall)) ball_ball(m, s, profile);
+  if (m.has(Effect::kBallFrame)) ball_frame(m, s, profile);
+  if (m.has(Effect::kBallNet)) ball_net(m, s, buf, profile);
+}
+
+}  // namespace swish

@@ -1,0 +1,142 @@
+#include "derivative.hpp"
+
+#include <cmath>
+
+namespace swish {
+
+namespace {
+
+// Hooke spring and damper along each spring of one kind, fused in one pass.
+//   spring: F_i = -ks (|d| - L0) d/|d|,   damper: F_i = -kd ((v_i - v_j) . u) u,
+// with d = x_i - x_j, u = d/|d|, and F_j = -F_i. A zero-length spring has no
+// direction and exerts nothing.
+template <bool kSpring, bool kDamper>
+void spring_forces(const SpringSet& s, const double* x, const double* v, double* f) {
+  const double ks = s.stiffness_n_m, kd = s.damper_n_s_m;
+  const std::int32_t* I = s.i.data();
+  const std::int32_t* J = s.j.data();
+  const double* L = s.rest_m.data();
+  const std::size_t n = s.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = 3 * static_cast<std::size_t>(I[k]), b = 3 * static_cast<std::size_t>(J[k]);
+    const double dx = x[a] - x[b], dy = x[a + 1] - x[b + 1], dz = x[a + 2] - x[b + 2];
+    const double l2 = dx * dx + dy * dy + dz * dz;
+    if (!(l2 > 0.0)) continue;
+    const double l = std::sqrt(l2), inv_l = 1.0 / l;
+    double mag = 0.0;  // force on i along d, per unit |d|
+    if constexpr (kSpring) mag -= ks * (l - L[k]);
+    if constexpr (kDamper) {
+      const double dvx = v[a] - v[b], dvy = v[a + 1] - v[b + 1], dvz = v[a + 2] - v[b + 2];
+      mag -= kd * (dvx * dx + dvy * dy + dvz * dz) * inv_l;
+    }
+    mag *= inv_l;
+    const double fx = mag * dx, fy = mag * dy, fz = mag * dz;
+    f[a] += fx;
+    f[a + 1] += fy;
+    f[a + 2] += fz;
+    f[b] -= fx;
+    f[b + 1] -= fy;
+    f[b + 2] -= fz;
+  }
+}
+
+// Ground contact at force level, as the reference states it: a body within
+// tolerance of the plane and not moving away has the pushing part of its force
+// cancelled, f_c = -(N.f) N when N.f < 0, and feels friction of magnitude
+// k_f (-N.f) against its sliding velocity, taken from the force before the
+// contact cancels it. (The reference multiplies by v_t itself, which is not a
+// force; we use Coulomb's direction v_t/|v_t|, regularised below 1 cm/s.)
+// Returns the friction force; f is updated in place.
+inline Eigen::Vector3d ground_contact(double friction, const Eigen::Vector3d& v_slide,
+                                      Eigen::Ref<Eigen::Vector3d> f) {
+  const double fn = f.y();
+  if (fn >= 0.0) return Eigen::Vector3d::Zero();
+  f.y() = 0.0;
+  Eigen::Vector3d vt(v_slide.x(), 0.0, v_slide.z());
+  const double speed = vt.norm();
+  const Eigen::Vector3d ff = (-friction * -fn / std::max(speed, kFrictionRegularization_m_s)) * vt;
+  f += ff;
+  return ff;
+}
+
+void particle_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) {
+  const Eigen::Index n = s.x.cols();
+  buf.f.setZero(3, n);
+  if (m.has(Effect::kGravity)) {
+    buf.f.noalias() = m.gravity_m_s2 * m.mass_kg.transpose();
+    profile.count(Effect::kGravity, n);
+  }
+  const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
+  if (springs || dampers) {
+    for (const SpringSet& set : m.springs) {
+      if (set.size() == 0) continue;
+      if (springs && dampers) spring_forces<true, true>(set, s.x.data(), s.v.data(), buf.f.data());
+      else if (springs) spring_forces<true, false>(set, s.x.data(), s.v.data(), buf.f.data());
+      else spring_forces<false, true>(set, s.x.data(), s.v.data(), buf.f.data());
+      const auto k = static_cast<std::int64_t>(set.size());
+      if (springs) profile.count(Effect::kSprings, k);
+      if (dampers) profile.count(Effect::kDampers, k);
+    }
+  }
+  if (m.has(Effect::kAirDrag)) {
+    buf.f -= m.air_drag_n_s_m * s.v;
+    profile.count(Effect::kAirDrag, n);
+  }
+  if (m.has(Effect::kNetGround)) {
+    const double reach = m.ground_y_m + m.epsilon_m;
+    for (Eigen::Index p = 0; p < n; ++p)
+      if (s.x(1, p) < reach && s.v(1, p) <= 0.0) ground_contact(m.friction, s.v.col(p), buf.f.col(p));
+    profile.count(Effect::kNetGround, n);
+  }
+}
+
+void ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) {
+  const Eigen::Index nb = s.bx.cols();
+  buf.bf.setZero(3, nb);
+  buf.btau.setZero(3, nb);
+  if (nb == 0) return;
+  for (Eigen::Index b = 0; b < nb; ++b) {
+    const Throw& t = m.throws[static_cast<std::size_t>(b)];
+    if (m.has(Effect::kGravity)) buf.bf.col(b) += t.mass_kg * m.gravity_m_s2;
+    if (m.has(Effect::kAirDrag)) buf.bf.col(b) -= m.air_drag_n_s_m * s.bv.col(b);
+  }
+  if (m.has(Effect::kBallGround)) {
+    const bool spin = m.has(Effect::kBallSpin);
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      const double r = m.throws[static_cast<std::size_t>(b)].radius_m;
+      if (s.bx(1, b) - r >= m.ground_y_m + m.epsilon_m || s.bv(1, b) > 0.0) continue;
+      // The contact point slides at v + w x (-r N); friction there also turns the ball.
+      const Eigen::Vector3d arm(0.0, -r, 0.0);
+      const Eigen::Vector3d slide = spin ? Eigen::Vector3d(s.bv.col(b) + s.bw.col(b).cross(arm))
+                                         : Eigen::Vector3d(s.bv.col(b));
+      const Eigen::Vector3d ff = ground_contact(m.ball_friction, slide, buf.bf.col(b));
+      if (spin) buf.btau.col(b) += arm.cross(ff);
+    }
+    profile.count(Effect::kBallGround, nb);
+  }
+}
+
+}  // namespace
+
+void accumulate_forces(const Model& model, const State& s, ForceBuffers& buf, Profile& profile) {
+  particle_forces(model, s, buf, profile);
+  ball_forces(model, s, buf, profile);
+}
+
+void evaluate(const Model& m, const State& s, Rate& out, ForceBuffers& buf, Profile& profile) {
+  ++profile.derivative_evaluations;
+  accumulate_forces(m, s, buf, profile);
+  out.resize_like(s);
+  out.x = s.v;
+  out.v.noalias() = buf.f * m.inv_mass.asDiagonal();
+  const Eigen::Index nb = s.bx.cols();
+  out.bx = s.bv;
+  for (Eigen::Index b = 0; b < nb; ++b) {
+    const Throw& t = m.throws[static_cast<std::size_t>(b)];
+    out.bv.col(b) = buf.bf.col(b) / t.mass_kg;
+    out.bw.col(b) = buf.btau.col(b) / ball_inertia(t.mass_kg, t.radius_m);
+    out.bq.col(b) = quaternion_rate(s.bq.col(b), s.bw.col(b));
+  }
+}
+
+}  // namespace swish

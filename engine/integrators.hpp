@@ -1,0 +1,42 @@
+#pragma once
+// Integrators over the whole coupled system (net and balls together). Each one
+// advances the ODE part of the State by dt through the one derivative function
+// (implicit Euler also asks for the spring and damper Jacobians) and knows
+// nothing about what the forces are.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "derivative.hpp"
+#include "model.hpp"
+#include "profile.hpp"
+#include "state.hpp"
+
+namespace swish {
+
+// Buffers the integrators stage in, reused across steps.
+struct IntegratorBuffers {
+  Rate k1, k2, k3, k4;
+  State stage;
+  ForceBuffers forces;
+  // Implicit Euler: per spring (all kinds in order), the block
+  // A_s = alpha_s u u^T + beta_s I of  M - h df/dv - h^2 df/dx.
+  Eigen::Matrix3Xd u;
+  Eigen::VectorXd alpha, beta;
+  Eigen::Matrix3Xd rhs, dv, r, z, p, q;  // CG vectors (3 x n_particles)
+  std::vector<Eigen::Matrix3d> precond;  // block-Jacobi inverse per particle
+};
+
+// Advances s by h with the given integrator (time and counters untouched).
+void integrate(Integrator integrator, const Model& model, State& s, double h, IntegratorBuffers& buf,
+               Profile& profile);
+
+// Backward Euler after Baraff & Witkin 1998, linearised once per step:
+//   (M - h D - h^2 K) dv = h (f0 + h K v0),  v1 = v0 + dv,  x1 = x0 + h v1,
+// K = df/dx and D = df/dv of springs, dampers and drag; one preconditioned
+// conjugate-gradient solve; pinned particles are left out of the system, so
+// they hold exactly. Balls (whose forces do not depend on position) take the
+// same backward step with their drag.
+void implicit_euler(const Model& model, State& s, double h, IntegratorBuffers& buf, Profile& profile);
+
+}  // namespace swish

@@ -1,0 +1,77 @@
+#include "model.hpp"
+
+namespace swish {
+
+const char* spring_kind_name(SpringKind kind) {
+  switch (kind) {
+    case SpringKind::kStructural: return "structural";
+    case SpringKind::kShear: return "shear";
+    case SpringKind::kBending: return "bending";
+  }
+  return "?";
+}
+
+const char* effect_name(Effect e) {
+  switch (e) {
+    case Effect::kGravity: return "gravity";
+    case Effect::kSprings: return "springs";
+    case Effect::kDampers: return "dampers";
+    case Effect::kAirDrag: return "air_drag";
+    case Effect::kNetGround: return "net_ground";
+    case Effect::kBallGround: return "ball_ground";
+    case Effect::kBallBall: return "ball_ball";
+    case Effect::kBallNet: return "ball_net";
+    case Effect::kBallFrame: return "ball_frame";
+    case Effect::kBallSpin: return "ball_spin";
+    case Effect::kCount: break;
+  }
+  return "?";
+}
+
+const char* integrator_name(Integrator i) {
+  switch (i) {
+    case Integrator::kExplicitEuler: return "explicit_euler";
+    case Integrator::kSymplecticEuler: return "symplectic_euler";
+    case Integrator::kMidpoint: return "midpoint";
+    case Integrator::kRK4: return "rk4";
+    case Integrator::kImplicitEuler: return "implicit_euler";
+    case Integrator::kCount: break;
+  }
+  return "?";
+}
+
+int derivative_evaluations(Integrator i) {
+  switch (i) {
+    case Integrator::kMidpoint: return 2;
+    case Integrator::kRK4: return 4;
+    default: return 1;
+  }
+}
+
+std::size_t Model::n_springs() const {
+  std::size_t n = 0;
+  for (const auto& s : springs) n += s.size();
+  return n;
+}
+
+std::size_t Model::n_pinned() const {
+  std::size_t n = 0;
+  for (auto p : pinned) n += p ? 1 : 0;
+  return n;
+}
+
+void Model::set_effects(const std::vector<Effect>& list) {
+  on.fill(false);
+  for (Effect e : list) on[static_cast<int>(e)] = true;
+  effects.clear();
+  for (int e = 0; e < kEffectCount; ++e)
+    if (on[e]) effects.push_back(static_cast<Effect>(e));
+}
+
+void Model::update_inverse_masses() {
+  inv_mass.resize(mass_kg.size());
+  for (Eigen::Index p = 0; p < mass_kg.size(); ++p)
+    inv_mass[p] = pinned[static_cast<std::size_t>(p)] ? 0.0 : 1.0 / mass_kg[p];
+}
+
+}  // namespace swish

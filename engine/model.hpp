@@ -1,0 +1,132 @@
+#pragma once
+// The Model: what the scene says, fixed once loaded. The engine only reads it.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace swish {
+
+// The three kinds of spring a net is woven from.
+enum class SpringKind : int { kStructural = 0, kShear = 1, kBending = 2 };
+inline constexpr int kSpringKinds = 3;
+const char* spring_kind_name(SpringKind kind);
+
+// One kind of spring: index pairs and rest lengths, one stiffness and damper
+// coefficient for the whole kind (Jolt-style: an unused kind is an empty range).
+struct SpringSet {
+  std::vector<std::int32_t> i, j;   // particle indices (n_springs)
+  std::vector<double> rest_m;       // rest lengths, m (n_springs)
+  double stiffness_n_m = 0.0;       // Hooke constant ks, N/m
+  double damper_n_s_m = 0.0;        // damper coefficient kd along the spring, N s/m
+  std::size_t size() const { return i.size(); }
+};
+
+// Physical effects. The Model lists only the ones the scene names.
+enum class Effect : int {
+  kGravity = 0,
+  kSprings,
+  kDampers,
+  kAirDrag,
+  kNetGround,
+  kBallGround,
+  kBallBall,
+  kBallNet,
+  kBallFrame,
+  kBallSpin,
+  kCount
+};
+inline constexpr int kEffectCount = static_cast<int>(Effect::kCount);
+// Scene-file name of an effect ("ball_net").
+const char* effect_name(Effect e);
+
+enum class Integrator : int {
+  kExplicitEuler = 0,
+  kSymplecticEuler,
+  kMidpoint,
+  kRK4,
+  kImplicitEuler,
+  kCount
+};
+inline constexpr int kIntegratorCount = static_cast<int>(Integrator::kCount);
+// Scene-file name of an integrator ("rk4").
+const char* integrator_name(Integrator i);
+// Derivative evaluations one step of the integrator makes.
+int derivative_evaluations(Integrator i);
+
+// A static capsule of the frame (rim or leg): segment a-b, radius.
+struct Capsule {
+  Eigen::Vector3d a, b;  // end points, m
+  double radius_m = 0.0;
+};
+
+// One ball entering the scene at a given time.
+struct Throw {
+  double time_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d spin_rad_s = Eigen::Vector3d::Zero();
+  double radius_m = 0.3;
+  double mass_kg = 1.0;
+};
+
+// Stability monitor settings.
+struct MonitorSettings {
+  bool enabled = true;
+  double max_speed_m_s = 1000.0;      // any particle or ball faster than this stops the run
+  double energy_growth_j = 1.0;       // allowed growth beyond start + injected, J ...
+  double energy_growth_fraction = 0.1;  // ... plus this fraction of the energy budget
+  int energy_every_steps = 10;        // energy is checked every this many steps
+};
+
+struct Model {
+  // Particles (n_particles): mass and whether pinned. inv_mass is 0 for pinned.
+  Eigen::VectorXd mass_kg;
+  Eigen::VectorXd inv_mass;
+  std::vector<std::uint8_t> pinned;
+  Eigen::Matrix3Xd rest_position_m;  // initial positions (3 x n_particles), m
+
+  // Springs, one set per kind, indexed by SpringKind.
+  std::array<SpringSet, kSpringKinds> springs;
+
+  // Static colliders.
+  double ground_y_m = -1.0;        // ground plane y = ground_y_m, normal +y
+  std::vector<Capsule> capsules;   // the frame
+
+  // World constants.
+  Eigen::Vector3d gravity_m_s2{0.0, -9.8, 0.0};
+  double air_drag_n_s_m = 0.0;     // linear drag coefficient per particle/ball, N s/m
+  double epsilon_m = 0.01;         // collision tolerance
+  double restitution = 0.5;        // ground and net restitution
+  double friction = 0.3;           // ground friction coefficient
+  double rest_speed_m_s = 0.05;    // normal approach speeds below this do not bounce
+  double ball_restitution = 0.5;   // ball-ball, ball-net, ball-frame
+  double ball_friction = 0.3;      // ball contact friction (spin)
+
+  // Balls enter the scene by this schedule, sorted by time.
+  std::vector<Throw> throws;
+
+  // Effects on, in the canonical order of Effect; on[e] mirrors the list.
+  std::vector<Effect> effects;
+  std::array<bool, kEffectCount> on{};
+
+  Integrator integrator = Integrator::kRK4;
+  double dt_s = 0.001;
+  double cg_tolerance = 1e-8;      // implicit Euler: relative residual of the CG solve
+  int cg_max_iterations = 200;
+
+  MonitorSettings monitor;
+
+  std::size_t n_particles() const { return static_cast<std::size_t>(mass_kg.size()); }
+  std::size_t n_springs() const;
+  std::size_t n_pinned() const;
+  bool has(Effect e) const { return on[static_cast<int>(e)]; }
+  // Sets the effect list (any order, duplicates ignored) and the on[] mirror.
+  void set_effects(const std::vector<Effect>& list);
+  // Recomputes inv_mass from mass_kg and pinned.
+  void update_inverse_masses();
+};
+
+}  // namespace swish

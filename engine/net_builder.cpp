@@ -1,0 +1,250 @@
+#include "net_builder.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace swish {
+
+namespace {
+
+// Collects springs of each kind once per particle pair, in insertion order.
+class SpringCollector {
+ public:
+  SpringCollector(const Eigen::Matrix3Xd& x, const NetSpec& spec) : x_(x), spec_(spec) {
+    for (int k = 0; k < kSpringKinds; ++k) {
+      out_[k].stiffness_n_m = spec.springs[k].stiffness_n_m;
+      out_[k].damper_n_s_m = spec.springs[k].damper_n_s_m;
+    }
+  }
+  void add(SpringKind kind, int a, int b) {
+    const int k = static_cast<int>(kind);
+    if (!spec_.springs[k].enabled || a < 0 || b < 0 || a == b) return;
+    const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+    const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+    if (!seen_.insert(lo << 32 | hi).second) return;
+    out_[k].i.push_back(a);
+    out_[k].j.push_back(b);
+    out_[k].rest_m.push_back((x_.col(a) - x_.col(b)).norm());
+  }
+  std::array<SpringSet, kSpringKinds> take() { return std::move(out_); }
+
+ private:
+  const Eigen::Matrix3Xd& x_;
+  const NetSpec& spec_;
+  std::unordered_set<std::uint64_t> seen_;
+  std::array<SpringSet, kSpringKinds> out_;
+};
+
+// Weaves a 2-D grid of particle ids (nu x nv, -1 where absent) into springs.
+template <typename Id>
+void weave(SpringCollector& c, int nu, int nv, Id id) {
+  for (int u = 0; u < nu; ++u)
+    for (int v = 0; v < nv; ++v) {
+      const int p = id(u, v);
+      if (p < 0) continue;
+      if (u + 1 < nu) c.add(SpringKind::kStructural, p, id(u + 1, v));
+      if (v + 1 < nv) c.add(SpringKind::kStructural, p, id(u, v + 1));
+      if (u + 1 < nu && v + 1 < nv) c.add(SpringKind::kShear, p, id(u + 1, v + 1));
+      if (u + 1 < nu && v >= 1) c.add(SpringKind::kShear, p, id(u + 1, v - 1));
+      if (u + 2 < nu) c.add(SpringKind::kBending, p, id(u + 2, v));
+      if (v + 2 < nv) c.add(SpringKind::kBending, p, id(u, v + 2));
+    }
+}
+
+void check_spec(const NetSpec& s) {
+  const int dims = s.shape == NetShape::kBox ? 3 : 2;
+  for (int a = 0; a < 3; ++a) {
+    if (s.shape == NetShape::kFlat && a == 1) continue;
+    if (s.points[a] < 2)
+      throw std::invalid_argument("points: need at least 2 grid points per axis");
+    if (!(s.size_m[a] > 0.0)) throw std::invalid_argument("size_m: must be positive");
+  }
+  (void)dims;
+  if (s.total_mass_kg <= 0.0 && !(s.particle_mass_kg > 0.0))
+    throw std::invalid_argument("particle_mass_kg: must be positive");
+  for (const auto& p : s.pins) {
+    const auto& names = pin_names(s.shape);
+    if (std::find(names.begin(), names.end(), p) == names.end())
+      throw std::invalid_argument("pins: unknown pin set \"" + p + "\"");
+  }
+  for (const auto& f : s.faces) {
+    const auto& names = face_names();
+    if (std::find(names.begin(), names.end(), f) == names.end())
+      throw std::invalid_argument("faces: unknown face \"" + f + "\"");
+  }
+}
+
+bool contains(const std::vector<std::string>& v, const char* s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+void finish_masses(const NetSpec& spec, NetGeometry& g) {
+  const auto n = g.x.cols();
+  if (n == 0) throw std::invalid_argument("the net has no particles");
+  const double m = spec.total_mass_kg > 0.0 ? spec.total_mass_kg / static_cast<double>(n)
+                                            : spec.particle_mass_kg;
+  g.mass_kg = Eigen::VectorXd::Constant(n, m);
+}
+
+NetGeometry build_box(const NetSpec& spec) {
+  const auto [nx, ny, nz] = spec.points;
+  const int N[3] = {nx, ny, nz};
+  bool face[6] = {};
+  for (int f = 0; f < 6; ++f) face[f] = contains(spec.faces, face_names()[f].c_str());
+  if (spec.faces.empty()) throw std::invalid_argument("faces: a box net needs at least one face");
+
+  // A grid point exists when it lies on a present face.
+  auto on_face = [&](int i, int j, int k) {
+    return (face[0] && i == 0) || (face[1] && i == nx - 1) || (face[2] && j == 0) ||
+           (face[3] && j == ny - 1) || (face[4] && k == 0) || (face[5] && k == nz - 1);
+  };
+  std::vector<int> id(static_cast<std::size_t>(nx * ny * nz), -1);
+  auto at = [&](int i, int j, int k) -> int& {
+    return id[static_cast<std::size_t>((i * ny + j) * nz + k)];
+  };
+  std::vector<Eigen::Vector3d> pos;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        if (!on_face(i, j, k)) continue;
+        at(i, j, k) = static_cast<int>(pos.size());
+        const int idx[3] = {i, j, k};
+        Eigen::Vector3d p;
+        for (int a = 0; a < 3; ++a)
+          p[a] = spec.origin_m[a] + (idx[a] - N[a] / 2) * spec.size_m[a] / (N[a] - 1);
+        pos.push_back(p);
+      }
+  NetGeometry g;
+  g.x.resize(3, static_cast<Eigen::Index>(pos.size()));
+  for (std::size_t p = 0; p < pos.size(); ++p) g.x.col(static_cast<Eigen::Index>(p)) = pos[p];
+  finish_masses(spec, g);
+
+  // Pins: planes a point lies on decide which sets it belongs to.
+  g.pinned.assign(pos.size(), 0);
+  const bool top_rim = contains(spec.pins, "top_rim");
+  const bool vertical = contains(spec.pins, "vertical_edges");
+  const bool edges = contains(spec.pins, "edges");
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        const int p = at(i, j, k);
+        if (p < 0) continue;
+        const bool xe = i == 0 || i == nx - 1, ye = j == 0 || j == ny - 1, ze = k == 0 || k == nz - 1;
+        const int planes = int(xe) + int(ye) + int(ze);
+        if ((top_rim && j == ny - 1) || (vertical && xe && ze) || (edges && planes >= 2))
+          g.pinned[static_cast<std::size_t>(p)] = 1;
+      }
+
+  // Springs, face by face; a face is a 2-D grid over its two free axes.
+  SpringCollector c(g.x, spec);
+  for (int f = 0; f < 6; ++f) {
+    if (!face[f]) continue;
+    const int axis = f / 2, fixed = (f % 2 == 0) ? 0 : N[axis] - 1;
+    const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
+    weave(c, N[ua], N[va], [&](int u, int v) {
+      int idx[3];
+      idx[axis] = fixed;
+      idx[ua] = u;
+      idx[va] = v;
+      return at(idx[0], idx[1], idx[2]);
+    });
+  }
+  g.springs = c.take();
+
+  // Frame: a capsule along each of the 12 box edges whose points all exist and
+  // are pinned; vertical edges reach down by the leg extension.
+  if (spec.frame_radius_m > 0.0) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int oa = (axis + 1) % 3, ob = (axis + 2) % 3;
+      for (int ea = 0; ea < 2; ++ea)
+        for (int eb = 0; eb < 2; ++eb) {
+          bool all = true;
+          int first = -1, last = -1;
+          for (int t = 0; t < N[axis]; ++t) {
+            int idx[3];
+            idx[axis] = t;
+            idx[oa] = ea ? N[oa] - 1 : 0;
+            idx[ob] = eb ? N[ob] - 1 : 0;
+            const int p = at(idx[0], idx[1], idx[2]);
+            if (p < 0 || !g.pinned[static_cast<std::size_t>(p)]) { all = false; break; }
+            if (first < 0) first = p;
+            last = p;
+          }
+          if (!all) continue;
+          Capsule cap{g.x.col(first), g.x.col(last), spec.frame_radius_m};
+          if (axis == 1) cap.a.y() -= spec.frame_leg_extension_m;
+          g.capsules.push_back(cap);
+        }
+    }
+  }
+  return g;
+}
+
+NetGeometry build_flat(const NetSpec& spec) {
+  const int nx = spec.points[0], nz = spec.points[2];
+  NetGeometry g;
+  g.x.resize(3, nx * nz);
+  auto id = [&](int u, int v) { return u * nz + v; };
+  for (int u = 0; u < nx; ++u)
+    for (int v = 0; v < nz; ++v)
+      g.x.col(id(u, v)) =
+          spec.origin_m + Eigen::Vector3d((double(u) / (nx - 1) - 0.5) * spec.size_m.x(), 0.0,
+                                          (double(v) / (nz - 1) - 0.5) * spec.size_m.z());
+  finish_masses(spec, g);
+  g.pinned.assign(static_cast<std::size_t>(nx * nz), 0);
+  const auto& P = spec.pins;
+  const bool border = contains(P, "border"), corners = contains(P, "corners");
+  for (int u = 0; u < nx; ++u)
+    for (int v = 0; v < nz; ++v) {
+      const bool u0 = u == 0, u1 = u == nx - 1, v0 = v == 0, v1 = v == nz - 1;
+      const bool pin = (border && (u0 || u1 || v0 || v1)) || (corners && (u0 || u1) && (v0 || v1)) ||
+                       (contains(P, "edge_x-") && u0) || (contains(P, "edge_x+") && u1) ||
+                       (contains(P, "edge_z-") && v0) || (contains(P, "edge_z+") && v1) ||
+                       (contains(P, "corner_x-z-") && u0 && v0) ||
+                       (contains(P, "corner_x-z+") && u0 && v1) ||
+                       (contains(P, "corner_x+z-") && u1 && v0) ||
+                       (contains(P, "corner_x+z+") && u1 && v1);
+      g.pinned[static_cast<std::size_t>(id(u, v))] = pin ? 1 : 0;
+    }
+  SpringCollector c(g.x, spec);
+  weave(c, nx, nz, id);
+  g.springs = c.take();
+
+  // Frame: a bar along each fully pinned edge.
+  if (spec.frame_radius_m > 0.0) {
+    auto edge = [&](int u0, int v0, int du, int dv, int n) {
+      for (int t = 0; t < n; ++t)
+        if (!g.pinned[static_cast<std::size_t>(id(u0 + t * du, v0 + t * dv))]) return;
+      g.capsules.push_back({g.x.col(id(u0, v0)), g.x.col(id(u0 + (n - 1) * du, v0 + (n - 1) * dv)),
+                            spec.frame_radius_m});
+    };
+    edge(0, 0, 0, 1, nz);
+    edge(nx - 1, 0, 0, 1, nz);
+    edge(0, 0, 1, 0, nx);
+    edge(0, nz - 1, 1, 0, nx);
+  }
+  return g;
+}
+
+}  // namespace
+
+const std::vector<std::string>& face_names() {
+  static const std::vector<std::string> names{"x-", "x+", "y-", "y+", "z-", "z+"};
+  return names;
+}
+
+const std::vector<std::string>& pin_names(NetShape shape) {
+  static const std::vector<std::string> box{"top_rim", "vertical_edges", "edges"};
+  static const std::vector<std::string> flat{"corners",     "border",      "edge_x-",     "edge_x+",
+                                             "edge_z-",     "edge_z+",     "corner_x-z-", "corner_x-z+",
+                                             "corner_x+z-", "corner_x+z+"};
+  return shape == NetShape::kBox ? box : flat;
+}
+
+NetGeometry build_net(const NetSpec& spec) {
+  check_spec(spec);
+  return spec.shape == NetShape::kBox ? build_box(spec) : build_flat(spec);
+}
+
+}  // namespace swish

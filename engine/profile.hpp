@@ -1,0 +1,21 @@
+#pragma once
+// Work counters of the step, per effect: how many particles, springs or
+// contact pairs each effect looked at. An absent effect's counter stays 0.
+
+#include <array>
+#include <cstdint>
+
+#include "model.hpp"
+
+namespace swish {
+
+struct Profile {
+  std::array<std::int64_t, kEffectCount> work{};  // items processed per effect
+  std::int64_t derivative_evaluations = 0;         // calls of the derivative function
+  std::int64_t cg_iterations = 0;                  // implicit Euler: CG iterations in all
+  std::int64_t contacts = 0;                       // collision responses applied
+  void count(Effect e, std::int64_t n) { work[static_cast<int>(e)] += n; }
+  std::int64_t of(Effect e) const { return work[static_cast<int>(e)]; }
+};
+
+}  // namespace swish

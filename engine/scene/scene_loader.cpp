@@ -1,0 +1,237 @@
+#include "scene_loader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "overrides.hpp"
+#include "table_reader.hpp"
+#include "thrower.hpp"
+
+namespace swish {
+
+namespace {
+
+std::vector<std::string> names_of(auto name_fn, int count) {
+  std::vector<std::string> out;
+  for (int i = 0; i < count; ++i) out.emplace_back(name_fn(i));
+  return out;
+}
+
+void read_simulation(TableReader& root, Scene& scene) {
+  Model& m = scene.model;
+  auto t = root.table("simulation");
+  if (!t) return;
+  const auto names = names_of([](int i) { return integrator_name(static_cast<Integrator>(i)); }, kIntegratorCount);
+  const std::string integ = t->choice("integrator", integrator_name(m.integrator), names);
+  m.integrator = static_cast<Integrator>(std::find(names.begin(), names.end(), integ) - names.begin());
+  m.dt_s = t->number("dt_s", m.dt_s, Range::positive());
+  if (m.dt_s > 1.0) t->fail("dt_s", "a step of more than 1 s is not a time step");
+  scene.duration_s = t->number("duration_s", scene.duration_s, Range::non_negative());
+  m.cg_tolerance = t->number("cg_tolerance", m.cg_tolerance, Range{0.0, 1.0, true, true});
+  m.cg_max_iterations = t->integer("cg_max_iterations", m.cg_max_iterations, 1, 100000);
+  t->finish();
+}
+
+void read_effects(TableReader& root, Model& m) {
+  std::vector<Effect> on;
+  if (auto t = root.table("effects")) {
+    for (int e = 0; e < kEffectCount; ++e)
+      if (t->boolean(effect_name(static_cast<Effect>(e)), false)) on.push_back(static_cast<Effect>(e));
+    t->finish();
+  }
+  m.set_effects(on);
+}
+
+void read_world(TableReader& root, Model& m) {
+  auto t = root.table("world");
+  if (!t) return;
+  m.gravity_m_s2 = t->vec3("gravity_m_s2", m.gravity_m_s2);
+  m.ground_y_m = t->number("ground_y_m", m.ground_y_m);
+  m.epsilon_m = t->number("epsilon_m", m.epsilon_m, Range::non_negative());
+  m.restitution = t->number("restitution", m.restitution, Range::unit());
+  m.friction = t->number("friction", m.friction, Range::non_negative());
+  m.rest_speed_m_s = t->number("rest_speed_m_s", m.rest_speed_m_s, Range::non_negative());
+  m.air_drag_n_s_m = t->number("air_drag_n_s_m", m.air_drag_n_s_m, Range::non_negative());
+  t->finish();
+}
+
+void read_springs(TableReader& net, const char* kind, SpringParams& p) {
+  auto t = net.table(kind);
+  if (!t) return;
+  p.enabled = t->boolean("enabled", p.enabled);
+  p.stiffness_n_m = t->number("stiffness_n_m", p.stiffness_n_m, Range::non_negative());
+  p.damper_n_s_m = t->number("damper_n_s_m", p.damper_n_s_m, Range::non_negative());
+  t->finish();
+}
+
+void read_net(TableReader& root, Scene& scene) {
+  NetSpec& n = scene.net;
+  auto t = root.table("net");
+  if (!t) root.fail("net", "a scene needs a [net] table");
+  const std::string shape = t->choice("shape", "box", {"box", "flat"});
+  n.shape = shape == "box" ? NetShape::kBox : NetShape::kFlat;
+  const std::size_t dims = n.shape == NetShape::kBox ? 3 : 2;
+  const char* dims_note = n.shape == NetShape::kBox ? "(x, y, z)" : "(x, z)";
+  n.origin_m = t->vec3("origin_m", n.origin_m);
+  if (n.shape == NetShape::kFlat) {
+    n.faces.clear();
+    n.pins = {"corners"};
+  }
+  const std::vector<double> size = t->numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, dims, dims,
+                                              Range::positive());
+  if (dims == 3) n.size_m = {size[0], size[1], size[2]};
+  else n.size_m = {size[0], 0.0, size[1]};
+  if (t->has("points")) {
+    const std::vector<double> pts = t->numbers("points", {}, dims, dims, Range{2.0, 4096.0});
+    for (double p : pts)
+      if (p != static_cast<int>(p)) t->fail("points", std::string("grid points ") + dims_note + " must be integers");
+    if (dims == 3) n.points = {int(pts[0]), int(pts[1]), int(pts[2])};
+    else n.points = {int(pts[0]), 1, int(pts[1])};
+  } else if (dims == 2) {
+    t->fail("points", "a flat net needs points = [nx, nz]");
+  } else {
+    t->numbers("points", {}, 3, 3, Range{2.0, 4096.0});
+  }
+  if (n.shape == NetShape::kBox) {
+    n.faces = t->strings("faces", n.faces, face_names());
+    if (n.faces.empty()) t->fail("faces", "a box net needs at least one face");
+  } else if (t->has("faces")) {
+    t->fail("faces", "only a box net has faces");
+  }
+  n.pins = t->strings("pins", n.pins, pin_names(n.shape));
+  n.particle_mass_kg = t->number("particle_mass_kg", n.particle_mass_kg, Range::positive());
+  n.total_mass_kg = t->number("total_mass_kg", 0.0, Range::positive());
+  if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
+    t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
+  read_springs(*t, "structural", n.springs[0]);
+  read_springs(*t, "shear", n.springs[1]);
+  read_springs(*t, "bending", n.springs[2]);
+  t->finish();
+
+  if (auto f = root.table("frame")) {
+    n.frame_radius_m = f->number("radius_m", n.frame_radius_m, Range::non_negative());
+    n.frame_leg_extension_m = f->number("leg_extension_m", n.frame_leg_extension_m, Range::non_negative());
+    f->finish();
+  }
+
+  NetGeometry g;
+  try {
+    g = build_net(n);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(t->where_table() + "net: " + e.what());
+  }
+  Model& m = scene.model;
+  m.rest_position_m = std::move(g.x);
+  m.mass_kg = std::move(g.mass_kg);
+  m.pinned = std::move(g.pinned);
+  m.springs = std::move(g.springs);
+  m.capsules = std::move(g.capsules);
+  m.update_inverse_masses();
+}
+
+struct BallDefaults {
+  double radius_m = 0.3, mass_kg = 1.0;
+};
+
+BallDefaults read_balls(TableReader& root, Model& m) {
+  BallDefaults d;
+  if (auto t = root.table("balls")) {
+    d.radius_m = t->number("radius_m", d.radius_m, Range::positive());
+    d.mass_kg = t->number("mass_kg", d.mass_kg, Range::positive());
+    m.ball_restitution = t->number("restitution", m.ball_restitution, Range::unit());
+    m.ball_friction = t->number("friction", m.ball_friction, Range::non_negative());
+    t->finish();
+  }
+  return d;
+}
+
+void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
+  Model& m = scene.model;
+  std::vector<Throw> throws;
+  if (auto t = root.table("thrower")) {
+    ThrowerSpec spec;
+    spec.seed = static_cast<std::uint32_t>(t->integer("seed", 1, 0, 2147483647));
+    spec.count = t->integer("count", 1, 0, 100000);
+    spec.first_s = t->number("first_s", 0.0, Range::non_negative());
+    spec.interval_s = t->number("interval_s", 1.0, Range::positive());
+    spec.aim_m = t->vec3("aim_m", scene.net.origin_m);
+    spec.radius_m = d.radius_m;
+    spec.mass_kg = d.mass_kg;
+    t->finish();
+    throws = seeded_throws(spec);
+  }
+  for (TableReader& t : root.tables("throws")) {
+    Throw th;
+    th.time_s = t.number("time_s", 0.0, Range::non_negative());
+    th.position_m = t.vec3("position_m", Eigen::Vector3d::Zero());
+    if (!t.has("position_m")) t.fail("position_m", "a throw needs a position_m");
+    th.velocity_m_s = t.vec3("velocity_m_s", Eigen::Vector3d::Zero());
+    th.spin_rad_s = t.vec3("spin_rad_s", Eigen::Vector3d::Zero());
+    th.radius_m = t.number("radius_m", d.radius_m, Range::positive());
+    th.mass_kg = t.number("mass_kg", d.mass_kg, Range::positive());
+    t.finish();
+    throws.push_back(th);
+  }
+  std::stable_sort(throws.begin(), throws.end(), [](const Throw& a, const Throw& b) { return a.time_s < b.time_s; });
+  m.throws = std::move(throws);
+}
+
+void read_monitor(TableReader& root, Model& m) {
+  auto t = root.table("monitor");
+  if (!t) return;
+  m.monitor.enabled = t->boolean("enabled", m.monitor.enabled);
+  m.monitor.max_speed_m_s = t->number("max_speed_m_s", m.monitor.max_speed_m_s, Range::positive());
+  m.monitor.energy_growth_j = t->number("energy_growth_j", m.monitor.energy_growth_j, Range::non_negative());
+  m.monitor.energy_growth_fraction =
+      t->number("energy_growth_fraction", m.monitor.energy_growth_fraction, Range::non_negative());
+  m.monitor.energy_every_steps = t->integer("energy_every_steps", m.monitor.energy_every_steps, 1, 1000000);
+  t->finish();
+}
+
+Scene load(toml::table& doc, const std::string& name, const std::vector<std::string>& overrides) {
+  ReadContext ctx;
+  ctx.file = name;
+  ctx.overridden = apply_overrides(doc, overrides);
+  TableReader root(doc, "", ctx);
+  Scene scene;
+  scene.path = name;
+  read_simulation(root, scene);
+  read_effects(root, scene.model);
+  read_world(root, scene.model);
+  read_net(root, scene);
+  const BallDefaults d = read_balls(root, scene.model);
+  read_throws(root, scene, d);
+  read_monitor(root, scene.model);
+  root.finish();
+  return scene;
+}
+
+toml::table parse(const std::string& text, const std::string& name) {
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream o;
+    o << name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    throw SceneError(o.str());
+  }
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  toml::table doc = parse(text, name);
+  return load(doc, name, overrides);
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the scene file (does it exist?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_scene_text(text.str(), path, overrides);
+}
+
+}  // namespace swish

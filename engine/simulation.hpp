@@ -1,0 +1,38 @@
+#pragma once
+// The step: one short list of stages, each with one job.
+
+#include "collisions.hpp"
+#include "integrators.hpp"
+#include "model.hpp"
+#include "profile.hpp"
+#include "stability.hpp"
+#include "state.hpp"
+
+namespace swish {
+
+class Simulation {
+ public:
+  // The model must outlive the simulation; s is the state it will step.
+  Simulation(const Model& model, const State& s);
+
+  // One step of dt: throw the balls that are due, integrate the coupled
+  // system, answer collisions, advance time, check stability (which throws
+  // InstabilityError and leaves s at the failed state).
+  void step(State& s);
+
+  // Steps until s.t_s reaches t_end_s (to within half a step).
+  void run_until(State& s, double t_end_s);
+
+  const Profile& profile() const { return profile_; }
+  const StabilityMonitor& monitor() const { return monitor_; }
+
+ private:
+  void throw_due_balls(State& s);
+  const Model& model_;
+  IntegratorBuffers integ_;
+  CollisionBuffers collide_;
+  Profile profile_;
+  StabilityMonitor monitor_;
+};
+
+}  // namespace swish

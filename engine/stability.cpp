@@ -1,0 +1,212 @@
+#include "stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <sstream>
+
+#include "energy.hpp"
+
+namespace swish {
+
+namespace {
+
+// y = M^-1/2 S M^-1/2 x for S = sum over springs of coef(kind) u u^T in the
+// Laplacian pattern, u the rest direction; pinned particles left out.
+template <typename Coef>
+void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& y) {
+  y.setZero(3, x.cols());
+  for (int k = 0; k < kSpringKinds; ++k) {
+    const SpringSet& set = m.springs[k];
+    const double c = coef(set);
+    if (c == 0.0) continue;
+    for (std::size_t n = 0; n < set.size(); ++n) {
+      const Eigen::Index i = set.i[n], j = set.j[n];
+      Eigen::Vector3d u = m.rest_position_m.col(i) - m.rest_position_m.col(j);
+      if (u.squaredNorm() == 0.0) continue;
+      u.normalize();
+      const double si = std::sqrt(m.inv_mass[i]), sj = std::sqrt(m.inv_mass[j]);
+      const Eigen::Vector3d d = si * x.col(i) - sj * x.col(j);
+      const Eigen::Vector3d f = c * u.dot(d) * u;
+      y.col(i) += si * f;
+      y.col(j) -= sj * f;
+    }
+  }
+}
+
+// Largest eigenvalue of M^-1/2 S M^-1/2 by power iteration from a fixed
+// pseudo-random start (rich in the high, alternating modes), and its vector.
+template <typename Coef>
+double top_eigen(const Model& m, Coef coef, Eigen::Matrix3Xd& x) {
+  const Eigen::Index n = static_cast<Eigen::Index>(m.n_particles());
+  x.resize(3, n);
+  std::uint32_t h = 12345u;
+  for (Eigen::Index p = 0; p < n; ++p)
+    for (int a = 0; a < 3; ++a) {
+      h = h * 1664525u + 1013904223u;
+      x(a, p) = m.inv_mass[p] == 0.0 ? 0.0 : ((h >> 16) & 1 ? 1.0 : -1.0);
+    }
+  if (x.squaredNorm() == 0.0) return 0.0;
+  x.normalize();
+  Eigen::Matrix3Xd y;
+  double lambda = 0.0;
+  for (int it = 0; it < 300; ++it) {
+    apply_scaled(m, coef, x, y);
+    lambda = x.cwiseProduct(y).sum();
+    const double norm = y.norm();
+    if (norm == 0.0) return 0.0;
+    x = y / norm;
+  }
+  return lambda;
+}
+
+double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd& x) {
+  Eigen::Matrix3Xd y;
+  apply_scaled(m, coef, x, y);
+  return x.cwiseProduct(y).sum();
+}
+
+// Is the linear mode x'' = -w2 x - g x' stable under `integ` at step h?
+bool mode_stable(Integrator integ, double h, double w2, double g) {
+  if (integ == Integrator::kImplicitEuler) return true;
+  if (integ == Integrator::kSymplecticEuler) return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
+  const std::complex<double> disc = std::sqrt(std::complex<double>(g * g / 4.0 - w2, 0.0));
+  for (int sign = -1; sign <= 1; sign += 2) {
+    const std::complex<double> z = h * (-g / 2.0 + double(sign) * disc);
+    std::complex<double> r;
+    switch (integ) {
+      case Integrator::kExplicitEuler: r = 1.0 + z; break;
+      case Integrator::kMidpoint: r = 1.0 + z + z * z / 2.0; break;
+      default: r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0; break;
+    }
+    if (std::abs(r) > 1.0 + 1e-12) return false;
+  }
+  return true;
+}
+
+double max_stable_dt(Integrator integ, const StabilityEstimate& e, double drag_rate) {
+  if (integ == Integrator::kImplicitEuler) return std::numeric_limits<double>::infinity();
+  // The top mode and softer modes down six decades, damping proportional to w2.
+  auto stable = [&](double h) {
+    if (e.omega2_max == 0.0) return mode_stable(integ, h, 0.0, e.gamma_max + drag_rate);
+    for (int k = 0; k <= 120; ++k) {
+      const double w2 = e.omega2_max * std::pow(10.0, -k / 20.0);
+      if (!mode_stable(integ, h, w2, e.gamma_max * w2 / e.omega2_max + drag_rate)) return false;
+    }
+    return true;
+  };
+  if (e.omega2_max == 0.0 && e.gamma_max + drag_rate == 0.0) return std::numeric_limits<double>::infinity();
+  double lo = 0.0, hi = 0.0;
+  for (double h = 10.0; h > 1e-9; h /= 1.25)
+    if (stable(h)) { lo = h; hi = h * 1.25; break; }
+  if (lo == 0.0) return 0.0;
+  for (int it = 0; it < 50; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+StabilityEstimate estimate_stability(const Model& m) {
+  StabilityEstimate e;
+  const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
+  auto ks = [&](const SpringSet& s) { return springs ? s.stiffness_n_m : 0.0; };
+  auto kd = [&](const SpringSet& s) { return dampers ? s.damper_n_s_m : 0.0; };
+  for (const SpringSet& s : m.springs) {
+    if (s.size() == 0) continue;
+    e.max_stiffness_n_m = std::max(e.max_stiffness_n_m, ks(s));
+    e.max_damper_n_s_m = std::max(e.max_damper_n_s_m, kd(s));
+  }
+  double max_mass = 0.0;
+  e.min_mass_kg = std::numeric_limits<double>::infinity();
+  for (Eigen::Index p = 0; p < m.mass_kg.size(); ++p)
+    if (m.inv_mass[p] != 0.0) {
+      e.min_mass_kg = std::min(e.min_mass_kg, m.mass_kg[p]);
+      max_mass = std::max(max_mass, m.mass_kg[p]);
+    }
+  Eigen::Matrix3Xd mode;
+  if (e.max_stiffness_n_m > 0.0) {
+    e.omega2_max = top_eigen(m, ks, mode);
+    e.gamma_max = rayleigh(m, kd, mode);
+  } else if (e.max_damper_n_s_m > 0.0) {
+    e.gamma_max = top_eigen(m, kd, mode);
+  }
+  const double drag_rate = m.has(Effect::kAirDrag) && max_mass > 0.0 ? m.air_drag_n_s_m / max_mass : 0.0;
+  for (int i = 0; i < kIntegratorCount; ++i)
+    e.max_dt_s[i] = max_stable_dt(static_cast<Integrator>(i), e, drag_rate);
+  return e;
+}
+
+InstabilityError::InstabilityError(double t, std::string s, std::string c, std::string r)
+    : std::runtime_error("unstable at t = " + fmt(t) + " s: " + s + ". Likely cause: " + c + ". Remedy: " + r + "."),
+      t_s(t), symptom(std::move(s)), cause(std::move(c)), remedy(std::move(r)) {}
+
+StabilityMonitor::StabilityMonitor(const Model& m, const State& s) : start_j_(energy(m, s).total()) {}
+
+void StabilityMonitor::check(const Model& m, const State& s) {
+  if (!m.monitor.enabled) return;
+  const double limit2 = m.monitor.max_speed_m_s * m.monitor.max_speed_m_s;
+  // Positions: one sum, which is NaN or infinite if any entry is.
+  if (!std::isfinite(s.x.sum() + s.bx.sum() + s.bq.sum() + s.bw.sum()))
+    fail(m, s, "non-finite positions");
+  for (Eigen::Index p = 0; p < s.v.cols(); ++p) {
+    const double v2 = s.v.col(p).squaredNorm();
+    if (!(v2 <= limit2))
+      fail(m, s, "particle " + std::to_string(p) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
+                     fmt(m.monitor.max_speed_m_s) + " m/s)");
+  }
+  for (Eigen::Index b = 0; b < s.bv.cols(); ++b) {
+    const double v2 = s.bv.col(b).squaredNorm();
+    if (!(v2 <= limit2))
+      fail(m, s, "ball " + std::to_string(b) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
+                     fmt(m.monitor.max_speed_m_s) + " m/s)");
+  }
+  if (++since_energy_ < m.monitor.energy_every_steps) return;
+  since_energy_ = 0;
+  const double budget = start_j_ + injected_j_;
+  const double allowed = budget + m.monitor.energy_growth_j +
+                         m.monitor.energy_growth_fraction * (std::abs(start_j_) + injected_j_);
+  const double now = energy(m, s).total();
+  if (!(now <= allowed))
+    fail(m, s, "energy grew to " + fmt(now) + " J from " + fmt(budget) + " J put in");
+}
+
+void StabilityMonitor::fail(const Model& m, const State& s, const std::string& symptom) const {
+  const StabilityEstimate e = estimate_stability(m);
+  const double dt = m.dt_s, limit = e.max_dt_s[static_cast<int>(m.integrator)];
+  const std::string name = integrator_name(m.integrator);
+  std::string cause, remedy;
+  if (limit < dt) {
+    std::ostringstream c;
+    c << name << " with stiffness " << fmt(e.max_stiffness_n_m) << " N/m and damper " << fmt(e.max_damper_n_s_m)
+      << " N s/m on particles of " << fmt(e.min_mass_kg) << " kg ";
+    if (limit == 0.0) c << "is unstable at any step (nothing damps its growth)";
+    else c << "exceeds its stable step (dt " << fmt(dt) << " s > " << fmt(limit) << " s)";
+    cause = c.str();
+    remedy = limit > 0.0 ? "set simulation.dt_s below " + fmt(0.8 * limit) + ", or " : "";
+    // Suggest the cheapest explicit integrator that holds at this dt, else implicit.
+    std::string holds = "implicit_euler";
+    for (Integrator i : {Integrator::kSymplecticEuler, Integrator::kRK4})
+      if (e.max_dt_s[static_cast<int>(i)] >= 1.25 * dt) { holds = integrator_name(i); break; }
+    remedy += "set simulation.integrator = \"" + holds + "\", which holds at dt " + fmt(dt) + " s";
+  } else {
+    cause = "dt " + fmt(dt) + " s is within " + name + "'s estimated stable step " +
+            (std::isinf(limit) ? std::string("(any)") : fmt(limit) + " s") +
+            ", so a collision response or an extreme input (a ball too fast, a spring of zero length) is likely";
+    remedy = "check the throws and the net for extreme values, or lower simulation.dt_s";
+  }
+  (void)s;
+  throw InstabilityError(s.t_s, symptom, cause, remedy);
+}
+
+}  // namespace swish

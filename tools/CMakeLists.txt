@@ -1,0 +1,17 @@
+add_executable(swish
+  swish/main.cpp
+  swish/cmd_check.cpp
+  swish/cmd_simulate.cpp
+  swish/progress.cpp
+  swish/report.cpp)
+target_include_directories(swish PRIVATE swish)
+target_link_libraries(swish PRIVATE swish_engine swish_scene CLI11::CLI11 swish_flags)
+# The binary lands at the top of the build tree: build/swish.
+set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(SWISH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(swish_bench bench/engine_bench.cpp)
+  target_link_libraries(swish_bench PRIVATE swish_engine swish_scene benchmark::benchmark swish_flags)
+  set_target_properties(swish_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

@@ -1,0 +1,167 @@
+// swish simulate SCENE: run headless, print time, steps, hash and energies,
+// optionally write a CSV trajectory of chosen particles and balls.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "energy.hpp"
+#include "progress.hpp"
+#include "report.hpp"
+#include "scene_loader.hpp"
+#include "simulation.hpp"
+
+namespace swish::cli {
+
+namespace {
+
+struct SimulateArgs : SceneArgs {
+  double seconds = -1.0;
+  std::string csv;
+  std::vector<std::string> trace;
+  int every = 10;
+  bool quiet = false;
+};
+
+struct Traced {
+  bool ball;
+  Eigen::Index index;
+  std::string name;
+};
+
+std::vector<Traced> parse_traces(const std::vector<std::string>& specs, const Model& m) {
+  std::vector<Traced> out;
+  for (const std::string& s : specs) {
+    const auto colon = s.find(':');
+    const std::string kind = s.substr(0, colon);
+    if (colon == std::string::npos || (kind != "particle" && kind != "ball"))
+      throw SceneError("--trace " + s + ": expected particle:N or ball:N");
+    long n = -1;
+    try {
+      std::size_t used = 0;
+      n = std::stol(s.substr(colon + 1), &used);
+      if (used != s.size() - colon - 1) n = -1;
+    } catch (const std::exception&) {
+    }
+    const long limit = kind == "ball" ? static_cast<long>(m.throws.size()) : static_cast<long>(m.n_particles());
+    if (n < 0 || n >= limit)
+      throw SceneError("--trace " + s + ": " + kind + " index must be in 0.." + std::to_string(limit - 1));
+    out.push_back({kind == "ball", n, kind + std::to_string(n)});
+  }
+  return out;
+}
+
+// Writes the CSV under a temporary name; commit() renames it into place, so a
+// failed run never leaves a half file or replaces a good one.
+class CsvTrajectory {
+ public:
+  CsvTrajectory(std::string path, std::vector<Traced> traced) : path_(std::move(path)), tmp_(path_ + ".part"), traced_(std::move(traced)) {
+    out_.open(tmp_);
+    if (!out_) throw std::runtime_error(tmp_ + ": cannot write the trajectory file");
+    out_ << "t_s";
+    for (const auto& t : traced_) out_ << "," << t.name << "_x," << t.name << "_y," << t.name << "_z";
+    out_ << "\n" << std::setprecision(17);
+  }
+  void row(const State& s) {
+    out_ << s.t_s;
+    for (const auto& t : traced_) {
+      if (t.ball && t.index >= s.n_balls()) { out_ << ",,,"; continue; }
+      const auto& m = t.ball ? s.bx : s.x;
+      out_ << "," << m(0, t.index) << "," << m(1, t.index) << "," << m(2, t.index);
+    }
+    out_ << "\n";
+  }
+  void commit() {
+    out_.close();
+    if (!out_) throw std::runtime_error(tmp_ + ": write failed");
+    std::filesystem::rename(tmp_, path_);
+  }
+  ~CsvTrajectory() {
+    if (out_.is_open()) {
+      out_.close();
+      std::filesystem::remove(tmp_);
+    }
+  }
+
+ private:
+  std::string path_, tmp_;
+  std::vector<Traced> traced_;
+  std::ofstream out_;
+};
+
+void print_summary(const Model& m, const State& s, double wall_s, const Simulation& sim) {
+  const Energy e = energy(m, s);
+  std::ostringstream hash;
+  hash << std::hex << std::setw(16) << std::setfill('0') << state_hash(s);
+  const double steps = static_cast<double>(s.steps);
+  std::cout << "simulated   " << std::fixed << std::setprecision(3) << s.t_s << " s in " << s.steps << " steps ("
+            << integrator_name(m.integrator) << ", dt " << num(m.dt_s) << " s)\n";
+  std::cout << "wall        " << std::setprecision(3) << wall_s << " s (" << std::setprecision(0)
+            << (wall_s > 0 ? steps / wall_s : 0.0) << " steps/s, " << std::setprecision(2)
+            << (wall_s > 0 ? s.t_s / wall_s : 0.0) << " simulated s per wall s)\n";
+  std::cout << "hash        " << hash.str() << "\n";
+  std::cout << std::setprecision(6) << "energy      kinetic " << e.kinetic_j << " J, gravitational " << e.gravitational_j
+            << " J, spring " << e.spring_j << " J, total " << e.total() << " J\n";
+  std::cout << "balls       " << s.n_balls() << " in the scene";
+  for (Eigen::Index b = 0; b < s.n_balls() && b < 4; ++b)
+    std::cout << (b ? "; " : ": ") << "ball " << b << " at (" << std::setprecision(3) << s.bx(0, b) << ", "
+              << s.bx(1, b) << ", " << s.bx(2, b) << ") m, " << s.bv.col(b).norm() << " m/s";
+  std::cout << "\n";
+  std::cout << "work        " << sim.profile().derivative_evaluations << " derivative evaluations";
+  if (sim.profile().cg_iterations) std::cout << ", " << sim.profile().cg_iterations << " CG iterations";
+  std::cout << ", " << sim.profile().contacts << " contact responses\n";
+  std::cout.unsetf(std::ios::floatfield);
+}
+
+}  // namespace
+
+Runner add_simulate(CLI::App& app) {
+  auto a = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Run a scene headless; print time, steps, state hash and energies");
+  add_scene_args(*cmd, *a);
+  cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--csv", a->csv, "Write a CSV trajectory of the --trace'd particles and balls to this file");
+  cmd->add_option("--trace", a->trace, "What the CSV follows: particle:N or ball:N (repeatable)")->type_name("WHAT:N");
+  cmd->add_option("--every", a->every, "CSV row every this many steps")->check(CLI::PositiveNumber)->default_val(10);
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  return [a]() {
+    const Scene scene = load_scene(a->scene, a->set);
+    const Model& m = scene.model;
+    const double seconds = a->seconds >= 0 ? a->seconds : scene.duration_s;
+    const std::vector<Traced> traced = parse_traces(a->trace, m);
+    if (!a->csv.empty() && traced.empty()) throw SceneError("--csv " + a->csv + ": say what to follow with --trace");
+    std::unique_ptr<CsvTrajectory> csv;
+    if (!a->csv.empty()) csv = std::make_unique<CsvTrajectory>(a->csv, traced);
+
+    State s = initial_state(m);
+    Simulation sim(m, s);
+    Progress progress("simulate", seconds, "s");
+    if (csv) csv->row(s);
+    const auto start = std::chrono::steady_clock::now();
+    auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    try {
+      while (s.t_s < seconds - 0.5 * m.dt_s) {
+        sim.step(s);
+        if (csv && s.steps % a->every == 0) csv->row(s);
+        if (!a->quiet && (s.steps & 255) == 0) progress.update(s.t_s);
+      }
+    } catch (const InstabilityError&) {
+      progress.finish();
+      if (csv) std::cerr << "swish simulate: no trajectory written (" << a->csv << " left as it was)\n";
+      throw;
+    }
+    progress.finish();
+    if (csv) csv->commit();
+    print_summary(m, s, wall(), sim);
+    return kExitOk;
+  };
+}
+
+}  // namespace swish::cli

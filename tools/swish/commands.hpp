@@ -1,0 +1,29 @@
+#pragma once
+// The swish subcommands: each registers its options on the CLI and runs.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace swish::cli {
+
+// Exit codes scripts can trust.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUnstable = 1;   // the stability monitor stopped the run
+inline constexpr int kExitBadInput = 2;   // bad scene, option or file; nothing produced
+inline constexpr int kExitFailure = 3;    // the run failed for another reason (I/O)
+
+// Options every subcommand that reads a scene has.
+struct SceneArgs {
+  std::string scene;
+  std::vector<std::string> set;
+};
+void add_scene_args(CLI::App& cmd, SceneArgs& args);
+
+// Registers a subcommand; `run` is called when it is chosen and gives the exit code.
+using Runner = std::function<int()>;
+Runner add_check(CLI::App& app);
+Runner add_simulate(CLI::App& app);
+
+}  // namespace swish::cli

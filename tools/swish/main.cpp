@@ -1,0 +1,63 @@
+// swish: an off-screen animation generator for mass-spring nets and balls.
+
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "scene_error.hpp"
+#include "stability.hpp"
+
+namespace swish::cli {
+
+void add_scene_args(CLI::App& cmd, SceneArgs& args) {
+  cmd.add_option("SCENE", args.scene, "Scene file (TOML), e.g. scenes/basket.toml")->required();
+  cmd.add_option("--set", args.set, "Override a scene value, e.g. --set net.structural.damper_n_s_m=150")
+      ->type_name("KEY.PATH=VALUE")
+      ->allow_extra_args(false);
+}
+
+}  // namespace swish::cli
+
+int main(int argc, char** argv) {
+  using namespace swish::cli;
+  CLI::App app{"swish: simulate mass-spring nets catching balls, headless"};
+  app.name("swish");
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "swish 0.1.0");
+  app.footer("Exit status: 0 ok, 1 stopped by the stability monitor, 2 bad input, 3 other failure.");
+  std::map<CLI::App*, Runner> runners;
+  auto add = [&](Runner (*f)(CLI::App&)) {
+    Runner r = f(app);
+    runners[app.get_subcommands({}).back()] = std::move(r);
+  };
+  add(add_check);
+  add(add_simulate);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  for (auto& [cmd, run] : runners) {
+    if (!cmd->parsed()) continue;
+    try {
+      return run();
+    } catch (const swish::SceneError& e) {
+      std::cerr << "swish: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const swish::InstabilityError& e) {
+      std::cerr << "swish: " << e.what() << "\n";
+      return kExitUnstable;
+    } catch (const std::exception& e) {
+      std::cerr << "swish: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,75 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace swish::cli {
+
+std::string num(double v, int digits) {
+  if (std::isinf(v)) return "any";
+  std::ostringstream o;
+  o << std::setprecision(digits) << v;
+  return o.str();
+}
+
+void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate& est) {
+  const Model& m = scene.model;
+  auto row = [&](const std::string& k) -> std::ostream& { return out << std::left << std::setw(12) << k; };
+  row("scene") << scene.path << "\n";
+  const std::size_t np = m.n_particles(), pinned = m.n_pinned();
+  double total_mass = 0.0;
+  for (Eigen::Index p = 0; p < m.mass_kg.size(); ++p) total_mass += m.mass_kg[p];
+  row("net") << (scene.net.shape == NetShape::kBox ? "box" : "flat") << ", " << m.capsules.size()
+             << " frame capsules\n";
+  row("particles") << np << " (" << pinned << " pinned, " << np - pinned << " free), " << num(total_mass)
+                   << " kg in all, lightest " << num(m.mass_kg.size() ? m.mass_kg.minCoeff() : 0.0) << " kg\n";
+  row("springs") << m.n_springs() << " in all\n";
+  for (int k = 0; k < kSpringKinds; ++k) {
+    const SpringSet& s = m.springs[k];
+    row("") << "  " << std::setw(11) << spring_kind_name(static_cast<SpringKind>(k)) << std::right << std::setw(6)
+            << s.size() << std::left;
+    if (s.size()) out << "  ks " << num(s.stiffness_n_m) << " N/m, kd " << num(s.damper_n_s_m) << " N s/m";
+    else out << "  (none)";
+    out << "\n";
+  }
+  row("balls") << m.throws.size() << " thrown";
+  for (std::size_t b = 0; b < m.throws.size() && b < 6; ++b)
+    out << (b ? ", " : ": ") << "t " << num(m.throws[b].time_s) << " s";
+  if (m.throws.size() > 6) out << ", ...";
+  out << "\n";
+  row("colliders") << "ground plane y = " << num(m.ground_y_m) << " m";
+  if (!m.capsules.empty()) out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
+  out << "\n";
+  std::string on, off;
+  for (int e = 0; e < kEffectCount; ++e) {
+    std::string& list = m.on[e] ? on : off;
+    list += (list.empty() ? "" : " ") + std::string(effect_name(static_cast<Effect>(e)));
+  }
+  row("effects on") << (on.empty() ? "(none)" : on) << "\n";
+  row("effects off") << (off.empty() ? "(none)" : off) << "\n";
+  row("integrator") << integrator_name(m.integrator) << ", dt " << num(m.dt_s) << " s, "
+                    << num(scene.duration_s) << " s by default\n";
+  row("stable dt") << "from the stiffest mode: omega " << num(std::sqrt(est.omega2_max)) << " rad/s, damping "
+                   << num(est.gamma_max) << " 1/s (ks " << num(est.max_stiffness_n_m) << " N/m, kd "
+                   << num(est.max_damper_n_s_m) << " N s/m, lightest particle " << num(est.min_mass_kg) << " kg)\n";
+  for (int i = 0; i < kIntegratorCount; ++i) {
+    const double d = est.max_dt_s[i];
+    row("") << "  " << std::setw(18) << integrator_name(static_cast<Integrator>(i))
+            << (d == 0.0 ? std::string("unstable at any dt") : (std::isinf(d) ? "any dt" : "dt <= " + num(d, 3) + " s"))
+            << (static_cast<Integrator>(i) == m.integrator ? "   <- this scene" : "") << "\n";
+  }
+}
+
+std::string stability_warning(const Model& m, const StabilityEstimate& est) {
+  const double limit = est.max_dt_s[static_cast<int>(m.integrator)];
+  if (limit >= m.dt_s) return "";
+  std::ostringstream o;
+  o << "warning: dt " << num(m.dt_s) << " s exceeds " << integrator_name(m.integrator) << "'s estimated stable step ";
+  if (limit == 0.0) o << "(it is unstable at any dt here: nothing damps its growth)";
+  else o << num(limit, 3) << " s";
+  o << "; expect the stability monitor to stop the run";
+  return o.str();
+}
+
+}  // namespace swish::cli
