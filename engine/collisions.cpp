@@ -49,6 +49,18 @@ void apply_ball_impulse(State& s, const BallBody& ball, const Vec3& n, const Vec
   s.bw.col(ball.b) += ((-ball.radius * n).cross(impulse)) / ball.inertia;
 }
 
+// Rolling resistance: an angular impulse of up to `angular_impulse` (N m s)
+// against the ball's rolling spin (the part of w along the surface), never
+// reversing it. A net gives under a rolling ball; this is what that costs.
+void roll_against(State& s, const BallBody& ball, const Vec3& n, double angular_impulse) {
+  const Vec3 w = s.bw.col(ball.b);
+  const Vec3 rolling = w - w.dot(n) * n;
+  const double spin = rolling.norm();
+  if (spin <= 0.0) return;
+  const double dw = std::min(spin, angular_impulse / ball.inertia);
+  s.bw.col(ball.b) -= (dw / spin) * rolling;
+}
+
 Vec3 contact_slide(const State& s, const BallBody& ball, const Vec3& n, const Vec3& v_other) {
   const Vec3 vc = s.bv.col(ball.b) + s.bw.col(ball.b).cross(-ball.radius * n) - v_other;
   return vc - vc.dot(n) * n;
@@ -159,39 +171,75 @@ void ball_frame(const Model& m, State& s, Profile& profile) {
   profile.count(Effect::kBallFrame, s.bx.cols() * static_cast<Eigen::Index>(m.capsules.size()));
 }
 
-// One contact of a ball with the point p = (1-t) x_i + t x_j of a string (t = 0
-// for a lone knot, j unused). The impulse on the string point goes to its two
-// ends by their weights (1-t) and t, so the point's inverse mass is
-// (1-t)^2 w_i + t^2 w_j.
-void ball_string_contact(const Model& m, State& s, const BallBody& ball, std::int32_t i, std::int32_t j,
-                         double t, Profile& profile) {
-  const double wi = m.inv_mass[i] * (1.0 - t), wj = j >= 0 ? m.inv_mass[j] * t : 0.0;
-  const Vec3 p = j >= 0 ? Vec3((1.0 - t) * s.x.col(i) + t * s.x.col(j)) : Vec3(s.x.col(i));
-  const Vec3 vp = j >= 0 ? Vec3((1.0 - t) * s.v.col(i) + t * s.v.col(j)) : Vec3(s.v.col(i));
+// Closest point of triangle abc to p, as barycentric weights (Ericson,
+// Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d closest_on_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return {1 - v - w, v, w};
+}
+
+// One contact of a ball with the net point p = sum_k b_k x_k over n = 1 (a
+// knot), 2 (a string) or 3 (a cell) particles with weights b_k. The impulse on
+// p goes to the particles by their weights, so p's inverse mass is
+// sum_k b_k^2 w_k; a pinned particle (w = 0) takes none.
+void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std::int32_t* idx, const double* b, int n,
+                      Profile& profile) {
+  Vec3 p = Vec3::Zero(), vp = Vec3::Zero();
+  double wk[3], w_point = 0.0;
+  for (int k = 0; k < n; ++k) {
+    p += b[k] * s.x.col(idx[k]);
+    vp += b[k] * s.v.col(idx[k]);
+    wk[k] = b[k] * m.inv_mass[idx[k]];
+    w_point += b[k] * wk[k];
+  }
   const Vec3 d = s.bx.col(ball.b) - p;
   const double dist = d.norm();
   if (dist >= ball.radius + m.epsilon_m || dist <= 0.0) return;
-  const Vec3 n = d / dist;
-  const double w_point = (1.0 - t) * wi + t * wj;  // = (1-t)^2 w_i + t^2 w_j
+  const Vec3 nrm = d / dist;
   const double w_sum = ball.w + w_point;
-  const double vn = (s.bv.col(ball.b) - vp).dot(n);
+  const double vn = (s.bv.col(ball.b) - vp).dot(nrm);
   if (vn < 0.0) {
     const double jn = normal_impulse(vn, w_sum, m.ball_restitution, m.rest_speed_m_s);
-    Vec3 impulse = jn * n;
-    if (m.has(Effect::kBallSpin))
-      impulse += friction_impulse(ball, contact_slide(s, ball, n, vp), w_point, jn, m.ball_friction);
-    apply_ball_impulse(s, ball, n, impulse);
-    s.v.col(i) -= wi * impulse;
-    if (j >= 0) s.v.col(j) -= wj * impulse;
+    Vec3 impulse = jn * nrm;
+    if (m.has(Effect::kBallSpin)) {
+      impulse += friction_impulse(ball, contact_slide(s, ball, nrm, vp), w_point, jn, m.ball_friction);
+      roll_against(s, ball, nrm, m.net_rolling_resistance * ball.radius * jn);
+    }
+    apply_ball_impulse(s, ball, nrm, impulse);
+    for (int k = 0; k < n; ++k) s.v.col(idx[k]) -= wk[k] * impulse;
     ++profile.contacts;
   }
   // Push apart what has sunk in, shared by inverse mass.
   const double depth = ball.radius - dist;
   if (depth > 0.0) {
     const double share = depth / w_sum;
-    s.bx.col(ball.b) += share * ball.w * n;
-    s.x.col(i) -= share * wi * n;
-    if (j >= 0) s.x.col(j) -= share * wj * n;
+    s.bx.col(ball.b) += share * ball.w * nrm;
+    for (int k = 0; k < n; ++k) s.x.col(idx[k]) -= share * wk[k] * nrm;
   }
 }
 
@@ -200,9 +248,13 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
   if (buf.max_string_m < 0.0) {
     buf.max_string_m = 0.0;
     for (double l : strings.rest_m) buf.max_string_m = std::max(buf.max_string_m, l);
+    for (const auto& c : m.cells)
+      for (int k = 0; k < 3; ++k)
+        buf.max_string_m = std::max(buf.max_string_m, (m.rest_position_m.col(c[k]) - m.rest_position_m.col(c[(k + 1) % 3])).norm());
   }
   const Eigen::Index np = s.x.cols();
   buf.is_near.assign(static_cast<std::size_t>(np), 0);
+  auto near = [&](std::int32_t p) { return buf.is_near[static_cast<std::size_t>(p)] != 0; };
   std::int64_t tests = 0;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
@@ -217,22 +269,33 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
       }
     tests += np;
     if (buf.near.empty()) continue;
-    // Knots first, then strings: a knot hit has already turned the ball, so the
-    // approaching test keeps the strings at that knot from answering twice.
-    // Impulses applied one after another favour whichever comes first, so the
-    // order flips every step; otherwise a ball on a symmetric net drifts
-    // towards the higher indices.
+    // Knots, then strings, then cells: a hit has already turned the ball, so
+    // the approaching test keeps a knot's strings and cells from answering
+    // twice. Impulses applied one after another favour whichever comes first,
+    // so the order flips every step; otherwise a ball on a symmetric net
+    // drifts towards the higher indices.
     const bool reverse = (s.steps & 1) != 0;
-    const std::size_t nk = buf.near.size(), ns = strings.size();
-    for (std::size_t q = 0; q < nk; ++q)
-      ball_string_contact(m, s, ball, buf.near[reverse ? nk - 1 - q : q], -1, 0.0, profile);
+    auto order = [reverse](std::size_t q, std::size_t n) { return reverse ? n - 1 - q : q; };
+    const double one = 1.0;
+    const std::size_t nk = buf.near.size(), ns = strings.size(), nc = m.cells.size();
+    for (std::size_t q = 0; q < nk; ++q) ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, profile);
     for (std::size_t q = 0; q < ns; ++q) {
-      const std::size_t k = reverse ? ns - 1 - q : q;
-      const std::int32_t i = strings.i[k], j = strings.j[k];
-      if (!buf.is_near[static_cast<std::size_t>(i)] && !buf.is_near[static_cast<std::size_t>(j)]) continue;
+      const std::size_t k = order(q, ns);
+      const std::int32_t ij[2] = {strings.i[k], strings.j[k]};
+      if (!near(ij[0]) && !near(ij[1])) continue;
       ++tests;
-      const double t = closest_on_segment(s.x.col(i), s.x.col(j), s.bx.col(b));
-      if (t > 0.0 && t < 1.0) ball_string_contact(m, s, ball, i, j, t, profile);
+      const double t = closest_on_segment(s.x.col(ij[0]), s.x.col(ij[1]), c);
+      const double w[2] = {1.0 - t, t};
+      if (t > 0.0 && t < 1.0) ball_net_contact(m, s, ball, ij, w, 2, profile);
+    }
+    for (std::size_t q = 0; q < nc; ++q) {
+      const auto& tri = m.cells[order(q, nc)];
+      if (!near(tri[0]) && !near(tri[1]) && !near(tri[2])) continue;
+      ++tests;
+      const Vec3 w = closest_on_triangle(s.x.col(tri[0]), s.x.col(tri[1]), s.x.col(tri[2]), s.bx.col(b));
+      // A corner is a knot, answered above; edges and the diagonal are not
+      // all strings, so they count here (a string hit there already separated).
+      if (w.maxCoeff() < 1.0) ball_net_contact(m, s, ball, tri.data(), w.data(), 3, profile);
     }
     for (std::int32_t p : buf.near) buf.is_near[static_cast<std::size_t>(p)] = 0;
     tests += static_cast<std::int64_t>(buf.near.size());

@@ -91,6 +91,10 @@ struct Model {
   // Springs, one set per kind, indexed by SpringKind.
   std::array<SpringSet, kSpringKinds> springs;
 
+  // The net's cells as triangles (three particle indices each), for balls
+  // that are smaller than the mesh: with cells on, the net is a surface.
+  std::vector<std::array<std::int32_t, 3>> cells;
+
   // Static colliders.
   double ground_y_m = -1.0;        // ground plane y = ground_y_m, normal +y
   std::vector<Capsule> capsules;   // the frame
@@ -104,6 +108,7 @@ struct Model {
   double rest_speed_m_s = 0.05;    // normal approach speeds below this do not bounce
   double ball_restitution = 0.5;   // ball-ball, ball-net, ball-frame
   double ball_friction = 0.3;      // ball contact friction (spin)
+  double net_rolling_resistance = 0.05;  // a rolling ball loses c N of force to the net's give (spin)
 
   // Balls enter the scene by this schedule, sorted by time.
   std::vector<Throw> throws;

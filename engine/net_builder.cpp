@@ -27,13 +27,21 @@ class SpringCollector {
     out_[k].j.push_back(b);
     out_[k].rest_m.push_back((x_.col(a) - x_.col(b)).norm());
   }
+  // Two triangles for the grid cell a-b-c-d (in order round it), if all exist.
+  void cell(int a, int b, int c, int d) {
+    if (a < 0 || b < 0 || c < 0 || d < 0) return;
+    cells_.push_back({a, b, c});
+    cells_.push_back({a, c, d});
+  }
   std::array<SpringSet, kSpringKinds> take() { return std::move(out_); }
+  std::vector<std::array<std::int32_t, 3>> take_cells() { return std::move(cells_); }
 
  private:
   const Eigen::Matrix3Xd& x_;
   const NetSpec& spec_;
   std::unordered_set<std::uint64_t> seen_;
   std::array<SpringSet, kSpringKinds> out_;
+  std::vector<std::array<std::int32_t, 3>> cells_;
 };
 
 // Weaves a 2-D grid of particle ids (nu x nv, -1 where absent) into springs.
@@ -45,7 +53,10 @@ void weave(SpringCollector& c, int nu, int nv, Id id) {
       if (p < 0) continue;
       if (u + 1 < nu) c.add(SpringKind::kStructural, p, id(u + 1, v));
       if (v + 1 < nv) c.add(SpringKind::kStructural, p, id(u, v + 1));
-      if (u + 1 < nu && v + 1 < nv) c.add(SpringKind::kShear, p, id(u + 1, v + 1));
+      if (u + 1 < nu && v + 1 < nv) {
+        c.add(SpringKind::kShear, p, id(u + 1, v + 1));
+        c.cell(p, id(u + 1, v), id(u + 1, v + 1), id(u, v + 1));
+      }
       if (u + 1 < nu && v >= 1) c.add(SpringKind::kShear, p, id(u + 1, v - 1));
       if (u + 2 < nu) c.add(SpringKind::kBending, p, id(u + 2, v));
       if (v + 2 < nv) c.add(SpringKind::kBending, p, id(u, v + 2));
@@ -151,6 +162,7 @@ NetGeometry build_box(const NetSpec& spec) {
     });
   }
   g.springs = c.take();
+  g.cells = c.take_cells();
 
   // Frame: a capsule along each of the 12 box edges whose points all exist and
   // are pinned; vertical edges reach down by the leg extension.
@@ -210,6 +222,7 @@ NetGeometry build_flat(const NetSpec& spec) {
   SpringCollector c(g.x, spec);
   weave(c, nx, nz, id);
   g.springs = c.take();
+  g.cells = c.take_cells();
 
   // Frame: a bar along each fully pinned edge.
   if (spec.frame_radius_m > 0.0) {

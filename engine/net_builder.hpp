@@ -48,6 +48,7 @@ struct NetGeometry {
   std::vector<std::uint8_t> pinned;   // (n)
   std::array<SpringSet, kSpringKinds> springs;
   std::vector<Capsule> capsules;
+  std::vector<std::array<std::int32_t, 3>> cells;  // two triangles per grid cell
 };
 
 // Throws std::invalid_argument naming the offending field on bad specs.

@@ -71,6 +71,8 @@ double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd& x) {
 bool mode_stable(Integrator integ, double h, double w2, double g) {
   if (integ == Integrator::kImplicitEuler) return true;
   if (integ == Integrator::kSymplecticEuler) return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
+  // On the imaginary axis explicit Euler and midpoint grow at any step.
+  if (g == 0.0 && w2 > 0.0 && (integ == Integrator::kExplicitEuler || integ == Integrator::kMidpoint)) return false;
   const std::complex<double> disc = std::sqrt(std::complex<double>(g * g / 4.0 - w2, 0.0));
   for (int sign = -1; sign <= 1; sign += 2) {
     const std::complex<double> z = h * (-g / 2.0 + double(sign) * disc);

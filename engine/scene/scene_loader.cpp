@@ -106,6 +106,9 @@ void read_net(TableReader& root, Scene& scene) {
   n.total_mass_kg = t->number("total_mass_kg", 0.0, Range::positive());
   if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
     t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
+  const bool cells = t->boolean("cells_collide", true);
+  scene.model.net_rolling_resistance =
+      t->number("rolling_resistance", scene.model.net_rolling_resistance, Range::non_negative());
   read_springs(*t, "structural", n.springs[0]);
   read_springs(*t, "shear", n.springs[1]);
   read_springs(*t, "bending", n.springs[2]);
@@ -129,6 +132,7 @@ void read_net(TableReader& root, Scene& scene) {
   m.pinned = std::move(g.pinned);
   m.springs = std::move(g.springs);
   m.capsules = std::move(g.capsules);
+  if (cells) m.cells = std::move(g.cells);
   m.update_inverse_masses();
 }
 

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The command line as a script sees it: exit codes, messages, files.
+set -u
+swish=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+expect() {  # expect CODE DESCRIPTION -- command...
+  local want=$1 what=$2
+  shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: $what: exit $got, expected $want"; cat "$tmp/err"; fail=1
+  else
+    echo "ok: $what (exit $got)"
+  fi
+}
+contains() {  # contains FILE TEXT
+  grep -qF -- "$2" "$tmp/$1" || { echo "FAIL: $1 lacks: $2"; cat "$tmp/$1"; fail=1; }
+}
+
+expect 0 "help" -- "$swish" --help
+contains out "simulate"
+expect 0 "check the basket" -- "$swish" check "$src/scenes/basket.toml"
+contains out "604 (92 pinned"
+contains out "explicit_euler"
+expect 0 "simulate the basket briefly" -- "$swish" simulate "$src/scenes/basket.toml" --seconds 0.2 -q
+contains out "hash"
+contains out "simulated   0.200 s in 200 steps"
+
+# The CSV is written whole, and only on success.
+expect 0 "simulate with a CSV" -- "$swish" simulate "$src/scenes/basket.toml" --seconds 0.1 -q --csv "$tmp/t.csv" --trace ball:0 --trace particle:3
+[ "$(head -1 "$tmp/t.csv")" = "t_s,ball0_x,ball0_y,ball0_z,particle3_x,particle3_y,particle3_z" ] || { echo "FAIL: CSV header"; fail=1; }
+[ "$(wc -l < "$tmp/t.csv")" -eq 12 ] || { echo "FAIL: CSV rows"; fail=1; }
+cp "$tmp/t.csv" "$tmp/good.csv"
+expect 1 "an unstable run exits 1" -- "$swish" simulate "$src/scenes/basket.toml" --set net.structural.damper_n_s_m=150 -q --csv "$tmp/t.csv" --trace ball:0
+contains err "Likely cause: explicit_euler"
+cmp -s "$tmp/t.csv" "$tmp/good.csv" || { echo "FAIL: a failed run replaced the CSV"; fail=1; }
+[ ! -e "$tmp/t.csv.part" ] || { echo "FAIL: a partial CSV was left"; fail=1; }
+
+# Bad input: exit 2, one clear line, nothing written.
+printf '[simulation]\ndt_s = -0.001\n' > "$tmp/bad.toml"
+expect 2 "negative dt" -- "$swish" simulate "$tmp/bad.toml" --csv "$tmp/bad.csv" --trace particle:0
+contains err "bad.toml:2:8: simulation.dt_s: must be positive"
+[ ! -e "$tmp/bad.csv" ] || { echo "FAIL: bad input produced a CSV"; fail=1; }
+expect 2 "missing scene" -- "$swish" check "$tmp/none.toml"
+contains err "cannot open the scene file"
+expect 2 "unknown --set key" -- "$swish" check "$src/scenes/basket.toml" --set net.stifness=1
+contains err "--set net.stifness=1: unknown key"
+expect 2 "unknown option" -- "$swish" simulate "$src/scenes/basket.toml" --bogus
+expect 2 "no subcommand" -- "$swish"
+expect 2 "bad trace" -- "$swish" simulate "$src/scenes/basket.toml" --csv "$tmp/x.csv" --trace ball:99
+exit $fail
