@@ -6,12 +6,14 @@ namespace swish {
 
 namespace {
 
-// Hooke spring and damper along each spring of one kind, fused in one pass.
+// Hooke spring and damper along each spring of one kind, fused in one pass
+// that writes each spring's force on its i end to out (3 x n_springs):
 //   spring: F_i = -ks (|d| - L0) d/|d|,   damper: F_i = -kd ((v_i - v_j) . u) u,
 // with d = x_i - x_j, u = d/|d|, and F_j = -F_i. A zero-length spring has no
-// direction and exerts nothing.
+// direction and exerts nothing. Writing per spring, not per particle, leaves
+// no chain of updates to one particle's force between consecutive springs.
 template <bool kSpring, bool kDamper>
-void spring_forces(const SpringSet& s, const double* x, const double* v, double* f) {
+void spring_forces(const SpringSet& s, const double* x, const double* v, double* out) {
   const double ks = s.stiffness_n_m, kd = s.damper_n_s_m;
   const std::int32_t* I = s.i.data();
   const std::int32_t* J = s.j.data();
@@ -21,8 +23,8 @@ void spring_forces(const SpringSet& s, const double* x, const double* v, double*
     const std::size_t a = 3 * static_cast<std::size_t>(I[k]), b = 3 * static_cast<std::size_t>(J[k]);
     const double dx = x[a] - x[b], dy = x[a + 1] - x[b + 1], dz = x[a + 2] - x[b + 2];
     const double l2 = dx * dx + dy * dy + dz * dz;
-    if (!(l2 > 0.0)) continue;
-    const double l = std::sqrt(l2), inv_l = 1.0 / l;
+    const double l = std::sqrt(l2);
+    const double inv_l = l2 > 0.0 ? 1.0 / l : 0.0;
     double mag = 0.0;  // force on i along d, per unit |d|
     if constexpr (kSpring) mag -= ks * (l - L[k]);
     if constexpr (kDamper) {
@@ -30,13 +32,37 @@ void spring_forces(const SpringSet& s, const double* x, const double* v, double*
       mag -= kd * (dvx * dx + dvy * dy + dvz * dz) * inv_l;
     }
     mag *= inv_l;
-    const double fx = mag * dx, fy = mag * dy, fz = mag * dz;
-    f[a] += fx;
-    f[a + 1] += fy;
-    f[a + 2] += fz;
-    f[b] -= fx;
-    f[b + 1] -= fy;
-    f[b + 2] -= fz;
+    out[3 * k] = mag * dx;
+    out[3 * k + 1] = mag * dy;
+    out[3 * k + 2] = mag * dz;
+  }
+}
+
+// Adds each particle's spring forces to f, gathered over its adjacency in a
+// fixed order: the same sums whatever the order particles are visited in.
+void gather_spring_forces(const Model& m, const Eigen::Matrix3Xd& spring_f, Eigen::Matrix3Xd& f) {
+  const std::int32_t* start = m.adjacency_start.data();
+  const std::int32_t* adj = m.adjacency.data();
+  const double* F = spring_f.data();
+  double* out = f.data();
+  const Eigen::Index n = f.cols();
+  for (Eigen::Index p = 0; p < n; ++p) {
+    double fx = out[3 * p], fy = out[3 * p + 1], fz = out[3 * p + 2];
+    for (std::int32_t e = start[p]; e < start[p + 1]; ++e) {
+      const std::size_t k = 3 * static_cast<std::size_t>(adj[e] >> 1);
+      if (adj[e] & 1) {
+        fx -= F[k];
+        fy -= F[k + 1];
+        fz -= F[k + 2];
+      } else {
+        fx += F[k];
+        fy += F[k + 1];
+        fz += F[k + 2];
+      }
+    }
+    out[3 * p] = fx;
+    out[3 * p + 1] = fy;
+    out[3 * p + 2] = fz;
   }
 }
 
@@ -68,15 +94,18 @@ void particle_forces(const Model& m, const State& s, ForceBuffers& buf, Profile&
   }
   const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
   if (springs || dampers) {
+    buf.spring_f.resize(3, static_cast<Eigen::Index>(m.n_springs()));
+    double* out = buf.spring_f.data();
     for (const SpringSet& set : m.springs) {
-      if (set.size() == 0) continue;
-      if (springs && dampers) spring_forces<true, true>(set, s.x.data(), s.v.data(), buf.f.data());
-      else if (springs) spring_forces<true, false>(set, s.x.data(), s.v.data(), buf.f.data());
-      else spring_forces<false, true>(set, s.x.data(), s.v.data(), buf.f.data());
+      if (springs && dampers) spring_forces<true, true>(set, s.x.data(), s.v.data(), out);
+      else if (springs) spring_forces<true, false>(set, s.x.data(), s.v.data(), out);
+      else spring_forces<false, true>(set, s.x.data(), s.v.data(), out);
+      out += 3 * set.size();
       const auto k = static_cast<std::int64_t>(set.size());
       if (springs) profile.count(Effect::kSprings, k);
       if (dampers) profile.count(Effect::kDampers, k);
     }
+    gather_spring_forces(m, buf.spring_f, buf.f);
   }
   if (m.has(Effect::kAirDrag)) {
     buf.f -= m.air_drag_n_s_m * s.v;

@@ -13,6 +13,7 @@ namespace swish {
 // Scratch buffers of the derivative, reused across calls.
 struct ForceBuffers {
   Eigen::Matrix3Xd f;    // particle forces (3 x n_particles), N
+  Eigen::Matrix3Xd spring_f;  // each spring's force on its i end (3 x n_springs), N
   Eigen::Matrix3Xd bf;   // ball forces (3 x n_balls), N
   Eigen::Matrix3Xd btau; // ball torques (3 x n_balls), N m
 };

@@ -68,10 +68,27 @@ void Model::set_effects(const std::vector<Effect>& list) {
     if (on[e]) effects.push_back(static_cast<Effect>(e));
 }
 
-void Model::update_inverse_masses() {
+void Model::finalize() {
+  const auto n = static_cast<std::size_t>(mass_kg.size());
   inv_mass.resize(mass_kg.size());
-  for (Eigen::Index p = 0; p < mass_kg.size(); ++p)
-    inv_mass[p] = pinned[static_cast<std::size_t>(p)] ? 0.0 : 1.0 / mass_kg[p];
+  for (std::size_t p = 0; p < n; ++p)
+    inv_mass[static_cast<Eigen::Index>(p)] = pinned[p] ? 0.0 : 1.0 / mass_kg[static_cast<Eigen::Index>(p)];
+  // Counting sort of spring ends by particle: entries in spring order per particle.
+  adjacency_start.assign(n + 1, 0);
+  for (const SpringSet& s : springs)
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      ++adjacency_start[static_cast<std::size_t>(s.i[k]) + 1];
+      ++adjacency_start[static_cast<std::size_t>(s.j[k]) + 1];
+    }
+  for (std::size_t p = 0; p < n; ++p) adjacency_start[p + 1] += adjacency_start[p];
+  adjacency.assign(static_cast<std::size_t>(adjacency_start[n]), 0);
+  std::vector<std::int32_t> fill(adjacency_start.begin(), adjacency_start.end() - 1);
+  std::int32_t global = 0;
+  for (const SpringSet& s : springs)
+    for (std::size_t k = 0; k < s.size(); ++k, ++global) {
+      adjacency[static_cast<std::size_t>(fill[static_cast<std::size_t>(s.i[k])]++)] = 2 * global;
+      adjacency[static_cast<std::size_t>(fill[static_cast<std::size_t>(s.j[k])]++)] = 2 * global + 1;
+    }
 }
 
 }  // namespace swish

@@ -130,8 +130,15 @@ struct Model {
   bool has(Effect e) const { return on[static_cast<int>(e)]; }
   // Sets the effect list (any order, duplicates ignored) and the on[] mirror.
   void set_effects(const std::vector<Effect>& list);
-  // Recomputes inv_mass from mass_kg and pinned.
-  void update_inverse_masses();
+  // Derives what follows from the rest: inv_mass from mass_kg and pinned, and
+  // the spring adjacency. Call after changing particles or springs.
+  void finalize();
+
+  // Derived by finalize(), (n_springs in all, kinds in order): spring k of the
+  // whole net is spring k - offset of its kind. For particle p, the springs
+  // pulling on it are adjacency[adjacency_start[p] .. adjacency_start[p+1]),
+  // each entry 2 k (p is the spring's i end) or 2 k + 1 (its j end).
+  std::vector<std::int32_t> adjacency_start, adjacency;
 };
 
 }  // namespace swish

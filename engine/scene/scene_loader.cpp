@@ -133,7 +133,7 @@ void read_net(TableReader& root, Scene& scene) {
   m.springs = std::move(g.springs);
   m.capsules = std::move(g.capsules);
   if (cells) m.cells = std::move(g.cells);
-  m.update_inverse_masses();
+  m.finalize();
 }
 
 struct BallDefaults {

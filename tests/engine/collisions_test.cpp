@@ -144,6 +144,7 @@ TEST(BallNet, StringImpulseGoesToBothEndsByWeight) {
   m.springs[0].i = {0};
   m.springs[0].j = {1};
   m.springs[0].rest_m = {1.0};
+  m.finalize();
   m.throws = {ball_at({0.25, 0.305, 0}, {0, -2, 0}, 0.3, 1.0)};
   m.ball_restitution = 0.0;
   State s = with_all_balls(m);
@@ -182,7 +183,7 @@ TEST(BallNet, SmallFastBallDoesNotSlipThroughTheMesh) {
       m.pinned = g.pinned;
       m.springs = g.springs;
       m.cells = g.cells;
-      m.update_inverse_masses();
+      m.finalize();
       m.set_effects({Effect::kGravity, Effect::kSprings, Effect::kDampers, Effect::kBallNet});
       m.integrator = integ;
       m.throws = {ball_at(aim, {0, -20, 0}, 0.05, 0.5)};

@@ -7,7 +7,7 @@ Model particles(const Eigen::Matrix3Xd& x, double mass_kg, const std::vector<Eff
   m.rest_position_m = x;
   m.mass_kg = Eigen::VectorXd::Constant(x.cols(), mass_kg);
   m.pinned.assign(static_cast<std::size_t>(x.cols()), 0);
-  m.update_inverse_masses();
+  m.finalize();
   m.set_effects(effects);
   return m;
 }
@@ -20,13 +20,13 @@ Model one_spring(double mass_kg, double k, double c, double rest_m, double x0_m)
   if (c > 0.0) fx.push_back(Effect::kDampers);
   Model m = particles(x, mass_kg, fx);
   m.pinned[0] = 1;
-  m.update_inverse_masses();
   SpringSet& s = m.springs[0];
   s.i = {0};
   s.j = {1};
   s.rest_m = {rest_m};
   s.stiffness_n_m = k;
   s.damper_n_s_m = c;
+  m.finalize();
   return m;
 }
 

@@ -1,0 +1,81 @@
+// Engine benchmarks: steps per second and knot-steps per second of the
+// reference basket under each integrator, flat nets of growing size, and the
+// peer net. Figures, not pass/fail: see bench/ for the committed results.
+//
+//   build/swish_bench [--benchmark_filter=Basket] [--benchmark_min_time=1]
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "scene_loader.hpp"
+#include "simulation.hpp"
+
+namespace swish {
+namespace {
+
+const std::string kScenes = std::string(SWISH_SOURCE_DIR) + "/scenes/";
+
+// Steps a loaded scene: warm-up (so balls are in the net), then timed steps.
+void run_scene(benchmark::State& st, const Scene& sc, double warmup_s) {
+  State s = initial_state(sc.model);
+  Simulation sim(sc.model, s);
+  sim.run_until(s, warmup_s);
+  for (auto _ : st) sim.step(s);
+  const double knots = static_cast<double>(sc.model.n_particles());
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["knot-steps/s"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * knots, benchmark::Counter::kIsRate);
+  st.counters["knots"] = knots;
+  if (sim.profile().cg_iterations)
+    st.counters["cg/step"] = static_cast<double>(sim.profile().cg_iterations) / static_cast<double>(s.steps);
+}
+
+// The reference basket with one ball, under integrator range(0).
+void Basket(benchmark::State& st) {
+  const auto integ = static_cast<Integrator>(st.range(0));
+  st.SetLabel(integrator_name(integ));
+  const Scene sc = load_scene(kScenes + "basket.toml",
+                              {"thrower.count=1", std::string("simulation.integrator=") + integrator_name(integ)});
+  run_scene(st, sc, 1.0);
+}
+BENCHMARK(Basket)->DenseRange(0, kIntegratorCount - 1)->Unit(benchmark::kMicrosecond);
+
+// The cloth (scenes/cloth.toml) at n x n knots, all three spring kinds, no
+// balls, under integrator range(1).
+void FlatNet(benchmark::State& st) {
+  const auto n = st.range(0);
+  const auto integ = static_cast<Integrator>(st.range(1));
+  st.SetLabel(std::string(integrator_name(integ)) + " " + std::to_string(n) + "x" + std::to_string(n));
+  const Scene sc = load_scene(kScenes + "cloth.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
+                                                       std::string("simulation.integrator=") + integrator_name(integ)});
+  run_scene(st, sc, 0.01);
+}
+BENCHMARK(FlatNet)
+    ->ArgsProduct({{32, 64, 128}, benchmark::CreateDenseRange(0, kIntegratorCount - 1, 1)})
+    ->Unit(benchmark::kMicrosecond);
+
+// The peer net (scenes/peer_net.toml) at n x n knots under implicit Euler,
+// timed once the ball rests on it. Reports how far below the net's plane the
+// ball's bottom sits ("sag_m"), and whether it was held (ball above the net).
+void PeerNet(benchmark::State& st) {
+  const auto n = st.range(0);
+  st.SetLabel("implicit_euler " + std::to_string(n) + "x" + std::to_string(n));
+  const Scene sc = load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]"});
+  State s = initial_state(sc.model);
+  Simulation sim(sc.model, s);
+  sim.run_until(s, 1.0);
+  for (auto _ : st) sim.step(s);
+  const double plane = sc.net.origin_m.y();
+  const double bottom = s.bx(1, 0) - sc.model.throws[0].radius_m;
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["sag_m"] = plane - bottom;
+  st.counters["held"] = s.bx(1, 0) > s.x.row(1).minCoeff() ? 1.0 : 0.0;
+  st.counters["cg/step"] = static_cast<double>(sim.profile().cg_iterations) / static_cast<double>(s.steps);
+}
+BENCHMARK(PeerNet)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace swish
+
+BENCHMARK_MAIN();
