@@ -11,6 +11,9 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
+// Fraction of a ball's sinking into the net undone per step.
+constexpr double kSinkRecovery = 0.2;
+
 // The ball side of a contact: its index, and what it needs for impulses.
 struct BallBody {
   Eigen::Index b;
@@ -223,8 +226,16 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
   const Vec3 nrm = d / dist;
   const double w_sum = ball.w + w_point;
   const double vn = (s.bv.col(ball.b) - vp).dot(nrm);
-  if (vn < 0.0) {
-    const double jn = normal_impulse(vn, w_sum, m.ball_restitution, m.rest_speed_m_s);
+  // What has sunk in is undone by a separating speed of a fraction of the
+  // depth per step (Baumgarte), through the same momentum-conserving impulse:
+  // moving the knots out directly would stretch the net for nothing, and a
+  // light net would gain many times the ball's energy.
+  const double depth = ball.radius - dist;
+  const double bias = depth > 0.0 ? kSinkRecovery * depth / m.dt_s : 0.0;
+  if (vn < bias) {
+    double target = bias;
+    if (vn < 0.0 && -vn >= m.rest_speed_m_s) target = std::max(target, -m.ball_restitution * vn);
+    const double jn = (target - vn) / w_sum;
     Vec3 impulse = jn * nrm;
     if (m.has(Effect::kBallSpin)) {
       impulse += friction_impulse(ball, contact_slide(s, ball, nrm, vp), w_point, jn, m.ball_friction);
@@ -233,13 +244,6 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
     apply_ball_impulse(s, ball, nrm, impulse);
     for (int k = 0; k < n; ++k) s.v.col(idx[k]) -= wk[k] * impulse;
     ++profile.contacts;
-  }
-  // Push apart what has sunk in, shared by inverse mass.
-  const double depth = ball.radius - dist;
-  if (depth > 0.0) {
-    const double share = depth / w_sum;
-    s.bx.col(ball.b) += share * ball.w * nrm;
-    for (int k = 0; k < n; ++k) s.x.col(idx[k]) -= share * wk[k] * nrm;
   }
 }
 

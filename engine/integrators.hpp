@@ -23,8 +23,13 @@ struct IntegratorBuffers {
   // A_s = alpha_s u u^T + beta_s I of  M - h df/dv - h^2 df/dx.
   Eigen::Matrix3Xd u;
   Eigen::VectorXd alpha, beta;
+  Eigen::Matrix3Xd spring_y;             // per spring A_s (x_i - x_j), the matvec's first pass
   Eigen::Matrix3Xd rhs, dv, r, z, p, q;  // CG vectors (3 x n_particles)
   std::vector<Eigen::Matrix3d> precond;  // block-Jacobi inverse per particle
+  // Knots held against a ball in the solve: the ball's index (-1: free), its
+  // normal, and the velocity change the hold prescribes (3 x n_particles).
+  std::vector<std::int32_t> contact_ball;
+  Eigen::Matrix3Xd contact_n, dv_target;
 };
 
 // Advances s by h with the given integrator (time and counters untouched).

@@ -29,8 +29,9 @@ struct SimulateArgs : SceneArgs {
   bool quiet = false;
 };
 
+// One thing the CSV follows: a particle, a ball, or the energies.
 struct Traced {
-  bool ball;
+  enum Kind { kParticle, kBall, kEnergy } kind;
   Eigen::Index index;
   std::string name;
 };
@@ -38,10 +39,14 @@ struct Traced {
 std::vector<Traced> parse_traces(const std::vector<std::string>& specs, const Model& m) {
   std::vector<Traced> out;
   for (const std::string& s : specs) {
+    if (s == "energy") {
+      out.push_back({Traced::kEnergy, 0, "energy"});
+      continue;
+    }
     const auto colon = s.find(':');
     const std::string kind = s.substr(0, colon);
     if (colon == std::string::npos || (kind != "particle" && kind != "ball"))
-      throw SceneError("--trace " + s + ": expected particle:N or ball:N");
+      throw SceneError("--trace " + s + ": expected particle:N, ball:N or energy");
     long n = -1;
     try {
       std::size_t used = 0;
@@ -52,7 +57,7 @@ std::vector<Traced> parse_traces(const std::vector<std::string>& specs, const Mo
     const long limit = kind == "ball" ? static_cast<long>(m.throws.size()) : static_cast<long>(m.n_particles());
     if (n < 0 || n >= limit)
       throw SceneError("--trace " + s + ": " + kind + " index must be in 0.." + std::to_string(limit - 1));
-    out.push_back({kind == "ball", n, kind + std::to_string(n)});
+    out.push_back({kind == "ball" ? Traced::kBall : Traced::kParticle, n, kind + std::to_string(n)});
   }
   return out;
 }
@@ -61,18 +66,26 @@ std::vector<Traced> parse_traces(const std::vector<std::string>& specs, const Mo
 // failed run never leaves a half file or replaces a good one.
 class CsvTrajectory {
  public:
-  CsvTrajectory(std::string path, std::vector<Traced> traced) : path_(std::move(path)), tmp_(path_ + ".part"), traced_(std::move(traced)) {
+  CsvTrajectory(std::string path, std::vector<Traced> traced, const Model& m)
+      : path_(std::move(path)), tmp_(path_ + ".part"), traced_(std::move(traced)), model_(m) {
     out_.open(tmp_);
     if (!out_) throw std::runtime_error(tmp_ + ": cannot write the trajectory file");
     out_ << "t_s";
-    for (const auto& t : traced_) out_ << "," << t.name << "_x," << t.name << "_y," << t.name << "_z";
+    for (const auto& t : traced_)
+      if (t.kind == Traced::kEnergy) out_ << ",kinetic_j,gravitational_j,spring_j,total_j";
+      else out_ << "," << t.name << "_x," << t.name << "_y," << t.name << "_z";
     out_ << "\n" << std::setprecision(17);
   }
   void row(const State& s) {
     out_ << s.t_s;
     for (const auto& t : traced_) {
-      if (t.ball && t.index >= s.n_balls()) { out_ << ",,,"; continue; }
-      const auto& m = t.ball ? s.bx : s.x;
+      if (t.kind == Traced::kEnergy) {
+        const Energy e = energy(model_, s);
+        out_ << "," << e.kinetic_j << "," << e.gravitational_j << "," << e.spring_j << "," << e.total();
+        continue;
+      }
+      if (t.kind == Traced::kBall && t.index >= s.n_balls()) { out_ << ",,,"; continue; }
+      const auto& m = t.kind == Traced::kBall ? s.bx : s.x;
       out_ << "," << m(0, t.index) << "," << m(1, t.index) << "," << m(2, t.index);
     }
     out_ << "\n";
@@ -92,6 +105,7 @@ class CsvTrajectory {
  private:
   std::string path_, tmp_;
   std::vector<Traced> traced_;
+  const Model& model_;
   std::ofstream out_;
 };
 
@@ -128,7 +142,7 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--csv", a->csv, "Write a CSV trajectory of the --trace'd particles and balls to this file");
-  cmd->add_option("--trace", a->trace, "What the CSV follows: particle:N or ball:N (repeatable)")->type_name("WHAT:N");
+  cmd->add_option("--trace", a->trace, "What the CSV follows: particle:N, ball:N or energy (repeatable)")->type_name("WHAT");
   cmd->add_option("--every", a->every, "CSV row every this many steps")->check(CLI::PositiveNumber)->default_val(10);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   return [a]() {
@@ -138,7 +152,7 @@ Runner add_simulate(CLI::App& app) {
     const std::vector<Traced> traced = parse_traces(a->trace, m);
     if (!a->csv.empty() && traced.empty()) throw SceneError("--csv " + a->csv + ": say what to follow with --trace");
     std::unique_ptr<CsvTrajectory> csv;
-    if (!a->csv.empty()) csv = std::make_unique<CsvTrajectory>(a->csv, traced);
+    if (!a->csv.empty()) csv = std::make_unique<CsvTrajectory>(a->csv, traced, m);
 
     State s = initial_state(m);
     Simulation sim(m, s);
