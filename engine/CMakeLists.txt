@@ -9,9 +9,11 @@ add_library(swish_engine STATIC
   implicit_euler.cpp
   energy.cpp
   thrower.cpp
+  parallel.cpp
   stability.cpp
   simulation.cpp)
 target_include_directories(swish_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE swish_flags)
+find_package(Threads REQUIRED)
+target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags)
 
 add_subdirectory(scene)

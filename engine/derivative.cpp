@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "parallel.hpp"
+
 namespace swish {
 
 namespace {
@@ -13,13 +15,13 @@ namespace {
 // direction and exerts nothing. Writing per spring, not per particle, leaves
 // no chain of updates to one particle's force between consecutive springs.
 template <bool kSpring, bool kDamper>
-void spring_forces(const SpringSet& s, const double* x, const double* v, double* out) {
+void spring_forces(const SpringSet& s, const double* x, const double* v, double* out, std::size_t begin,
+                   std::size_t end) {
   const double ks = s.stiffness_n_m, kd = s.damper_n_s_m;
   const std::int32_t* I = s.i.data();
   const std::int32_t* J = s.j.data();
   const double* L = s.rest_m.data();
-  const std::size_t n = s.size();
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const std::size_t a = 3 * static_cast<std::size_t>(I[k]), b = 3 * static_cast<std::size_t>(J[k]);
     const double dx = x[a] - x[b], dy = x[a + 1] - x[b + 1], dz = x[a + 2] - x[b + 2];
     const double l2 = dx * dx + dy * dy + dz * dz;
@@ -40,13 +42,13 @@ void spring_forces(const SpringSet& s, const double* x, const double* v, double*
 
 // Adds each particle's spring forces to f, gathered over its adjacency in a
 // fixed order: the same sums whatever the order particles are visited in.
-void gather_spring_forces(const Model& m, const Eigen::Matrix3Xd& spring_f, Eigen::Matrix3Xd& f) {
+void gather_range(const Model& m, const Eigen::Matrix3Xd& spring_f, Eigen::Matrix3Xd& f, std::size_t begin,
+                  std::size_t end) {
   const std::int32_t* start = m.adjacency_start.data();
   const std::int32_t* adj = m.adjacency.data();
   const double* F = spring_f.data();
   double* out = f.data();
-  const Eigen::Index n = f.cols();
-  for (Eigen::Index p = 0; p < n; ++p) {
+  for (std::size_t p = begin; p < end; ++p) {
     double fx = out[3 * p], fy = out[3 * p + 1], fz = out[3 * p + 2];
     for (std::int32_t e = start[p]; e < start[p + 1]; ++e) {
       const std::size_t k = 3 * static_cast<std::size_t>(adj[e] >> 1);
@@ -97,15 +99,17 @@ void particle_forces(const Model& m, const State& s, ForceBuffers& buf, Profile&
     buf.spring_f.resize(3, static_cast<Eigen::Index>(m.n_springs()));
     double* out = buf.spring_f.data();
     for (const SpringSet& set : m.springs) {
-      if (springs && dampers) spring_forces<true, true>(set, s.x.data(), s.v.data(), out);
-      else if (springs) spring_forces<true, false>(set, s.x.data(), s.v.data(), out);
-      else spring_forces<false, true>(set, s.x.data(), s.v.data(), out);
+      parallel_for(set.size(), [&](std::size_t b, std::size_t e) {
+        if (springs && dampers) spring_forces<true, true>(set, s.x.data(), s.v.data(), out, b, e);
+        else if (springs) spring_forces<true, false>(set, s.x.data(), s.v.data(), out, b, e);
+        else spring_forces<false, true>(set, s.x.data(), s.v.data(), out, b, e);
+      });
       out += 3 * set.size();
       const auto k = static_cast<std::int64_t>(set.size());
       if (springs) profile.count(Effect::kSprings, k);
       if (dampers) profile.count(Effect::kDampers, k);
     }
-    gather_spring_forces(m, buf.spring_f, buf.f);
+    gather_spring_values(m, buf.spring_f, buf.f);
   }
   if (m.has(Effect::kAirDrag)) {
     buf.f -= m.air_drag_n_s_m * s.v;
@@ -146,6 +150,11 @@ void ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& pro
 }
 
 }  // namespace
+
+void gather_spring_values(const Model& m, const Eigen::Matrix3Xd& per_spring, Eigen::Matrix3Xd& per_particle) {
+  parallel_for(static_cast<std::size_t>(per_particle.cols()),
+               [&](std::size_t b, std::size_t e) { gather_range(m, per_spring, per_particle, b, e); }, 1024);
+}
 
 void accumulate_forces(const Model& model, const State& s, ForceBuffers& buf, Profile& profile) {
   particle_forces(model, s, buf, profile);

@@ -28,6 +28,10 @@ void accumulate_forces(const Model& model, const State& s, ForceBuffers& buf, Pr
 // out = d(state)/dt: velocities, accelerations, quaternion rates, angular accelerations.
 void evaluate(const Model& model, const State& s, Rate& out, ForceBuffers& buf, Profile& profile);
 
+// per_particle += the per-spring values gathered onto their particles: + on
+// the i end, - on the j end, each particle's sum in a fixed order.
+void gather_spring_values(const Model& model, const Eigen::Matrix3Xd& per_spring, Eigen::Matrix3Xd& per_particle);
+
 // Moment of inertia of a solid ball, kg m^2.
 inline double ball_inertia(double mass_kg, double radius_m) { return 0.4 * mass_kg * radius_m * radius_m; }
 

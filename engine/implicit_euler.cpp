@@ -1,9 +1,11 @@
 // Backward Euler for the coupled system: see integrators.hpp.
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 
 #include "integrators.hpp"
+#include "parallel.hpp"
 
 namespace swish {
 
@@ -13,58 +15,62 @@ namespace {
 //   df_i/dx_i = -ks (c (I - u u^T) + u u^T)   (c clamped at 0 keeps it definite
 //   for compressed springs, as Choi & Ko 2002 suggest), df_i/dv_i = -kd u u^T,
 // so -h D_s - h^2 K_s = alpha u u^T + beta I with beta = h^2 ks c and
-// alpha = h kd + h^2 ks - beta. Also adds h K v0 to rhs.
+// alpha = h kd + h^2 ks - beta. Also adds h^2 K v0 to rhs.
 void spring_blocks(const Model& m, const State& s, double h, IntegratorBuffers& b) {
   const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
   const auto total = static_cast<Eigen::Index>(m.n_springs());
   b.u.resize(3, total);
   b.alpha.resize(total);
   b.beta.resize(total);
-  Eigen::Index n = 0;
+  b.spring_y.resize(3, total);
+  Eigen::Index offset = 0;
   for (const SpringSet& set : m.springs) {
     const double ks = springs ? set.stiffness_n_m : 0.0, kd = dampers ? set.damper_n_s_m : 0.0;
-    for (std::size_t k = 0; k < set.size(); ++k, ++n) {
-      const Eigen::Index i = set.i[k], j = set.j[k];
-      const Eigen::Vector3d d = s.x.col(i) - s.x.col(j);
-      const double l = d.norm();
-      if (!(l > 0.0) || (ks == 0.0 && kd == 0.0)) {
-        b.u.col(n).setZero();
-        b.alpha[n] = b.beta[n] = 0.0;
-        continue;
+    parallel_for(set.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
+        const Eigen::Index n = offset + static_cast<Eigen::Index>(k);
+        const Eigen::Index i = set.i[k], j = set.j[k];
+        const Eigen::Vector3d d = s.x.col(i) - s.x.col(j);
+        const double l = d.norm();
+        if (!(l > 0.0) || (ks == 0.0 && kd == 0.0)) {
+          b.u.col(n).setZero();
+          b.alpha[n] = b.beta[n] = 0.0;
+          b.spring_y.col(n).setZero();
+          continue;
+        }
+        const Eigen::Vector3d u = d / l;
+        const double c = std::max(0.0, 1.0 - set.rest_m[k] / l);
+        b.u.col(n) = u;
+        b.beta[n] = h * h * ks * c;
+        b.alpha[n] = h * kd + h * h * ks - b.beta[n];
+        // h^2 K_s dv with K_s dv = -ks (c dv + (1 - c) u (u.dv)).
+        const Eigen::Vector3d dv = s.v.col(i) - s.v.col(j);
+        b.spring_y.col(n) = (-h * h * ks) * (c * dv + (1.0 - c) * u.dot(dv) * u);
       }
-      const Eigen::Vector3d u = d / l;
-      const double c = std::max(0.0, 1.0 - set.rest_m[k] / l);
-      b.u.col(n) = u;
-      b.beta[n] = h * h * ks * c;
-      b.alpha[n] = h * kd + h * h * ks - b.beta[n];
-      // h K v0, K_s dv = -ks (c dv + (1 - c) u (u.dv)).
-      const Eigen::Vector3d dv = s.v.col(i) - s.v.col(j);
-      const Eigen::Vector3d kv = -ks * (c * dv + (1.0 - c) * u.dot(dv) * u);
-      b.rhs.col(i) += h * h * kv;
-      b.rhs.col(j) -= h * h * kv;
-    }
+    });
+    offset += static_cast<Eigen::Index>(set.size());
   }
+  gather_spring_values(m, b.spring_y, b.rhs);
 }
 
-// y = A x for A = M + h c_drag I + sum_s A_s over (i,i), (j,j), -(i,j), -(j,i),
-// restricted to the free particles. Two passes, as the forces: each spring's
-// A_s (x_i - x_j) into b.spring_y, then gathered per particle over the
-// adjacency (no chain of updates to one particle between springs).
-void apply_system(const Model& m, IntegratorBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
-                  Eigen::Matrix3Xd& y) {
-  const auto ns = static_cast<Eigen::Index>(m.n_springs());
-  b.spring_y.resize(3, ns);
+// y = A x for A = M + h c_drag I + sum_s A_s over (i,i), (j,j), -(i,j), -(j,i).
+// Two passes, as the forces: each spring's A_s (x_i - x_j) into b.spring_y,
+// then gathered per particle over the adjacency. Pinned rows are left to the
+// filter.
+// b.spring_y = A_s (x_i - x_j) for every spring (the matvec's first pass).
+void spring_pass(const Model& m, IntegratorBuffers& b, const Eigen::Matrix3Xd& x) {
+  const std::size_t ns = m.n_springs();
+  b.spring_y.resize(3, static_cast<Eigen::Index>(ns));
   const double* X = x.data();
   const double* U = b.u.data();
   const double* alpha = b.alpha.data();
   const double* beta = b.beta.data();
+  const std::int32_t* I = m.spring_i.data();
+  const std::int32_t* J = m.spring_j.data();
   double* Y = b.spring_y.data();
-  Eigen::Index k = 0;
-  for (const SpringSet& set : m.springs) {
-    const std::int32_t* I = set.i.data();
-    const std::int32_t* J = set.j.data();
-    for (std::size_t n = 0; n < set.size(); ++n, ++k) {
-      const std::size_t i = 3 * static_cast<std::size_t>(I[n]), j = 3 * static_cast<std::size_t>(J[n]);
+  parallel_for(ns, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t i = 3 * static_cast<std::size_t>(I[k]), j = 3 * static_cast<std::size_t>(J[k]);
       const double dx = X[i] - X[j], dy = X[i + 1] - X[j + 1], dz = X[i + 2] - X[j + 2];
       const double* u = U + 3 * k;
       const double au = alpha[k] * (u[0] * dx + u[1] * dy + u[2] * dz), bt = beta[k];
@@ -72,58 +78,71 @@ void apply_system(const Model& m, IntegratorBuffers& b, double diag_drag, const 
       Y[3 * k + 1] = au * u[1] + bt * dy;
       Y[3 * k + 2] = au * u[2] + bt * dz;
     }
-  }
+  });
+}
+
+void apply_system(const Model& m, IntegratorBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
+                  Eigen::Matrix3Xd& y) {
+  spring_pass(m, b, x);
+  const double* X = x.data();
+  const double* Y = b.spring_y.data();
   y.resize(3, x.cols());
   const std::int32_t* start = m.adjacency_start.data();
   const std::int32_t* adj = m.adjacency.data();
   double* out = y.data();
-  for (Eigen::Index p = 0; p < x.cols(); ++p) {
-    if (m.inv_mass[p] == 0.0) {
-      out[3 * p] = out[3 * p + 1] = out[3 * p + 2] = 0.0;
-      continue;
-    }
-    const double d = m.mass_kg[p] + diag_drag;
-    double yx = d * X[3 * p], yy = d * X[3 * p + 1], yz = d * X[3 * p + 2];
-    for (std::int32_t e = start[p]; e < start[p + 1]; ++e) {
-      const double* a = Y + 3 * static_cast<std::size_t>(adj[e] >> 1);
-      if (adj[e] & 1) {
-        yx -= a[0];
-        yy -= a[1];
-        yz -= a[2];
-      } else {
-        yx += a[0];
-        yy += a[1];
-        yz += a[2];
+  parallel_for(static_cast<std::size_t>(x.cols()), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      const double d = m.mass_kg[static_cast<Eigen::Index>(p)] + diag_drag;
+      double yx = d * X[3 * p], yy = d * X[3 * p + 1], yz = d * X[3 * p + 2];
+      for (std::int32_t e = start[p]; e < start[p + 1]; ++e) {
+        const double* a = Y + 3 * static_cast<std::size_t>(adj[e] >> 1);
+        if (adj[e] & 1) {
+          yx -= a[0];
+          yy -= a[1];
+          yz -= a[2];
+        } else {
+          yx += a[0];
+          yy += a[1];
+          yz += a[2];
+        }
       }
+      out[3 * p] = yx;
+      out[3 * p + 1] = yy;
+      out[3 * p + 2] = yz;
     }
-    out[3 * p] = yx;
-    out[3 * p + 1] = yy;
-    out[3 * p + 2] = yz;
-  }
+  }, 1024);
 }
 
+// Block-Jacobi: per particle the inverse of its 3 x 3 diagonal block of A,
+// gathered over its springs.
 void build_preconditioner(const Model& m, IntegratorBuffers& b, double diag_drag) {
-  const Eigen::Index np = static_cast<Eigen::Index>(m.n_particles());
-  std::vector<Eigen::Matrix3d>& P = b.precond;
-  P.assign(static_cast<std::size_t>(np), Eigen::Matrix3d::Zero());
-  for (Eigen::Index p = 0; p < np; ++p)
-    P[static_cast<std::size_t>(p)].diagonal().setConstant(m.mass_kg[p] + diag_drag);
-  Eigen::Index n = 0;
-  for (const SpringSet& set : m.springs)
-    for (std::size_t k = 0; k < set.size(); ++k, ++n) {
-      const Eigen::Matrix3d A =
-          b.alpha[n] * b.u.col(n) * b.u.col(n).transpose() + b.beta[n] * Eigen::Matrix3d::Identity();
-      P[static_cast<std::size_t>(set.i[k])] += A;
-      P[static_cast<std::size_t>(set.j[k])] += A;
+  const auto np = static_cast<std::size_t>(m.n_particles());
+  b.precond.resize(np);
+  parallel_for(np, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      const auto pi = static_cast<Eigen::Index>(p);
+      if (m.inv_mass[pi] == 0.0) {
+        b.precond[p].setZero();
+        continue;
+      }
+      Eigen::Matrix3d block = Eigen::Matrix3d::Identity() * (m.mass_kg[pi] + diag_drag);
+      for (std::int32_t e = m.adjacency_start[p]; e < m.adjacency_start[p + 1]; ++e) {
+        const Eigen::Index k = m.adjacency[static_cast<std::size_t>(e)] >> 1;
+        block += b.alpha[k] * b.u.col(k) * b.u.col(k).transpose();
+        block.diagonal().array() += b.beta[k];
+      }
+      b.precond[p] = block.inverse();
     }
-  for (Eigen::Index p = 0; p < np; ++p) {
-    auto& block = P[static_cast<std::size_t>(p)];
-    block = m.inv_mass[p] == 0.0 ? Eigen::Matrix3d::Zero() : Eigen::Matrix3d(block.inverse());
-  }
+  }, 1024);
 }
 
 void precondition(const IntegratorBuffers& b, const Eigen::Matrix3Xd& r, Eigen::Matrix3Xd& z) {
-  for (Eigen::Index p = 0; p < r.cols(); ++p) z.col(p) = b.precond[static_cast<std::size_t>(p)] * r.col(p);
+  parallel_for(static_cast<std::size_t>(r.cols()), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      const auto pi = static_cast<Eigen::Index>(p);
+      z.col(pi) = b.precond[p] * r.col(pi);
+    }
+  }, 2048);
 }
 
 // Baraff & Witkin's filter: pinned particles lose all three components,
@@ -174,10 +193,45 @@ int hold_contact_knots(const Model& m, const State& s, double h, IntegratorBuffe
   return held;
 }
 
+// Reductions (dot products) are summed over fixed blocks of particles, then
+// over the blocks in order: the same sums whatever the thread count.
+constexpr std::size_t kBlock = 512;
+
+template <typename F>
+std::array<double, 2> blocked_sums(IntegratorBuffers& b, std::size_t n, F per_range) {
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  b.partial.resize(blocks);
+  parallel_for(blocks, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t k = b0; k < b1; ++k) b.partial[k] = per_range(k * kBlock, std::min(n, (k + 1) * kBlock));
+  }, 2);
+  std::array<double, 2> sum{0.0, 0.0};
+  for (const auto& part : b.partial) {
+    sum[0] += part[0];
+    sum[1] += part[1];
+  }
+  return sum;
+}
+
+inline void filter_one(const Model& m, const IntegratorBuffers& b, std::size_t p, double* v) {
+  if (m.inv_mass[static_cast<Eigen::Index>(p)] == 0.0) {
+    v[0] = v[1] = v[2] = 0.0;
+  } else if (b.contact_ball[p] >= 0) {
+    const double* n = b.contact_n.data() + 3 * p;
+    const double d = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
+    v[0] -= d * n[0];
+    v[1] -= d * n[1];
+    v[2] -= d * n[2];
+  }
+}
+
 // Baraff & Witkin's modified PCG: dv = dv_target on the held components, the
-// system solved on the rest, warm-started from the last solution.
+// system solved on the rest, warm-started from the last solution. Each
+// iteration is four parallel passes: the springs' A_s p, then per particle
+// q = A p with p.q, the updates of dv, r and z with r.z and r.r, and the new
+// direction.
 void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, Profile& prof) {
   const Eigen::Index np = b.rhs.cols();
+  const auto n = static_cast<std::size_t>(np);
   b.r.resize(3, np);
   b.q.resize(3, np);
   b.z.resize(3, np);
@@ -194,20 +248,59 @@ void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, Profile& 
   filter(m, b, b.z);
   b.p = b.z;
   double rz = (b.r.array() * b.z.array()).sum();
+  double rr = b.r.squaredNorm();
   const double target = m.cg_tolerance * m.cg_tolerance * std::max(norm_b, 1e-300);
-  for (int it = 0; it < m.cg_max_iterations && b.r.squaredNorm() > target; ++it) {
-    apply_system(m, b, drag, b.p, b.q);
-    filter(m, b, b.q);
-    const double pq = (b.p.array() * b.q.array()).sum();
+  const std::int32_t* start = m.adjacency_start.data();
+  const std::int32_t* adj = m.adjacency.data();
+  for (int it = 0; it < m.cg_max_iterations && rr > target; ++it) {
+    spring_pass(m, b, b.p);
+    const double* Y = b.spring_y.data();
+    const double pq = blocked_sums(b, n, [&](std::size_t p0, std::size_t p1) {
+      double acc = 0.0;
+      for (std::size_t p = p0; p < p1; ++p) {
+        const double d = m.mass_kg[static_cast<Eigen::Index>(p)] + drag;
+        const double* x = b.p.data() + 3 * p;
+        double y[3] = {d * x[0], d * x[1], d * x[2]};
+        for (std::int32_t e = start[p]; e < start[p + 1]; ++e) {
+          const double* a = Y + 3 * static_cast<std::size_t>(adj[e] >> 1);
+          const double sign = (adj[e] & 1) ? -1.0 : 1.0;
+          y[0] += sign * a[0];
+          y[1] += sign * a[1];
+          y[2] += sign * a[2];
+        }
+        filter_one(m, b, p, y);
+        double* q = b.q.data() + 3 * p;
+        q[0] = y[0];
+        q[1] = y[1];
+        q[2] = y[2];
+        acc += x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+      }
+      return std::array<double, 2>{acc, 0.0};
+    })[0];
     if (!(pq > 0.0)) break;
-    const double a = rz / pq;
-    b.dv += a * b.p;
-    b.r -= a * b.q;
-    precondition(b, b.r, b.z);
-    const double rz_new = (b.r.array() * b.z.array()).sum();
-    b.p = b.z + (rz_new / rz) * b.p;
-    filter(m, b, b.p);
-    rz = rz_new;
+    const double alpha = rz / pq;
+    const auto sums = blocked_sums(b, n, [&](std::size_t p0, std::size_t p1) {
+      std::array<double, 2> acc{0.0, 0.0};
+      for (std::size_t p = p0; p < p1; ++p) {
+        const auto pi = static_cast<Eigen::Index>(p);
+        b.dv.col(pi) += alpha * b.p.col(pi);
+        b.r.col(pi) -= alpha * b.q.col(pi);
+        b.z.col(pi) = b.precond[p] * b.r.col(pi);
+        acc[0] += b.r.col(pi).dot(b.z.col(pi));
+        acc[1] += b.r.col(pi).squaredNorm();
+      }
+      return acc;
+    });
+    const double beta = sums[0] / rz;
+    rz = sums[0];
+    rr = sums[1];
+    parallel_for(n, [&](std::size_t p0, std::size_t p1) {
+      for (std::size_t p = p0; p < p1; ++p) {
+        const auto pi = static_cast<Eigen::Index>(p);
+        b.p.col(pi) = b.z.col(pi) + beta * b.p.col(pi);
+        filter_one(m, b, p, b.p.data() + 3 * p);
+      }
+    }, 2048);
     ++prof.cg_iterations;
   }
 }

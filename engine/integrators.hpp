@@ -5,6 +5,7 @@
 // nothing about what the forces are.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "derivative.hpp"
@@ -26,6 +27,7 @@ struct IntegratorBuffers {
   Eigen::Matrix3Xd spring_y;             // per spring A_s (x_i - x_j), the matvec's first pass
   Eigen::Matrix3Xd rhs, dv, r, z, p, q;  // CG vectors (3 x n_particles)
   std::vector<Eigen::Matrix3d> precond;  // block-Jacobi inverse per particle
+  std::vector<std::array<double, 2>> partial;  // CG: per block partial dot products
   // Knots held against a ball in the solve: the ball's index (-1: free), its
   // normal, and the velocity change the hold prescribes (3 x n_particles).
   std::vector<std::int32_t> contact_ball;

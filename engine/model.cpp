@@ -73,6 +73,12 @@ void Model::finalize() {
   inv_mass.resize(mass_kg.size());
   for (std::size_t p = 0; p < n; ++p)
     inv_mass[static_cast<Eigen::Index>(p)] = pinned[p] ? 0.0 : 1.0 / mass_kg[static_cast<Eigen::Index>(p)];
+  spring_i.clear();
+  spring_j.clear();
+  for (const SpringSet& s : springs) {
+    spring_i.insert(spring_i.end(), s.i.begin(), s.i.end());
+    spring_j.insert(spring_j.end(), s.j.begin(), s.j.end());
+  }
   // Counting sort of spring ends by particle: entries in spring order per particle.
   adjacency_start.assign(n + 1, 0);
   for (const SpringSet& s : springs)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "parallel.hpp"
 #include "scene_loader.hpp"
 #include "test_models.hpp"
 #include "thrower.hpp"
@@ -29,6 +30,25 @@ TEST(Simulation, SameSceneSameHash) {
   EXPECT_EQ(h, run_hash(a, 2.5));
   // And it is not a constant: another seed gives another state.
   EXPECT_NE(h, run_hash(load_scene(kScenes + "basket.toml", {"thrower.seed=2"}), 2.5));
+}
+
+// Whatever the thread count: the parallel loops write each value from one
+// place in a fixed order. The nets are big enough to be split across threads.
+TEST(Simulation, SameHashWhateverTheThreadCount) {
+  for (const char* integ : {"symplectic_euler", "rk4", "implicit_euler"}) {
+    const Scene sc = load_scene(kScenes + "cloth.toml",
+                                {std::string("simulation.integrator=") + integ, "net.points=[48,48]",
+                                 "effects.ball_net=true", "effects.ball_spin=true",
+                                 "throws=[{position_m=[0.1, 2.0, 0.0], velocity_m_s=[1.0, -5.0, 0.0]}]"});
+    std::vector<std::uint64_t> hashes;
+    for (int threads : {1, 2, 3}) {
+      set_thread_count(threads);
+      hashes.push_back(run_hash(sc, 0.4));
+    }
+    set_thread_count(2);
+    EXPECT_EQ(hashes[0], hashes[1]) << integ;
+    EXPECT_EQ(hashes[0], hashes[2]) << integ;
+  }
 }
 
 TEST(Simulation, AbsentEffectsDoNoWork) {

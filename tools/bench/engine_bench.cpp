@@ -56,24 +56,36 @@ BENCHMARK(FlatNet)
     ->Unit(benchmark::kMicrosecond);
 
 // The peer net (scenes/peer_net.toml) at n x n knots under implicit Euler,
-// timed once the ball rests on it. Reports how far below the net's plane the
-// ball's bottom sits ("sag_m"), and whether it was held (ball above the net).
+// timed once the ball rests on it (after 3 s), CG capped at range(1) iterations. Reports how far below the net's
+// plane the ball's bottom sits ("sag_m"), and whether it was held (the ball
+// never below the net's lowest knot, from the drop on).
 void PeerNet(benchmark::State& st) {
-  const auto n = st.range(0);
-  st.SetLabel("implicit_euler " + std::to_string(n) + "x" + std::to_string(n));
-  const Scene sc = load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]"});
+  const auto n = st.range(0), iterations = st.range(1);
+  st.SetLabel("implicit_euler " + std::to_string(n) + "x" + std::to_string(n) + ", CG <= " + std::to_string(iterations));
+  const Scene sc = load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
+                                                          "simulation.cg_max_iterations=" + std::to_string(iterations)});
   State s = initial_state(sc.model);
   Simulation sim(sc.model, s);
-  sim.run_until(s, 1.0);
-  for (auto _ : st) sim.step(s);
+  // Held: the ball never below the net's lowest knot, from the drop to the end.
+  bool held = true;
+  while (s.t_s < 3.0) {
+    sim.step(s);
+    held = held && s.bx(1, 0) > s.x.row(1).minCoeff();
+  }
+  for (auto _ : st) {
+    sim.step(s);
+    held = held && s.bx(1, 0) > s.x.row(1).minCoeff();
+  }
   const double plane = sc.net.origin_m.y();
   const double bottom = s.bx(1, 0) - sc.model.throws[0].radius_m;
   st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["sag_m"] = plane - bottom;
-  st.counters["held"] = s.bx(1, 0) > s.x.row(1).minCoeff() ? 1.0 : 0.0;
+  st.counters["held"] = held ? 1.0 : 0.0;
   st.counters["cg/step"] = static_cast<double>(sim.profile().cg_iterations) / static_cast<double>(s.steps);
 }
-BENCHMARK(PeerNet)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+// Block-Jacobi CG needs more iterations as the grid grows: 20 hold the ball at
+// 64 x 64, 128 x 128 needs 80.
+BENCHMARK(PeerNet)->Args({64, 20})->Args({128, 80})->Unit(benchmark::kMillisecond)->Iterations(200);
 
 }  // namespace
 }  // namespace swish

@@ -146,6 +146,7 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_option("--every", a->every, "CSV row every this many steps")->check(CLI::PositiveNumber)->default_val(10);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   return [a]() {
+    a->apply();
     const Scene scene = load_scene(a->scene, a->set);
     const Model& m = scene.model;
     const double seconds = a->seconds >= 0 ? a->seconds : scene.duration_s;

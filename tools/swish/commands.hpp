@@ -18,6 +18,9 @@ inline constexpr int kExitFailure = 3;    // the run failed for another reason (
 struct SceneArgs {
   std::string scene;
   std::vector<std::string> set;
+  int threads = 0;  // 0: one per core
+  // Applies the options that are not the scene's (thread count).
+  void apply() const;
 };
 void add_scene_args(CLI::App& cmd, SceneArgs& args);
 

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "commands.hpp"
+#include "parallel.hpp"
 #include "scene_error.hpp"
 #include "stability.hpp"
 
@@ -14,6 +15,12 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args) {
   cmd.add_option("--set", args.set, "Override a scene value, e.g. --set net.structural.damper_n_s_m=150")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
+  cmd.add_option("--threads", args.threads, "Threads the engine may use (default: one per core); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+}
+
+void SceneArgs::apply() const {
+  if (threads > 0) swish::set_thread_count(threads);
 }
 
 }  // namespace swish::cli

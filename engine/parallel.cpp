@@ -1,0 +1,122 @@
+#include "parallel.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace swish {
+
+namespace {
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Workers spin a little after each job (a CG step runs many short loops back
+// to back), then sleep on a condition variable.
+class Pool {
+ public:
+  explicit Pool(int threads) : parts_(threads) {
+    for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
+  }
+  ~Pool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+      generation_.fetch_add(1);
+    }
+    wake_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+  int threads() const { return parts_; }
+
+  void run(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
+    body_ = &body;
+    n_ = n;
+    remaining_.store(parts_ - 1);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      generation_.fetch_add(1);
+    }
+    wake_.notify_all();
+    chunk(0);
+    for (int spins = 0; remaining_.load() > 0; ++spins) {
+      if (spins < 64) cpu_relax();
+      else std::this_thread::yield();  // a worker may be waiting for a core
+    }
+  }
+
+ private:
+  void chunk(int k) {
+    const std::size_t begin = n_ * static_cast<std::size_t>(k) / static_cast<std::size_t>(parts_);
+    const std::size_t end = n_ * static_cast<std::size_t>(k + 1) / static_cast<std::size_t>(parts_);
+    if (begin < end) (*body_)(begin, end);
+  }
+  void work(int k) {
+    std::uint64_t seen = 0;
+    while (true) {
+      // Spin a few microseconds, then yield the core for a while, then sleep.
+      for (int spins = 0; generation_.load() == seen && spins < 8000; ++spins) {
+        if (spins < 2048) cpu_relax();
+        else std::this_thread::yield();
+      }
+      if (generation_.load() == seen) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return generation_.load() != seen; });
+      }
+      seen = generation_.load();
+      if (stop_) return;
+      chunk(k);
+      remaining_.fetch_sub(1);
+    }
+  }
+  const int parts_;
+  std::vector<std::thread> workers_;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> remaining_{0};
+  const std::function<void(std::size_t, std::size_t)>* body_ = nullptr;
+  std::size_t n_ = 0;
+  bool stop_ = false;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+};
+
+int default_threads() {
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(hw);
+}
+
+// One pool per calling thread, so that simulations stepped side by side
+// (comparison variants) do not share workers.
+std::unique_ptr<Pool>& pool() {
+  thread_local std::unique_ptr<Pool> p;
+  return p;
+}
+
+std::atomic<int>& requested() {
+  static std::atomic<int> n{default_threads()};
+  return n;
+}
+
+}  // namespace
+
+void set_thread_count(int n) { requested() = n < 1 ? 1 : n; }
+
+int thread_count() { return requested(); }
+
+void parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body, std::size_t grain) {
+  const int threads = requested().load();
+  if (threads == 1 || n < grain) {
+    if (n > 0) body(0, n);
+    return;
+  }
+  if (!pool() || pool()->threads() != threads) pool() = std::make_unique<Pool>(threads);
+  pool()->run(n, body);
+}
+
+}  // namespace swish
