@@ -39,7 +39,7 @@ void Basket(benchmark::State& st) {
                               {"thrower.count=1", std::string("simulation.integrator=") + integrator_name(integ)});
   run_scene(st, sc, 1.0);
 }
-BENCHMARK(Basket)->DenseRange(0, kIntegratorCount - 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(Basket)->DenseRange(0, kIntegratorCount - 1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The cloth (scenes/cloth.toml) at n x n knots, all three spring kinds, no
 // balls, under integrator range(1).
@@ -53,7 +53,7 @@ void FlatNet(benchmark::State& st) {
 }
 BENCHMARK(FlatNet)
     ->ArgsProduct({{32, 64, 128}, benchmark::CreateDenseRange(0, kIntegratorCount - 1, 1)})
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The peer net (scenes/peer_net.toml) at n x n knots under implicit Euler,
 // timed once the ball rests on it (after 3 s), CG capped at range(1) iterations. Reports how far below the net's
@@ -85,7 +85,7 @@ void PeerNet(benchmark::State& st) {
 }
 // Block-Jacobi CG needs more iterations as the grid grows: 20 hold the ball at
 // 64 x 64, 128 x 128 needs 80.
-BENCHMARK(PeerNet)->Args({64, 20})->Args({128, 80})->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(PeerNet)->Args({64, 20})->Args({128, 80})->Unit(benchmark::kMillisecond)->Iterations(200)->UseRealTime();
 
 }  // namespace
 }  // namespace swish
