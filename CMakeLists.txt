@@ -23,8 +23,10 @@ target_compile_options(swish_flags INTERFACE
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(render)
 add_subdirectory(tools)
 
 if(SWISH_BUILD_TESTS)

@@ -13,7 +13,6 @@ add_library(swish_engine STATIC
   stability.cpp
   simulation.cpp)
 target_include_directories(swish_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Threads REQUIRED)
 target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags)
 
 add_subdirectory(scene)

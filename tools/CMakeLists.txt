@@ -2,10 +2,11 @@ add_executable(swish
   swish/main.cpp
   swish/cmd_check.cpp
   swish/cmd_simulate.cpp
+  swish/cmd_render.cpp
   swish/progress.cpp
   swish/report.cpp)
 target_include_directories(swish PRIVATE swish)
-target_link_libraries(swish PRIVATE swish_engine swish_scene CLI11::CLI11 swish_flags)
+target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render CLI11::CLI11 swish_flags)
 # The binary lands at the top of the build tree: build/swish.
 set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -183,6 +183,40 @@ void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
   m.throws = std::move(throws);
 }
 
+void read_view(TableReader& root, Scene& scene, const std::string& folder) {
+  ViewSpec& v = scene.view;
+  v.target_m = scene.net.origin_m;
+  if (auto t = root.table("camera")) {
+    v.eye_m = t->vec3("eye_m", v.eye_m);
+    v.target_m = t->vec3("target_m", v.target_m);
+    v.fov_deg = t->number("fov_deg", v.fov_deg, Range{1.0, 170.0});
+    t->finish();
+  }
+  auto asset = [&](std::optional<TableReader>& t, const char* key, const char* def) {
+    std::string rel = t ? t->text(key, def) : std::string(def);
+    const std::string path = rel.empty() || rel[0] == '/' ? rel : folder + rel;
+    return AssetRef{path, std::string("render.") + key};
+  };
+  auto t = root.table("render");
+  SceneAssets& a = scene.assets;
+  a.ball_mesh = asset(t, "ball_mesh", "../assets/ball.obj");
+  a.ball_texture = asset(t, "ball_texture", "../assets/ball.png");
+  a.frame_mesh = asset(t, "frame_mesh", "../assets/cylinder.obj");
+  a.ground_texture = asset(t, "ground_texture", "../assets/ground.png");
+  if (!t) return;
+  v.draw_springs[0] = t->boolean("draw_structural", v.draw_springs[0]);
+  v.draw_springs[1] = t->boolean("draw_shear", v.draw_springs[1]);
+  v.draw_springs[2] = t->boolean("draw_bending", v.draw_springs[2]);
+  v.draw_knots = t->boolean("draw_knots", v.draw_knots);
+  v.string_radius_m = t->number("string_radius_m", v.string_radius_m, Range::positive());
+  v.knot_radius_m = t->number("knot_radius_m", v.knot_radius_m, Range::positive());
+  v.string_color = t->vec3("string_color", v.string_color, Range::unit());
+  v.knot_color = t->vec3("knot_color", v.knot_color, Range::unit());
+  v.frame_color = t->vec3("frame_color", v.frame_color, Range::unit());
+  v.ground_tile_m = t->number("ground_tile_m", v.ground_tile_m, Range::positive());
+  t->finish();
+}
+
 void read_monitor(TableReader& root, Model& m) {
   auto t = root.table("monitor");
   if (!t) return;
@@ -196,6 +230,8 @@ void read_monitor(TableReader& root, Model& m) {
 }
 
 Scene load(toml::table& doc, const std::string& name, const std::vector<std::string>& overrides) {
+  const auto slash = name.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? std::string() : name.substr(0, slash + 1);
   ReadContext ctx;
   ctx.file = name;
   ctx.overridden = apply_overrides(doc, overrides);
@@ -209,6 +245,7 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   const BallDefaults d = read_balls(root, scene.model);
   read_throws(root, scene, d);
   read_monitor(root, scene.model);
+  read_view(root, scene, folder);
   root.finish();
   return scene;
 }

@@ -133,6 +133,13 @@ std::string TableReader::choice(const std::string& key, const std::string& def, 
   return v;
 }
 
+std::string TableReader::text(const std::string& key, const std::string& def) {
+  const toml::node* n = get(key);
+  if (!n) return def;
+  if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
+  return n->value<std::string>().value_or(def);
+}
+
 std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
                                          std::size_t max_n, Range range) {
   const toml::node* n = get(key);

@@ -43,6 +43,8 @@ class TableReader {
   int integer(const std::string& key, int def, int lo, int hi);
   bool boolean(const std::string& key, bool def);
   std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed);
+  // Any string.
+  std::string text(const std::string& key, const std::string& def);
   Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& def, Range range = Range::any());
   // An array of n numbers (n = 2 or 3).
   std::vector<double> numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,

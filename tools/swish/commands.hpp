@@ -28,5 +28,6 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args);
 using Runner = std::function<int()>;
 Runner add_check(CLI::App& app);
 Runner add_simulate(CLI::App& app);
+Runner add_render(CLI::App& app);
 
 }  // namespace swish::cli

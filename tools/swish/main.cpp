@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   };
   add(add_check);
   add(add_simulate);
+  add(add_render);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

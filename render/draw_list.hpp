@@ -1,0 +1,51 @@
+#pragma once
+// What a frame shows, as plain data: the renderer draws this and nothing else
+// (it never reads engine internals).
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace swish::render {
+
+struct Camera {
+  Eigen::Vector3f eye{8.0f, 6.0f, 8.0f}, target{2.0f, 1.0f, 2.0f}, up{0.0f, 1.0f, 0.0f};
+  float fov_deg = 45.0f;  // vertical field of view
+};
+
+// A mesh drawn with a transform: a ball (textured) or a frame part.
+enum class MeshKind { kBall, kCylinder };
+struct MeshInstance {
+  MeshKind mesh;
+  Eigen::Matrix4f model;               // object to world
+  Eigen::Vector3f tint{1.0f, 1.0f, 1.0f};  // multiplies the texture (balls) or is the colour
+  bool textured = false;
+};
+
+// A string of the net, drawn as a tube.
+struct Segment {
+  Eigen::Vector3f a, b;
+  float radius;
+  Eigen::Vector3f color;
+};
+
+// A knot of the net, drawn as a small sphere.
+struct Knot {
+  Eigen::Vector3f center;
+  float radius;
+  Eigen::Vector3f color;
+};
+
+struct DrawList {
+  Camera camera;
+  Eigen::Vector3f light_dir{-0.4f, 1.0f, -0.3f};  // towards the sun (normalised by the renderer)
+  Eigen::Vector3f sky_top{0.35f, 0.55f, 0.85f}, sky_horizon{0.82f, 0.88f, 0.95f};
+  float ground_y = -1.0f;
+  float ground_tile_m = 1.0f;  // one texture repeat per this many metres
+  std::vector<MeshInstance> meshes;
+  std::vector<Segment> segments;
+  std::vector<Knot> knots;
+  // A box around everything that casts shadows, for fitting the shadow map.
+  Eigen::Vector3f bounds_min{-1, -1, -1}, bounds_max{1, 1, 1};
+};
+
+}  // namespace swish::render

@@ -1,0 +1,545 @@
+#include "renderer.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "gl_api.hpp"
+
+namespace swish::render {
+
+namespace {
+
+using Mat4 = Eigen::Matrix4f;
+using Vec3 = Eigen::Vector3f;
+
+// Lighting shared by every lit surface: a sun with a 3 x 3 PCF shadow lookup,
+// a sky fill from above, a faint ground bounce, a specular highlight, and
+// distance fog towards the horizon colour. Textures are sRGB; light is
+// computed linearly and tone-mapped back.
+const char* kLighting = R"(
+uniform vec3 u_light_dir;
+uniform vec3 u_eye;
+uniform vec3 u_horizon;
+uniform sampler2DShadow u_shadow;
+float sun_visibility(vec4 lp, float ndl) {
+  vec3 p = lp.xyz / lp.w * 0.5 + 0.5;
+  if (p.z > 1.0 || p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) return 1.0;
+  float bias = 0.0008 + 0.0025 * (1.0 - ndl);
+  vec2 texel = 1.0 / vec2(textureSize(u_shadow, 0));
+  float s = 0.0;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y) s += texture(u_shadow, vec3(p.xy + vec2(x, y) * texel, p.z - bias));
+  return s / 9.0;
+}
+vec3 shade(vec3 albedo, vec3 n, vec3 world, vec4 lp, float shininess) {
+  vec3 l = normalize(u_light_dir);
+  float ndl = max(dot(n, l), 0.0);
+  float vis = sun_visibility(lp, ndl);
+  vec3 sun = vec3(1.0, 0.95, 0.88) * 2.4 * ndl * vis;
+  vec3 fill = vec3(0.50, 0.62, 0.85) * 0.55 * (0.6 + 0.4 * n.y);
+  vec3 bounce = vec3(0.30, 0.34, 0.24) * 0.25 * (0.5 - 0.5 * n.y);
+  vec3 v = normalize(u_eye - world);
+  vec3 h = normalize(l + v);
+  float spec = shininess > 0.0 ? pow(max(dot(n, h), 0.0), shininess) * 0.35 * vis * step(0.0, dot(n, l)) : 0.0;
+  vec3 c = albedo * (sun + fill + bounce) + vec3(spec);
+  c = vec3(1.0) - exp(-c * 1.1);
+  float fog = 1.0 - exp(-max(length(u_eye - world) - 25.0, 0.0) / 70.0);
+  c = mix(c, pow(u_horizon, vec3(2.2)), fog);
+  return pow(c, vec3(1.0 / 2.2));
+}
+)";
+
+const char* kMeshVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_model, u_normal_matrix, u_view_proj, u_light_view_proj;
+uniform float u_uv_scale;
+out vec3 v_world; out vec3 v_normal; out vec2 v_uv; out vec4 v_light;
+void main() {
+  vec4 w = u_model * vec4(a_pos, 1.0);
+  v_world = w.xyz;
+  v_normal = mat3(u_normal_matrix) * a_normal;
+  v_uv = a_uv * u_uv_scale;
+  v_light = u_light_view_proj * w;
+  gl_Position = u_view_proj * w;
+}
+)";
+
+const char* kMeshFs = R"(
+in vec3 v_world; in vec3 v_normal; in vec2 v_uv; in vec4 v_light;
+uniform sampler2D u_texture;
+uniform int u_textured;
+uniform vec3 u_tint;
+uniform float u_shininess;
+out vec4 color;
+void main() {
+  vec3 albedo = pow(u_tint, vec3(2.2));
+  if (u_textured != 0) albedo *= pow(texture(u_texture, v_uv).rgb, vec3(2.2));
+  color = vec4(shade(albedo, normalize(v_normal), v_world, v_light, u_shininess), 1.0);
+}
+)";
+
+// Impostors: a quad per string or knot; the fragment rebuilds the normal of a
+// tube (coord.y = 0) or a sphere from the quad's frame: n = e1 x + e2 y + e3 sqrt(1 - x^2 - y^2).
+const char* kImpostorVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_e1;
+layout(location = 2) in vec3 a_e2;
+layout(location = 3) in vec3 a_e3;
+layout(location = 4) in vec2 a_coord;
+layout(location = 5) in vec3 a_color;
+uniform mat4 u_view_proj, u_light_view_proj;
+out vec3 v_world; out vec3 v_e1; out vec3 v_e2; out vec3 v_e3; out vec2 v_coord; out vec3 v_color; out vec4 v_light;
+void main() {
+  v_world = a_pos; v_e1 = a_e1; v_e2 = a_e2; v_e3 = a_e3; v_coord = a_coord; v_color = a_color;
+  v_light = u_light_view_proj * vec4(a_pos, 1.0);
+  gl_Position = u_view_proj * vec4(a_pos, 1.0);
+}
+)";
+
+const char* kImpostorFs = R"(
+in vec3 v_world; in vec3 v_e1; in vec3 v_e2; in vec3 v_e3; in vec2 v_coord; in vec3 v_color; in vec4 v_light;
+out vec4 color;
+void main() {
+  float r2 = dot(v_coord, v_coord);
+  if (r2 > 1.0) discard;
+  vec3 n = normalize(v_e1 * v_coord.x + v_e2 * v_coord.y + v_e3 * sqrt(1.0 - r2));
+  color = vec4(shade(pow(v_color, vec3(2.2)), n, v_world, v_light, 24.0), 1.0);
+}
+)";
+
+const char* kDepthVs = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 4) in vec2 a_coord;
+uniform mat4 u_model, u_light_view_proj;
+out vec2 v_coord;
+void main() { v_coord = a_coord; gl_Position = u_light_view_proj * u_model * vec4(a_pos, 1.0); }
+)";
+
+const char* kDepthFs = R"(#version 330 core
+in vec2 v_coord;
+void main() { if (dot(v_coord, v_coord) > 1.0) discard; }
+)";
+
+const char* kSkyVs = R"(#version 330 core
+out vec2 v_ndc;
+void main() {
+  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
+  v_ndc = p;
+  gl_Position = vec4(p, 1.0, 1.0);
+}
+)";
+
+const char* kSkyFs = R"(#version 330 core
+in vec2 v_ndc;
+uniform mat4 u_inv_view_proj;
+uniform vec3 u_top, u_horizon, u_light_dir;
+out vec4 color;
+void main() {
+  vec4 far = u_inv_view_proj * vec4(v_ndc, 1.0, 1.0);
+  vec4 near = u_inv_view_proj * vec4(v_ndc, -1.0, 1.0);
+  vec3 dir = normalize(far.xyz / far.w - near.xyz / near.w);
+  float t = clamp(dir.y, 0.0, 1.0);
+  vec3 c = mix(u_horizon, u_top, pow(t, 0.6));
+  float sun = pow(max(dot(dir, normalize(u_light_dir)), 0.0), 600.0);
+  color = vec4(c + vec3(1.0, 0.95, 0.85) * sun, 1.0);
+}
+)";
+
+Mat4 look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
+  const Vec3 f = (target - eye).normalized();
+  Vec3 s = f.cross(up);
+  if (s.squaredNorm() < 1e-12f) s = f.cross(Vec3(0, 0, 1));
+  s.normalize();
+  const Vec3 u = s.cross(f);
+  Mat4 m = Mat4::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Mat4 perspective(float fov_deg, float aspect, float near, float far) {
+  const float t = 1.0f / std::tan(fov_deg * 3.14159265f / 360.0f);
+  Mat4 m = Mat4::Zero();
+  m(0, 0) = t / aspect;
+  m(1, 1) = t;
+  m(2, 2) = (far + near) / (near - far);
+  m(2, 3) = 2.0f * far * near / (near - far);
+  m(3, 2) = -1.0f;
+  return m;
+}
+
+Mat4 ortho(float half, float near, float far) {
+  Mat4 m = Mat4::Identity();
+  m(0, 0) = m(1, 1) = 1.0f / half;
+  m(2, 2) = -2.0f / (far - near);
+  m(2, 3) = -(far + near) / (far - near);
+  return m;
+}
+
+struct GpuMesh {
+  GLuint vao = 0, vbo[4] = {};
+  GLsizei count = 0;
+};
+
+// Per impostor vertex: pos, e1, e2, e3, coord, color.
+constexpr int kImpostorFloats = 17;
+
+}  // namespace
+
+struct Renderer::Impl {
+  Gl gl;
+  RenderOptions opt;
+  GLuint mesh_prog = 0, impostor_prog = 0, depth_prog = 0, sky_prog = 0;
+  GpuMesh ball, cylinder, ground;
+  GLuint ball_tex = 0, ground_tex = 0;
+  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
+  GLuint shadow_fbo = 0, shadow_tex = 0;
+  GLuint impostor_vao = 0, impostor_vbo = 0, empty_vao = 0;
+  std::vector<float> impostors;
+
+  Impl(const GlContext& ctx, const RenderAssets& assets, RenderOptions o) : gl(ctx), opt(o) {
+    if (opt.width < 2 || opt.height < 2) throw std::invalid_argument("the image must be at least 2 x 2 pixels");
+    const std::string header = "#version 330 core\n";
+    mesh_prog = program(kMeshVs, (header + kLighting + kMeshFs).c_str());
+    impostor_prog = program(kImpostorVs, (header + kLighting + kImpostorFs).c_str());
+    depth_prog = program(kDepthVs, kDepthFs);
+    sky_prog = program(kSkyVs, kSkyFs);
+    ball = upload(assets.ball);
+    cylinder = upload(assets.cylinder);
+    ground = upload(ground_mesh());
+    ball_tex = texture(assets.ball_texture);
+    ground_tex = texture(assets.ground_texture);
+    gl.GenVertexArrays(1, &empty_vao);
+    gl.GenVertexArrays(1, &impostor_vao);
+    gl.GenBuffers(1, &impostor_vbo);
+    gl.BindVertexArray(impostor_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, impostor_vbo);
+    const int sizes[6] = {3, 3, 3, 3, 2, 3};
+    int offset = 0;
+    for (int a = 0; a < 6; ++a) {
+      gl.EnableVertexAttribArray(static_cast<GLuint>(a));
+      gl.VertexAttribPointer(static_cast<GLuint>(a), sizes[a], GL_FLOAT, GL_FALSE, kImpostorFloats * 4,
+                             reinterpret_cast<void*>(static_cast<std::size_t>(offset) * 4));
+      offset += sizes[a];
+    }
+    framebuffers();
+  }
+
+  ~Impl() {
+    for (GLuint p : {mesh_prog, impostor_prog, depth_prog, sky_prog}) gl.DeleteProgram(p);
+    for (GpuMesh* m : {&ball, &cylinder, &ground}) {
+      gl.DeleteVertexArrays(1, &m->vao);
+      gl.DeleteBuffers(4, m->vbo);
+    }
+    GLuint tex[] = {ball_tex, ground_tex, shadow_tex};
+    gl.DeleteTextures(3, tex);
+    GLuint fbos[] = {msaa_fbo, resolve_fbo, shadow_fbo};
+    gl.DeleteFramebuffers(3, fbos);
+    GLuint rbs[] = {msaa_color, msaa_depth, resolve_color};
+    gl.DeleteRenderbuffers(3, rbs);
+    gl.DeleteVertexArrays(1, &impostor_vao);
+    gl.DeleteVertexArrays(1, &empty_vao);
+    gl.DeleteBuffers(1, &impostor_vbo);
+  }
+
+  GLuint shader(GLenum kind, const char* src) {
+    const GLuint s = gl.CreateShader(kind);
+    gl.ShaderSource(s, 1, &src, nullptr);
+    gl.CompileShader(s);
+    GLint ok = 0;
+    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[4096];
+      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
+      throw GlError(std::string("shader compilation failed: ") + log);
+    }
+    return s;
+  }
+
+  GLuint program(const char* vs, const char* fs) {
+    const GLuint p = gl.CreateProgram(), v = shader(GL_VERTEX_SHADER, vs), f = shader(GL_FRAGMENT_SHADER, fs);
+    gl.AttachShader(p, v);
+    gl.AttachShader(p, f);
+    gl.LinkProgram(p);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
+    GLint ok = 0;
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[4096];
+      gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
+      throw GlError(std::string("shader linking failed: ") + log);
+    }
+    return p;
+  }
+
+  static Mesh ground_mesh() {
+    // A 400 m square; texture coordinates in metres (scaled by the tile size).
+    Mesh m;
+    const float e = 200.0f;
+    m.position = {-e, 0, -e, e, 0, -e, e, 0, e, -e, 0, e};
+    m.normal = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
+    m.uv = {-e, -e, e, -e, e, e, -e, e};
+    m.index = {0, 2, 1, 0, 3, 2};
+    return m;
+  }
+
+  GpuMesh upload(const Mesh& mesh) {
+    GpuMesh g;
+    g.count = static_cast<GLsizei>(mesh.index.size());
+    gl.GenVertexArrays(1, &g.vao);
+    gl.BindVertexArray(g.vao);
+    gl.GenBuffers(4, g.vbo);
+    const std::vector<float>* attrs[3] = {&mesh.position, &mesh.normal, &mesh.uv};
+    const int sizes[3] = {3, 3, 2};
+    for (int a = 0; a < 3; ++a) {
+      gl.BindBuffer(GL_ARRAY_BUFFER, g.vbo[a]);
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(attrs[a]->size() * 4), attrs[a]->data(), GL_STATIC_DRAW);
+      gl.EnableVertexAttribArray(static_cast<GLuint>(a));
+      gl.VertexAttribPointer(static_cast<GLuint>(a), sizes[a], GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.vbo[3]);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.index.size() * 4), mesh.index.data(),
+                  GL_STATIC_DRAW);
+    return g;
+  }
+
+  GLuint texture(const Image& img) {
+    GLuint t = 0;
+    gl.GenTextures(1, &t);
+    gl.BindTexture(GL_TEXTURE_2D, t);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    gl.GenerateMipmap(GL_TEXTURE_2D);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return t;
+  }
+
+  void framebuffers() {
+    const int w = opt.width, h = opt.height, samples = std::max(1, opt.samples);
+    gl.GenFramebuffers(1, &msaa_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    gl.GenRenderbuffers(1, &msaa_color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_color);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
+    gl.GenRenderbuffers(1, &msaa_depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError("the multisampled framebuffer is incomplete (" + std::to_string(w) + " x " + std::to_string(h) + ")");
+    gl.GenFramebuffers(1, &resolve_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    gl.GenRenderbuffers(1, &resolve_color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, resolve_color);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError("the resolve framebuffer is incomplete");
+    gl.GenTextures(1, &shadow_tex);
+    gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, opt.shadow_map, opt.shadow_map, 0, GL_DEPTH_COMPONENT,
+                  GL_FLOAT, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    gl.GenFramebuffers(1, &shadow_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex, 0);
+    gl.DrawBuffer(GL_NONE);
+    gl.ReadBuffer(GL_NONE);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError("the shadow framebuffer is incomplete");
+  }
+
+  // Quads for the strings and knots, facing `toward` (a point: the eye; or,
+  // for the shadow pass, far along the light).
+  void build_impostors(const DrawList& list, const Vec3& eye, bool directional, const Vec3& light) {
+    impostors.clear();
+    auto vertex = [&](const Vec3& p, const Vec3& e1, const Vec3& e2, const Vec3& e3, float x, float y, const Vec3& c) {
+      impostors.insert(impostors.end(), {p.x(), p.y(), p.z(), e1.x(), e1.y(), e1.z(), e2.x(), e2.y(), e2.z(), e3.x(),
+                                         e3.y(), e3.z(), x, y, c.x(), c.y(), c.z()});
+    };
+    auto view_dir = [&](const Vec3& p) { return directional ? light : Vec3((eye - p).normalized()); };
+    for (const Segment& s : list.segments) {
+      const Vec3 axis = s.b - s.a;
+      if (axis.squaredNorm() == 0.0f) continue;
+      const Vec3 mid = 0.5f * (s.a + s.b);
+      Vec3 side = axis.cross(view_dir(mid));
+      if (side.squaredNorm() < 1e-12f) continue;
+      side.normalize();
+      const Vec3 toward = side.cross(axis.normalized());
+      const Vec3 w = s.radius * side, zero = Vec3::Zero();
+      // Two triangles: a-w, a+w, b+w / a-w, b+w, b-w.
+      vertex(s.a - w, side, zero, toward, -1, 0, s.color);
+      vertex(s.a + w, side, zero, toward, 1, 0, s.color);
+      vertex(s.b + w, side, zero, toward, 1, 0, s.color);
+      vertex(s.a - w, side, zero, toward, -1, 0, s.color);
+      vertex(s.b + w, side, zero, toward, 1, 0, s.color);
+      vertex(s.b - w, side, zero, toward, -1, 0, s.color);
+    }
+    for (const Knot& k : list.knots) {
+      const Vec3 to = view_dir(k.center);
+      Vec3 right = Vec3::UnitY().cross(to);
+      if (right.squaredNorm() < 1e-12f) right = Vec3::UnitX();
+      right.normalize();
+      const Vec3 up = to.cross(right);
+      const Vec3 r = k.radius * right, u = k.radius * up;
+      vertex(k.center - r - u, right, up, to, -1, -1, k.color);
+      vertex(k.center + r - u, right, up, to, 1, -1, k.color);
+      vertex(k.center + r + u, right, up, to, 1, 1, k.color);
+      vertex(k.center - r - u, right, up, to, -1, -1, k.color);
+      vertex(k.center + r + u, right, up, to, 1, 1, k.color);
+      vertex(k.center - r + u, right, up, to, -1, 1, k.color);
+    }
+    gl.BindBuffer(GL_ARRAY_BUFFER, impostor_vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(impostors.size() * 4), impostors.data(), GL_STREAM_DRAW);
+  }
+
+  GLint loc(GLuint p, const char* name) { return gl.GetUniformLocation(p, name); }
+  void set(GLuint p, const char* name, const Mat4& m) { gl.UniformMatrix4fv(loc(p, name), 1, GL_FALSE, m.data()); }
+  void set(GLuint p, const char* name, const Vec3& v) { gl.Uniform3fv(loc(p, name), 1, v.data()); }
+
+  void draw_meshes(const DrawList& list, GLuint prog, bool shadow_pass) {
+    for (const MeshInstance& mi : list.meshes) {
+      const GpuMesh& g = mi.mesh == MeshKind::kBall ? ball : cylinder;
+      set(prog, "u_model", mi.model);
+      if (!shadow_pass) {
+        Mat4 normal = Mat4::Identity();
+        normal.block<3, 3>(0, 0) = mi.model.block<3, 3>(0, 0).inverse().transpose();
+        set(prog, "u_normal_matrix", normal);
+        set(prog, "u_tint", mi.tint);
+        gl.Uniform1i(loc(prog, "u_textured"), mi.textured ? 1 : 0);
+        gl.Uniform1f(loc(prog, "u_shininess"), mi.mesh == MeshKind::kBall ? 40.0f : 64.0f);
+        gl.Uniform1f(loc(prog, "u_uv_scale"), 1.0f);
+        gl.ActiveTexture(GL_TEXTURE0);
+        gl.BindTexture(GL_TEXTURE_2D, ball_tex);
+      }
+      gl.BindVertexArray(g.vao);
+      gl.DrawElementsInstanced(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr, 1);
+    }
+  }
+
+  Image draw(const DrawList& list) {
+    const Vec3 light = list.light_dir.normalized();
+    const float aspect = static_cast<float>(opt.width) / static_cast<float>(opt.height);
+    const Mat4 view = look_at(list.camera.eye, list.camera.target, list.camera.up);
+    const Mat4 view_proj = perspective(list.camera.fov_deg, aspect, 0.05f, 400.0f) * view;
+
+    // The shadow map covers the casters' bounding sphere, seen from the sun.
+    const Vec3 center = 0.5f * (list.bounds_min + list.bounds_max);
+    const float radius = std::max(0.5f * (list.bounds_max - list.bounds_min).norm(), 0.5f);
+    const Mat4 light_view_proj =
+        ortho(radius, 0.0f, 4.0f * radius) * look_at(center + 2.0f * radius * light, center, Vec3::UnitY());
+
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_CULL_FACE);
+
+    // Shadow pass: depth of the casters from the sun.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    gl.Viewport(0, 0, opt.shadow_map, opt.shadow_map);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    gl.UseProgram(depth_prog);
+    set(depth_prog, "u_light_view_proj", light_view_proj);
+    draw_meshes(list, depth_prog, true);
+    build_impostors(list, list.camera.eye, true, light);
+    set(depth_prog, "u_model", Mat4(Mat4::Identity()));
+    gl.BindVertexArray(impostor_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impostors.size() / kImpostorFloats));
+
+    // Main pass into the multisampled framebuffer.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    gl.Viewport(0, 0, opt.width, opt.height);
+    gl.ClearColor(list.sky_horizon.x(), list.sky_horizon.y(), list.sky_horizon.z(), 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    gl.Disable(GL_DEPTH_TEST);
+    gl.UseProgram(sky_prog);
+    set(sky_prog, "u_inv_view_proj", Mat4(view_proj.inverse()));
+    set(sky_prog, "u_top", list.sky_top);
+    set(sky_prog, "u_horizon", list.sky_horizon);
+    set(sky_prog, "u_light_dir", light);
+    gl.BindVertexArray(empty_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.Enable(GL_DEPTH_TEST);
+
+    auto lit = [&](GLuint prog) {
+      gl.UseProgram(prog);
+      set(prog, "u_view_proj", view_proj);
+      set(prog, "u_light_view_proj", light_view_proj);
+      set(prog, "u_light_dir", light);
+      set(prog, "u_eye", list.camera.eye);
+      set(prog, "u_horizon", list.sky_horizon);
+      gl.ActiveTexture(GL_TEXTURE1);
+      gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
+      gl.Uniform1i(loc(prog, "u_shadow"), 1);
+      gl.Uniform1i(loc(prog, "u_texture"), 0);
+    };
+    lit(mesh_prog);
+    // Ground.
+    Mat4 ground_model = Mat4::Identity();
+    ground_model(1, 3) = list.ground_y;
+    set(mesh_prog, "u_model", ground_model);
+    set(mesh_prog, "u_normal_matrix", Mat4(Mat4::Identity()));
+    set(mesh_prog, "u_tint", Vec3(1, 1, 1));
+    gl.Uniform1i(loc(mesh_prog, "u_textured"), 1);
+    gl.Uniform1f(loc(mesh_prog, "u_shininess"), 0.0f);
+    gl.Uniform1f(loc(mesh_prog, "u_uv_scale"), 1.0f / list.ground_tile_m);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, ground_tex);
+    gl.BindVertexArray(ground.vao);
+    gl.DrawElementsInstanced(GL_TRIANGLES, ground.count, GL_UNSIGNED_INT, nullptr, 1);
+    draw_meshes(list, mesh_prog, false);
+
+    lit(impostor_prog);
+    build_impostors(list, list.camera.eye, false, light);
+    gl.BindVertexArray(impostor_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impostors.size() / kImpostorFloats));
+
+    // Resolve and read back (GL rows run bottom to top).
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+    gl.BlitFramebuffer(0, 0, opt.width, opt.height, 0, 0, opt.width, opt.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+    Image img;
+    img.width = opt.width;
+    img.height = opt.height;
+    img.rgba.resize(static_cast<std::size_t>(opt.width) * opt.height * 4);
+    std::vector<std::uint8_t> flipped(img.rgba.size());
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, opt.width, opt.height, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+    const std::size_t stride = static_cast<std::size_t>(opt.width) * 4;
+    for (int y = 0; y < opt.height; ++y)
+      std::copy_n(flipped.data() + static_cast<std::size_t>(opt.height - 1 - y) * stride, stride, img.row(y));
+    const GLenum err = gl.GetError();
+    if (err != GL_NO_ERROR) throw GlError("OpenGL error " + std::to_string(err) + " while drawing a frame");
+    return img;
+  }
+};
+
+Renderer::Renderer(const GlContext& ctx, const RenderAssets& assets, RenderOptions options)
+    : impl_(std::make_unique<Impl>(ctx, assets, options)) {}
+Renderer::~Renderer() = default;
+Image Renderer::draw(const DrawList& list) { return impl_->draw(list); }
+std::string Renderer::gl_renderer() const {
+  return reinterpret_cast<const char*>(impl_->gl.GetString(GL_RENDERER));
+}
+std::string Renderer::gl_version() const { return reinterpret_cast<const char*>(impl_->gl.GetString(GL_VERSION)); }
+
+}  // namespace swish::render

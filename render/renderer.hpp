@@ -1,0 +1,50 @@
+#pragma once
+// DrawList -> Image on a GL context: sky, textured ground, lit meshes, the
+// net's strings and knots as shaded impostors, a shadow-casting sun plus sky
+// fill, shadow mapping, 4x MSAA through a multisampled framebuffer and a
+// resolve.
+
+#include <memory>
+#include <string>
+
+#include "draw_list.hpp"
+#include "gl_context.hpp"
+#include "image.hpp"
+#include "mesh.hpp"
+
+namespace swish::render {
+
+struct RenderAssets {
+  Mesh ball;           // unit sphere
+  Mesh cylinder;       // radius 1, y from 0 to 1
+  Image ball_texture;
+  Image ground_texture;
+};
+
+struct RenderOptions {
+  int width = 1280, height = 720;
+  int samples = 4;         // MSAA samples (1: none)
+  int shadow_map = 2048;   // shadow map size, texels
+};
+
+class Renderer {
+ public:
+  // The context must be current and outlive the renderer.
+  Renderer(const GlContext& ctx, const RenderAssets& assets, RenderOptions options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws one frame and reads it back.
+  Image draw(const DrawList& list);
+
+  // GL_RENDERER and GL_VERSION of the context.
+  std::string gl_renderer() const;
+  std::string gl_version() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swish::render

@@ -1,0 +1,21 @@
+#include "scene_assets.hpp"
+
+#include "asset_import.hpp"
+#include "png_io.hpp"
+
+namespace swish::render {
+
+RenderAssets load_scene_assets(const Scene& scene) {
+  auto fail = [&](const AssetRef& ref, const std::exception& e) -> SceneError {
+    return SceneError(scene.path + ": " + ref.key + ": " + e.what());
+  };
+  RenderAssets a;
+  const SceneAssets& s = scene.assets;
+  try { a.ball = load_mesh(s.ball_mesh.path); } catch (const std::exception& e) { throw fail(s.ball_mesh, e); }
+  try { a.cylinder = load_mesh(s.frame_mesh.path); } catch (const std::exception& e) { throw fail(s.frame_mesh, e); }
+  try { a.ball_texture = read_png(s.ball_texture.path); } catch (const std::exception& e) { throw fail(s.ball_texture, e); }
+  try { a.ground_texture = read_png(s.ground_texture.path); } catch (const std::exception& e) { throw fail(s.ground_texture, e); }
+  return a;
+}
+
+}  // namespace swish::render

@@ -1,0 +1,77 @@
+#include "view.hpp"
+
+#include <Eigen/Geometry>
+
+namespace swish::render {
+
+namespace {
+
+Eigen::Vector3f f(const Eigen::Vector3d& v) { return v.cast<float>(); }
+
+// Cylinder of radius r from a to b: the unit cylinder (y from 0 to 1) scaled,
+// turned from +y onto b - a, and moved to a.
+Eigen::Matrix4f cylinder(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float r) {
+  const Eigen::Vector3f axis = b - a;
+  const float len = axis.norm();
+  const Eigen::Quaternionf q = Eigen::Quaternionf::FromTwoVectors(Eigen::Vector3f::UnitY(), axis / len);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<3, 3>(0, 0) = q.toRotationMatrix() * Eigen::Vector3f(r, len, r).asDiagonal();
+  m.block<3, 1>(0, 3) = a;
+  return m;
+}
+
+Eigen::Matrix4f sphere(const Eigen::Vector3f& c, float r, const Eigen::Matrix3f& rotation) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<3, 3>(0, 0) = rotation * r;
+  m.block<3, 1>(0, 3) = c;
+  return m;
+}
+
+}  // namespace
+
+DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
+  DrawList d;
+  d.camera.eye = f(v.eye_m);
+  d.camera.target = f(v.target_m);
+  d.camera.fov_deg = static_cast<float>(v.fov_deg);
+  d.ground_y = static_cast<float>(model.ground_y_m);
+  d.ground_tile_m = static_cast<float>(v.ground_tile_m);
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
+  auto grow = [&](const Eigen::Vector3f& p, float r) {
+    lo = lo.cwiseMin(p - Eigen::Vector3f::Constant(r));
+    hi = hi.cwiseMax(p + Eigen::Vector3f::Constant(r));
+  };
+
+  for (int k = 0; k < kSpringKinds; ++k) {
+    if (!v.draw_springs[k]) continue;
+    const SpringSet& set = model.springs[k];
+    for (std::size_t n = 0; n < set.size(); ++n)
+      d.segments.push_back({f(s.x.col(set.i[n])), f(s.x.col(set.j[n])), static_cast<float>(v.string_radius_m),
+                            f(v.string_color)});
+  }
+  for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
+    grow(f(s.x.col(p)), 0.0f);
+    if (v.draw_knots) d.knots.push_back({f(s.x.col(p)), static_cast<float>(v.knot_radius_m), f(v.knot_color)});
+  }
+  for (const Capsule& c : model.capsules) {
+    const float r = static_cast<float>(c.radius_m);
+    d.meshes.push_back({MeshKind::kCylinder, cylinder(f(c.a), f(c.b), r), f(v.frame_color), false});
+    for (const Eigen::Vector3d& end : {c.a, c.b})
+      d.meshes.push_back({MeshKind::kBall, sphere(f(end), r, Eigen::Matrix3f::Identity()), f(v.frame_color), false});
+    grow(f(c.a), r);
+    grow(f(c.b), r);
+  }
+  for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
+    const float r = static_cast<float>(model.throws[static_cast<std::size_t>(b)].radius_m);
+    const Eigen::Vector4d q = s.bq.col(b);
+    const Eigen::Matrix3f rot = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix().cast<float>();
+    d.meshes.push_back({MeshKind::kBall, sphere(f(s.bx.col(b)), r, rot), Eigen::Vector3f(1, 1, 1), true});
+    grow(f(s.bx.col(b)), r);
+  }
+  if (lo.x() > hi.x()) lo = hi = Eigen::Vector3f::Zero();
+  d.bounds_min = lo;
+  d.bounds_max = hi;
+  return d;
+}
+
+}  // namespace swish::render

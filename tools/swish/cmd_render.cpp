@@ -1,0 +1,169 @@
+// swish render SCENE -o DIR: PNG frames of the animation, and a video on request.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "frame_writer.hpp"
+#include "progress.hpp"
+#include "renderer.hpp"
+#include "scene_assets.hpp"
+#include "scene_loader.hpp"
+#include "simulation.hpp"
+#include "video.hpp"
+#include "view.hpp"
+
+namespace swish::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderArgs : SceneArgs {
+  std::string out, size = "1280x720", frames, video, gl = "osmesa";
+  double seconds = -1.0;
+  int fps = 30, samples = 4;
+  bool force = false, quiet = false;
+};
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+// "1280x720" -> {1280, 720}.
+std::pair<int, int> parse_size(const std::string& s) {
+  const auto x = s.find('x');
+  try {
+    std::size_t a = 0, b = 0;
+    const int w = std::stoi(s.substr(0, x), &a), h = std::stoi(s.substr(x + 1), &b);
+    if (x != std::string::npos && a == x && b == s.size() - x - 1 && w >= 2 && h >= 2 && w <= 16384 && h <= 16384)
+      return {w, h};
+  } catch (const std::exception&) {
+  }
+  throw SceneError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+}
+
+// "A:B" -> frames A to B inclusive; "" -> all.
+std::pair<int, int> parse_frames(const std::string& s, int total) {
+  if (s.empty()) return {0, total - 1};
+  const auto colon = s.find(':');
+  try {
+    std::size_t a = 0, b = 0;
+    const int first = std::stoi(s.substr(0, colon), &a), last = std::stoi(s.substr(colon + 1), &b);
+    if (colon != std::string::npos && a == colon && b == s.size() - colon - 1 && first >= 0 && first <= last) {
+      if (last >= total)
+        throw SceneError("--frames " + s + ": the run has frames 0:" + std::to_string(total - 1));
+      return {first, last};
+    }
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
+  }
+  throw SceneError("--frames " + s + ": expected FIRST:LAST, e.g. 0:89");
+}
+
+void prepare_output(const std::string& dir, bool force) {
+  if (fs::exists(dir)) {
+    if (!fs::is_directory(dir)) throw SceneError("-o " + dir + ": exists and is not a folder");
+    if (!fs::is_empty(dir) && !force)
+      throw SceneError("-o " + dir + ": the folder is not empty (use --force to write into it)");
+  } else {
+    fs::create_directories(dir);
+  }
+}
+
+}  // namespace
+
+Runner add_render(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Render PNG frames of a scene headless (OpenGL under OSMesa), optionally a video");
+  add_scene_args(*cmd, *a);
+  cmd->add_option("-o,--output", a->out, "Folder for frame_00000.png, ...")->required();
+  cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
+  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT")->default_val("1280x720");
+  cmd->add_option("--frames", a->frames, "Render only frames FIRST:LAST (inclusive; the simulation still runs from 0)");
+  cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
+  cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
+  cmd->add_option("--samples", a->samples, "MSAA samples (1: none)")->check(CLI::Range(1, 16))->default_val(4);
+  cmd->add_flag("--force", a->force, "Write into a folder that is not empty");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  return [a]() {
+    a->apply();
+    // Everything that can be wrong with the input is found before any work.
+    const Scene scene = load_scene(a->scene, a->set);
+    const auto [width, height] = parse_size(a->size);
+    const double seconds = a->seconds >= 0 ? a->seconds : scene.duration_s;
+    const int total = static_cast<int>(std::floor(seconds * a->fps + 1e-9)) + 1;
+    const auto [first, last] = parse_frames(a->frames, total);
+    if (!a->video.empty() && render::find_ffmpeg().empty())
+      throw SceneError("--video " + a->video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+    render::RenderAssets assets = render::load_scene_assets(scene);
+    prepare_output(a->out, a->force);
+
+    auto ctx = render::make_gl_context(render::parse_gl_backend(a->gl));
+    render::Renderer renderer(*ctx, assets, {width, height, a->samples, 2048});
+    render::FrameWriter writer(a->out, 2, 4);
+    const Model& m = scene.model;
+    State s = initial_state(m);
+    Simulation sim(m, s);
+
+    g_signal = 0;
+    auto old_int = std::signal(SIGINT, on_signal);
+    auto old_term = std::signal(SIGTERM, on_signal);
+    struct Restore {
+      void (*i)(int);
+      void (*t)(int);
+      ~Restore() {
+        std::signal(SIGINT, i);
+        std::signal(SIGTERM, t);
+      }
+    } restore{old_int, old_term};
+
+    Progress progress("render", last - first + 1, "frames");
+    const auto start = std::chrono::steady_clock::now();
+    int frame = 0, rendered = 0;
+    std::string stopped;
+    try {
+      for (frame = 0; frame <= last; ++frame) {
+        if (g_signal) {
+          stopped = g_signal == SIGINT ? "interrupted" : "terminated";
+          break;
+        }
+        sim.run_until(s, static_cast<double>(frame) / a->fps);
+        if (frame < first) continue;
+        writer.submit(frame, renderer.draw(render::make_draw_list(m, s, scene.view)));
+        ++rendered;
+        if (!a->quiet) progress.update(rendered);
+      }
+    } catch (const InstabilityError& e) {
+      progress.finish();
+      writer.finish();
+      std::cerr << "swish render: wrote " << writer.written() << " whole frames (" << first << " to "
+                << first + writer.written() - 1 << ") up to the last good state\n";
+      throw;
+    }
+    progress.finish();
+    writer.finish();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!stopped.empty()) {
+      std::cerr << "swish render: " << stopped << "; wrote " << writer.written() << " whole frames (" << first
+                << " to " << first + writer.written() - 1 << ") in " << a->out << "\n";
+      return 128 + static_cast<int>(g_signal.load());
+    }
+    std::cout << "frames      " << writer.written() << " (" << first << " to " << last << ") of " << width << " x "
+              << height << " in " << a->out << "\n";
+    std::cout << "wall        " << wall << " s (" << (wall > 0 ? rendered / wall : 0.0) << " frames/s)\n";
+    std::cout << "gl          " << renderer.gl_renderer() << ", " << renderer.gl_version() << "\n";
+    if (!a->video.empty()) {
+      render::encode_video(a->out, first, a->fps, a->video);
+      std::cout << "video       " << a->video << " (H.264, " << a->fps << " fps)\n";
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace swish::cli
