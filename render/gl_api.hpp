@@ -76,7 +76,8 @@ namespace swish::render {
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                                                 \
   X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                                                   \
   X(PFNGLREADBUFFERPROC, ReadBuffer)                                                                   \
-  X(PFNGLFINISHPROC, Finish)
+  X(PFNGLFINISHPROC, Finish)                                                                           \
+  X(PFNGLGETINTEGERVPROC, GetIntegerv)
 
 // One table of function pointers, loaded from a context.
 struct Gl {

@@ -327,7 +327,8 @@ struct Renderer::Impl {
   }
 
   void framebuffers() {
-    const int w = opt.width, h = opt.height, samples = std::max(1, opt.samples);
+    // 0 asks for no multisampling; 1 would be rounded up (llvmpipe gives 4).
+    const int w = opt.width, h = opt.height, samples = opt.samples <= 1 ? 0 : opt.samples;
     gl.GenFramebuffers(1, &msaa_fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
     gl.GenRenderbuffers(1, &msaa_color);
@@ -340,6 +341,7 @@ struct Renderer::Impl {
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw GlError("the multisampled framebuffer is incomplete (" + std::to_string(w) + " x " + std::to_string(h) + ")");
+
     gl.GenFramebuffers(1, &resolve_fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     gl.GenRenderbuffers(1, &resolve_color);
@@ -450,6 +452,7 @@ struct Renderer::Impl {
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.Disable(GL_CULL_FACE);
+    gl.Enable(GL_MULTISAMPLE);
 
     // Shadow pass: depth of the casters from the sun.
     gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);

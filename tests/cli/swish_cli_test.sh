@@ -52,4 +52,36 @@ contains err "--set net.stifness=1: unknown key"
 expect 2 "unknown option" -- "$swish" simulate "$src/scenes/basket.toml" --bogus
 expect 2 "no subcommand" -- "$swish"
 expect 2 "bad trace" -- "$swish" simulate "$src/scenes/basket.toml" --csv "$tmp/x.csv" --trace ball:99
+# Rendering: whole frames, a refused folder, clear asset errors, video, Ctrl-C.
+basket="$src/scenes/basket.toml"
+expect 0 "render 7 small frames" -- "$swish" render "$basket" -o "$tmp/frames" --seconds 0.2 --size 64x36 -q
+[ "$(ls "$tmp/frames" | grep -c '^frame_0000[0-6].png$')" -eq 7 ] || { echo "FAIL: expected frame_00000..6"; ls "$tmp/frames"; fail=1; }
+[ -z "$(ls "$tmp/frames" | grep -v '^frame_.*png$')" ] || { echo "FAIL: stray files in the frames folder"; fail=1; }
+expect 2 "refuse a non-empty folder" -- "$swish" render "$basket" -o "$tmp/frames" --seconds 0.1 --size 64x36 -q
+contains err "not empty (use --force"
+expect 0 "--force writes into it" -- "$swish" render "$basket" -o "$tmp/frames" --seconds 0.1 --size 64x36 -q --force
+expect 2 "a missing asset names the file and the key" -- "$swish" render "$basket" -o "$tmp/f2" --size 64x36 --set render.ball_mesh=nope.obj
+contains err "render.ball_mesh"
+contains err "nope.obj"
+[ ! -e "$tmp/f2" ] || { echo "FAIL: bad input created the output folder"; fail=1; }
+expect 2 "bad size" -- "$swish" render "$basket" -o "$tmp/f3" --size 64by36
+contains err "expected WIDTHxHEIGHT"
+expect 2 "bad frame range" -- "$swish" render "$basket" -o "$tmp/f3" --seconds 0.1 --frames 2:99
+expect 0 "render a video" -- "$swish" render "$basket" -o "$tmp/fv" --seconds 0.2 --size 66x38 -q --video "$tmp/v.mp4"
+n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height,pix_fmt -of csv=p=0 "$tmp/v.mp4")
+[ "$n" = "66,38,yuv420p,7" ] || { echo "FAIL: video stream is '$n', expected 66,38,yuv420p,7"; fail=1; }
+expect 1 "an unstable render stops at the last good state" -- "$swish" render "$basket" -o "$tmp/fu" --size 64x36 -q --set net.structural.damper_n_s_m=150
+contains err "up to the last good state"
+contains err "Likely cause"
+[ -z "$(ls "$tmp/fu" | grep part)" ] || { echo "FAIL: half frames left"; fail=1; }
+"$swish" render "$basket" -o "$tmp/fi" --seconds 30 --size 320x180 -q >"$tmp/out" 2>"$tmp/err" &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid
+rc=$?
+[ $rc -eq 130 ] || { echo "FAIL: Ctrl-C exit $rc, expected 130"; cat "$tmp/err"; fail=1; }
+contains err "interrupted; wrote"
+[ -z "$(ls "$tmp/fi" | grep part)" ] || { echo "FAIL: Ctrl-C left half frames"; fail=1; }
+echo "ok: Ctrl-C after $(ls "$tmp/fi" | wc -l) whole frames"
 exit $fail

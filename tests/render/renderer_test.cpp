@@ -1,0 +1,164 @@
+// The renderer on real contexts and real assets, with scenes whose picture
+// is known in outline: sky above, ground below, a ball in the middle, its
+// shadow under it; OSMesa and EGL drawing the same pixels.
+
+#include "renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "asset_import.hpp"
+#include "png_io.hpp"
+
+namespace swish::render {
+namespace {
+
+const std::string kAssets = std::string(SWISH_SOURCE_DIR) + "/assets/";
+
+RenderAssets assets() {
+  return {load_mesh(kAssets + "ball.obj"), load_mesh(kAssets + "cylinder.obj"), read_png(kAssets + "ball.png"),
+          read_png(kAssets + "ground.png")};
+}
+
+struct Rgb {
+  int r, g, b;
+  int luma() const { return (299 * r + 587 * g + 114 * b) / 1000; }
+};
+Rgb at(const Image& img, int x, int y) {
+  const std::uint8_t* p = img.row(y) + 4 * x;
+  return {p[0], p[1], p[2]};
+}
+
+Image draw(const DrawList& list, GlBackend backend = GlBackend::kOsmesa, int samples = 4, int w = 160, int h = 120) {
+  auto ctx = make_gl_context(backend);
+  Renderer r(*ctx, assets(), {w, h, samples, 1024});
+  return r.draw(list);
+}
+
+DrawList level_view() {
+  DrawList d;
+  d.camera.eye = {0, 0, 8};
+  d.camera.target = {0, 0, 0};
+  d.ground_y = -1.0f;
+  return d;
+}
+
+MeshInstance ball_at(const Eigen::Vector3f& c, float r) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<3, 3>(0, 0) *= r;
+  m.block<3, 1>(0, 3) = c;
+  return {MeshKind::kBall, m, Eigen::Vector3f(1, 1, 1), true};
+}
+
+TEST(Renderer, SkyAboveGroundBelow) {
+  const Image img = draw(level_view());
+  const Rgb sky = at(img, 80, 2), ground = at(img, 80, 117);
+  EXPECT_GT(sky.b, sky.r) << "sky " << sky.r << " " << sky.g << " " << sky.b;
+  EXPECT_GT(ground.g, ground.r) << "ground " << ground.r << " " << ground.g << " " << ground.b;
+  EXPECT_GT(ground.g, ground.b);
+}
+
+TEST(Renderer, ABallCoversTheCentre) {
+  DrawList d = level_view();
+  d.meshes.push_back(ball_at({0, 0, 0}, 1.0f));
+  d.bounds_min = {-1, -1, -1};
+  d.bounds_max = {1, 1, 1};
+  const Image with = draw(d), without = draw(level_view());
+  // Over the middle 20 x 20 pixels the orange and white panels (and dark
+  // seams) are far from the pale blue-white horizon behind the ball.
+  long diff = 0;
+  for (int y = 50; y < 70; ++y)
+    for (int x = 70; x < 90; ++x) {
+      const Rgb c = at(with, x, y), bare = at(without, x, y);
+      diff += std::abs(c.r - bare.r) + std::abs(c.g - bare.g) + std::abs(c.b - bare.b);
+    }
+  EXPECT_GT(diff / 400, 60);
+  // The corners are still sky and ground.
+  EXPECT_EQ(at(with, 2, 2).b, at(without, 2, 2).b);
+}
+
+TEST(Renderer, ABallCastsItsShadowOnTheGround) {
+  DrawList bare;
+  bare.camera.eye = {0, 6, 6};
+  bare.camera.target = {0, -1, 0};
+  bare.light_dir = {0, 1, 0};  // sun overhead: the shadow is right below the ball
+  bare.ground_y = -1.0f;
+  DrawList with = bare;
+  with.meshes.push_back(ball_at({2.5f, 0.5f, 0}, 0.6f));
+  with.bounds_min = {1.9f, -0.1f, -0.6f};
+  with.bounds_max = {3.1f, 1.1f, 0.6f};
+  const Image a = draw(bare), b = draw(with);
+  int shadow = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const Rgb pa = at(a, x, y), pb = at(b, x, y);
+      // Darker ground that is still ground-coloured: shadow, not ball.
+      if (pb.luma() < pa.luma() - 30 && pb.g > pb.r && pb.g > pb.b) ++shadow;
+    }
+  EXPECT_GT(shadow, 60);
+}
+
+TEST(Renderer, OsmesaAndEglDrawTheSamePixels) {
+  DrawList d = level_view();
+  d.meshes.push_back(ball_at({0.3f, 0, 0}, 1.0f));
+  d.segments.push_back({{-2, -0.5f, 1}, {2, 0.8f, 1}, 0.05f, {0.9f, 0.9f, 0.9f}});
+  d.knots.push_back({{-1, 1, 1}, 0.1f, {0.8f, 0.2f, 0.1f}});
+  const Image o = draw(d, GlBackend::kOsmesa);
+  Image e;
+  try {
+    e = draw(d, GlBackend::kEgl);
+  } catch (const GlError& err) {
+    GTEST_SKIP() << "no EGL here: " << err.what();
+  }
+  ASSERT_EQ(o.rgba.size(), e.rgba.size());
+  EXPECT_TRUE(o.rgba == e.rgba);
+}
+
+TEST(Renderer, MultisamplingAddsEdgeShades) {
+  DrawList d = level_view();
+  d.meshes.push_back(ball_at({0, 0, 0}, 1.0f));
+  auto shades = [](const Image& img) {
+    std::set<std::uint32_t> s;
+    for (std::size_t k = 0; k < img.rgba.size(); k += 4)
+      s.insert(std::uint32_t(img.rgba[k]) << 16 | std::uint32_t(img.rgba[k + 1]) << 8 | img.rgba[k + 2]);
+    return s.size();
+  };
+  EXPECT_GT(shades(draw(d, GlBackend::kOsmesa, 4)), shades(draw(d, GlBackend::kOsmesa, 1)));
+}
+
+TEST(PngIo, RoundTripIsExactAndLeavesNoPartFile) {
+  Image img;
+  img.width = 37;
+  img.height = 11;
+  img.rgba.resize(37 * 11 * 4);
+  for (std::size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = static_cast<std::uint8_t>((k * 7919) % 256);
+  const std::string path = testing::TempDir() + "/swish_roundtrip.png";
+  write_png(path, img);
+  EXPECT_FALSE(std::filesystem::exists(path + ".part"));
+  const Image back = read_png(path);
+  EXPECT_EQ(back.width, 37);
+  EXPECT_EQ(back.height, 11);
+  EXPECT_TRUE(back.rgba == img.rgba);
+  std::filesystem::remove(path);
+}
+
+TEST(AssetImport, MissingAndBrokenMeshesAreClearErrors) {
+  EXPECT_THROW(load_mesh("/nonexistent/ball.obj"), std::runtime_error);
+  const std::string bad = testing::TempDir() + "/swish_bad.obj";
+  { std::ofstream(bad) << "this is not a mesh\n"; }
+  try {
+    load_mesh(bad);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos);
+  }
+  const Mesh ball = load_mesh(kAssets + "ball.obj");
+  EXPECT_GT(ball.index.size(), 3000u);
+  EXPECT_EQ(ball.uv.size() / 2, ball.vertices());
+}
+
+}  // namespace
+}  // namespace swish::render
