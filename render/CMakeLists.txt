@@ -17,7 +17,9 @@ add_library(swish_render STATIC
   png_io.cpp
   scene_assets.cpp
   frame_writer.cpp
-  video.cpp)
+  video.cpp
+  frame_loop.cpp
+  image_compare.cpp)
 target_include_directories(swish_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swish_render PUBLIC swish_engine swish_scene
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL assimp::assimp PNG::PNG Threads::Threads swish_flags)

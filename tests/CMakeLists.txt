@@ -22,3 +22,22 @@ gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
 # The command line: exit codes, messages, nothing written on bad input.
 add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
+
+# Snapshot tests: the project's own frames against baselines in
+# tests/snapshots (update them with SWISH_UPDATE_SNAPSHOTS=1 ctest -R snapshot).
+set(SNAP ${CMAKE_CURRENT_SOURCE_DIR}/snapshots)
+set(REPORTS ${CMAKE_BINARY_DIR}/snapshot-reports)
+set(BASKET ${PROJECT_SOURCE_DIR}/scenes/basket.toml)
+add_test(NAME snapshot.basket COMMAND swish snapshot ${BASKET} --baseline ${SNAP}/basket --frames 4,7,150
+         --report ${REPORTS}/basket)
+foreach(kind structural shear bending)
+  add_test(NAME snapshot.${kind}_alone COMMAND swish snapshot ${BASKET} --baseline ${SNAP}/${kind} --frames 0
+           --report ${REPORTS}/${kind} --set render.draw_structural=false --set render.draw_knots=false
+           --set render.draw_${kind}=true --set camera.eye_m=[5.5,3.5,5.5])
+endforeach()
+# The comparison can fail: a camera moved by 20 cm must be reported (exit 4).
+add_test(NAME snapshot.reports_a_moved_camera COMMAND bash -c
+         "$<TARGET_FILE:swish> snapshot ${BASKET} --baseline ${SNAP}/basket --frames 4 --report ${REPORTS}/moved --set camera.eye_m=[8.2,6,8]; test $? -eq 4 && test -f ${REPORTS}/moved/frame_00004.png")
+# Snapshot tests run the real binary one after another (they share the report folder).
+set_tests_properties(snapshot.basket snapshot.structural_alone snapshot.shear_alone snapshot.bending_alone
+                     snapshot.reports_a_moved_camera PROPERTIES RUN_SERIAL FALSE)

@@ -3,6 +3,7 @@ add_executable(swish
   swish/cmd_check.cpp
   swish/cmd_simulate.cpp
   swish/cmd_render.cpp
+  swish/cmd_snapshot.cpp
   swish/progress.cpp
   swish/report.cpp)
 target_include_directories(swish PRIVATE swish)

@@ -8,14 +8,13 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "frame_loop.hpp"
 #include "frame_writer.hpp"
 #include "progress.hpp"
 #include "renderer.hpp"
 #include "scene_assets.hpp"
 #include "scene_loader.hpp"
-#include "simulation.hpp"
 #include "video.hpp"
-#include "view.hpp"
 
 namespace swish::cli {
 
@@ -32,19 +31,6 @@ struct RenderArgs : SceneArgs {
 
 std::atomic<int> g_signal{0};
 extern "C" void on_signal(int sig) { g_signal = sig; }
-
-// "1280x720" -> {1280, 720}.
-std::pair<int, int> parse_size(const std::string& s) {
-  const auto x = s.find('x');
-  try {
-    std::size_t a = 0, b = 0;
-    const int w = std::stoi(s.substr(0, x), &a), h = std::stoi(s.substr(x + 1), &b);
-    if (x != std::string::npos && a == x && b == s.size() - x - 1 && w >= 2 && h >= 2 && w <= 16384 && h <= 16384)
-      return {w, h};
-  } catch (const std::exception&) {
-  }
-  throw SceneError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x720");
-}
 
 // "A:B" -> frames A to B inclusive; "" -> all.
 std::pair<int, int> parse_frames(const std::string& s, int total) {
@@ -107,10 +93,6 @@ Runner add_render(CLI::App& app) {
     auto ctx = render::make_gl_context(render::parse_gl_backend(a->gl));
     render::Renderer renderer(*ctx, assets, {width, height, a->samples, 2048});
     render::FrameWriter writer(a->out, 2, 4);
-    const Model& m = scene.model;
-    State s = initial_state(m);
-    Simulation sim(m, s);
-
     g_signal = 0;
     auto old_int = std::signal(SIGINT, on_signal);
     auto old_term = std::signal(SIGTERM, on_signal);
@@ -125,20 +107,18 @@ Runner add_render(CLI::App& app) {
 
     Progress progress("render", last - first + 1, "frames");
     const auto start = std::chrono::steady_clock::now();
-    int frame = 0, rendered = 0;
-    std::string stopped;
+    std::vector<int> frames;
+    for (int k = first; k <= last; ++k) frames.push_back(k);
+    int rendered = 0;
     try {
-      for (frame = 0; frame <= last; ++frame) {
-        if (g_signal) {
-          stopped = g_signal == SIGINT ? "interrupted" : "terminated";
-          break;
-        }
-        sim.run_until(s, static_cast<double>(frame) / a->fps);
-        if (frame < first) continue;
-        writer.submit(frame, renderer.draw(render::make_draw_list(m, s, scene.view)));
-        ++rendered;
-        if (!a->quiet) progress.update(rendered);
-      }
+      render::render_frames(
+          scene, renderer, a->fps, frames,
+          [&](int k, render::Image img) {
+            writer.submit(k, std::move(img));
+            ++rendered;
+            if (!a->quiet) progress.update(rendered);
+          },
+          [] { return g_signal == 0; });
     } catch (const InstabilityError& e) {
       progress.finish();
       writer.finish();
@@ -146,6 +126,7 @@ Runner add_render(CLI::App& app) {
                 << first + writer.written() - 1 << ") up to the last good state\n";
       throw;
     }
+    const std::string stopped = g_signal == 0 ? "" : (g_signal == SIGINT ? "interrupted" : "terminated");
     progress.finish();
     writer.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -13,6 +13,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitUnstable = 1;   // the stability monitor stopped the run
 inline constexpr int kExitBadInput = 2;   // bad scene, option or file; nothing produced
 inline constexpr int kExitFailure = 3;    // the run failed for another reason (I/O)
+inline constexpr int kExitSnapshotsDiffer = 4;  // swish snapshot: a frame differs from its baseline
 
 // Options every subcommand that reads a scene has.
 struct SceneArgs {
@@ -29,5 +30,9 @@ using Runner = std::function<int()>;
 Runner add_check(CLI::App& app);
 Runner add_simulate(CLI::App& app);
 Runner add_render(CLI::App& app);
+Runner add_snapshot(CLI::App& app);
+
+// "1280x720" -> {1280, 720}; throws SceneError naming --size.
+std::pair<int, int> parse_size(const std::string& s);
 
 }  // namespace swish::cli

@@ -19,6 +19,18 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args) {
       ->check(CLI::NonNegativeNumber);
 }
 
+std::pair<int, int> parse_size(const std::string& s) {
+  const auto x = s.find('x');
+  try {
+    std::size_t a = 0, b = 0;
+    const int w = std::stoi(s.substr(0, x), &a), h = std::stoi(s.substr(x + 1), &b);
+    if (x != std::string::npos && a == x && b == s.size() - x - 1 && w >= 2 && h >= 2 && w <= 16384 && h <= 16384)
+      return {w, h};
+  } catch (const std::exception&) {
+  }
+  throw SceneError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+}
+
 void SceneArgs::apply() const {
   if (threads > 0) swish::set_thread_count(threads);
 }
@@ -31,7 +43,7 @@ int main(int argc, char** argv) {
   app.name("swish");
   app.require_subcommand(1);
   app.set_version_flag("--version", "swish 0.1.0");
-  app.footer("Exit status: 0 ok, 1 stopped by the stability monitor, 2 bad input, 3 other failure.");
+  app.footer("Exit status: 0 ok, 1 stopped by the stability monitor, 2 bad input, 3 other failure, 4 snapshots differ, 130 interrupted.");
   std::map<CLI::App*, Runner> runners;
   auto add = [&](Runner (*f)(CLI::App&)) {
     Runner r = f(app);
@@ -40,6 +52,7 @@ int main(int argc, char** argv) {
   add(add_check);
   add(add_simulate);
   add(add_render);
+  add(add_snapshot);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

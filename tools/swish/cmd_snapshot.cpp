@@ -1,0 +1,189 @@
+// swish snapshot SCENE --baseline DIR: render chosen frames and compare each
+// with its stored baseline (or accepted alternatives), or update them.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "frame_loop.hpp"
+#include "frame_writer.hpp"
+#include "image_compare.hpp"
+#include "png_io.hpp"
+#include "renderer.hpp"
+#include "scene_assets.hpp"
+#include "scene_loader.hpp"
+
+namespace swish::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SnapshotArgs : SceneArgs {
+  std::string baseline, frames = "0", size = "320x180", report, gl = "osmesa";
+  int fps = 30;
+  bool update = false;
+  double channel = render::Tolerance{}.channel, fraction = render::Tolerance{}.fraction;
+};
+
+// "0,15,40:45" -> {0, 15, 40, 41, ..., 45}, sorted, unique.
+std::vector<int> parse_frame_list(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string part;
+  auto bad = [&] { return SceneError("--frames " + s + ": expected frame numbers and ranges, e.g. 0,15,40:45"); };
+  while (std::getline(in, part, ',')) {
+    const auto colon = part.find(':');
+    try {
+      std::size_t used = 0;
+      if (colon == std::string::npos) {
+        const int k = std::stoi(part, &used);
+        if (used != part.size() || k < 0) throw bad();
+        out.push_back(k);
+      } else {
+        std::size_t u2 = 0;
+        const int a = std::stoi(part.substr(0, colon), &used), b = std::stoi(part.substr(colon + 1), &u2);
+        if (used != colon || u2 != part.size() - colon - 1 || a < 0 || b < a) throw bad();
+        for (int k = a; k <= b; ++k) out.push_back(k);
+      }
+    } catch (const std::logic_error&) {
+      throw bad();
+    }
+  }
+  if (out.empty()) throw bad();
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// DIR/frame_00015.png, then the accepted alternatives DIR/frame_00015_1.png, _2, ...
+std::vector<std::string> baselines_of(const std::string& dir, int k) {
+  std::vector<std::string> out;
+  const std::string main = render::frame_path(dir, k);
+  if (fs::exists(main)) out.push_back(main);
+  const std::string stem = main.substr(0, main.size() - 4);
+  for (int alt = 1; fs::exists(stem + "_" + std::to_string(alt) + ".png"); ++alt)
+    out.push_back(stem + "_" + std::to_string(alt) + ".png");
+  return out;
+}
+
+std::pair<std::string, std::string> read_renderer_file(const std::string& dir) {
+  std::ifstream in(dir + "/renderer.txt");
+  std::string line, renderer, version;
+  while (std::getline(in, line)) {
+    if (line.rfind("GL_RENDERER: ", 0) == 0) renderer = line.substr(13);
+    if (line.rfind("GL_VERSION: ", 0) == 0) version = line.substr(12);
+  }
+  return {renderer, version};
+}
+
+std::string percent(double f) {
+  std::ostringstream o;
+  o << std::setprecision(3) << 100.0 * f << "%";
+  return o.str();
+}
+
+}  // namespace
+
+Runner add_snapshot(CLI::App& app) {
+  auto a = std::make_shared<SnapshotArgs>();
+  CLI::App* cmd = app.add_subcommand("snapshot", "Compare rendered frames with stored baselines, or update them");
+  add_scene_args(*cmd, *a);
+  cmd->add_option("--baseline", a->baseline, "Folder of baseline frames (frame_00015.png, alternatives frame_00015_1.png, ...)")
+      ->required();
+  cmd->add_option("--frames", a->frames, "Frames to check, e.g. 0,15,40:45")->default_val("0");
+  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT")->default_val("320x180");
+  cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
+  cmd->add_flag("--update", a->update, "Rewrite the baselines (also SWISH_UPDATE_SNAPSHOTS=1)");
+  cmd->add_option("--report", a->report, "Where failed frames' expected | actual | difference images go (default: BASELINE.report)");
+  cmd->add_option("--tolerance", a->channel, "Per-channel tolerance, 0..1 of full scale")->check(CLI::Range(0.0, 1.0))
+      ->default_val(render::Tolerance{}.channel);
+  cmd->add_option("--max-fraction", a->fraction, "Largest fraction of pixels allowed beyond the tolerance")
+      ->check(CLI::Range(0.0, 1.0))->default_val(render::Tolerance{}.fraction);
+  cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
+  return [a]() {
+    a->apply();
+    const Scene scene = load_scene(a->scene, a->set);
+    const auto [width, height] = parse_size(a->size);
+    const std::vector<int> frames = parse_frame_list(a->frames);
+    const char* env = std::getenv("SWISH_UPDATE_SNAPSHOTS");
+    const bool update = a->update || (env && std::string(env) == "1");
+    if (!update && !fs::is_directory(a->baseline))
+      throw SceneError("--baseline " + a->baseline + ": no such folder (run with --update to make the baselines)");
+    render::RenderAssets assets = render::load_scene_assets(scene);
+    auto ctx = render::make_gl_context(render::parse_gl_backend(a->gl));
+    render::Renderer renderer(*ctx, assets, {width, height, 4, 2048});
+    const render::Tolerance tol{a->channel, a->fraction};
+    const std::string report = a->report.empty() ? a->baseline + ".report" : a->report;
+
+    const auto [made_renderer, made_version] = read_renderer_file(a->baseline);
+    const std::string now_renderer = renderer.gl_renderer(), now_version = renderer.gl_version();
+    if (!update && (!made_renderer.empty() || !made_version.empty()) &&
+        (made_renderer != now_renderer || made_version != now_version))
+      std::cout << "note: the baselines were made by " << made_renderer << ", " << made_version << "; this is "
+                << now_renderer << ", " << now_version << "\n";
+
+    int failed = 0;
+    if (update) fs::create_directories(a->baseline);
+    render::render_frames(scene, renderer, a->fps, frames, [&](int k, render::Image img) {
+      const std::string name = "frame " + std::to_string(k);
+      if (update) {
+        render::write_png(render::frame_path(a->baseline, k), img);
+        std::cout << name << ": baseline written\n";
+        return;
+      }
+      const std::vector<std::string> candidates = baselines_of(a->baseline, k);
+      if (candidates.empty()) {
+        ++failed;
+        std::cout << name << ": FAIL no baseline " << render::frame_path(a->baseline, k)
+                  << " (run with --update to make it)\n";
+        return;
+      }
+      render::Comparison best;
+      std::string best_path;
+      render::Image best_image;
+      for (const std::string& path : candidates) {
+        render::Image expected = render::read_png(path);
+        const render::Comparison c = render::compare(expected, img, tol);
+        if (best_path.empty() || (c.same_size && (!best.same_size || c.fraction_beyond < best.fraction_beyond))) {
+          best = c;
+          best_path = path;
+          best_image = std::move(expected);
+        }
+        if (c.pass) break;
+      }
+      const std::string against = fs::path(best_path).filename().string();
+      if (best.pass) {
+        std::cout << name << ": ok against " << against << " (" << percent(best.fraction_beyond) << " of pixels beyond "
+                  << tol.channel << ", max difference " << best.max_diff << ")\n";
+        return;
+      }
+      ++failed;
+      fs::create_directories(report);
+      const std::string out = render::frame_path(report, k);
+      render::write_png(out, render::side_by_side(best_image, img, tol));
+      if (!best.same_size)
+        std::cout << name << ": FAIL size " << img.width << "x" << img.height << " against " << against << "'s "
+                  << best_image.width << "x" << best_image.height << "; expected | actual | difference in " << out << "\n";
+      else
+        std::cout << name << ": FAIL " << percent(best.fraction_beyond) << " of pixels beyond " << tol.channel
+                  << " (at most " << percent(tol.fraction) << " allowed), max difference " << best.max_diff
+                  << " against " << against << "; expected | actual | difference in " << out << "\n";
+    });
+    if (update) {
+      std::ofstream info(a->baseline + "/renderer.txt");
+      info << "GL_RENDERER: " << now_renderer << "\nGL_VERSION: " << now_version << "\n";
+      return kExitOk;
+    }
+    std::cout << (failed ? std::to_string(failed) + " of " : "all ") << frames.size() << " frames "
+              << (failed ? "differ" : "match") << "\n";
+    return failed ? kExitSnapshotsDiffer : kExitOk;
+  };
+}
+
+}  // namespace swish::cli
