@@ -17,7 +17,7 @@ enum class MeshKind { kBall, kCylinder };
 struct MeshInstance {
   MeshKind mesh;
   Eigen::Matrix4f model;               // object to world
-  Eigen::Vector3f tint{1.0f, 1.0f, 1.0f};  // multiplies the texture (balls) or is the colour
+  Eigen::Vector3f tint{1.0f, 1.0f, 1.0f};  // sRGB; multiplies the texture (balls) or is the colour
   bool textured = false;
 };
 

@@ -1,6 +1,7 @@
 #include "png_io.hpp"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -63,11 +64,14 @@ void write_png(const std::string& path, const Image& img) {
       throw std::runtime_error(tmp + ": writing the PNG failed (disk full?)");
     }
     png_init_io(png, file.f);
+    // Frames are opaque: RGB, a quarter fewer bytes to compress than RGBA.
     png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
-                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, 1);
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_filter(png, 0, PNG_FILTER_SUB);
+    png_set_compression_level(png, 1);
+    png_set_compression_strategy(png, Z_RLE);
     png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows are RGBA in memory; the alpha byte is dropped
     for (int y = 0; y < img.height; ++y) rows[static_cast<std::size_t>(y)] = img.row(y);
     png_write_image(png, const_cast<png_bytepp>(rows.data()));
     png_write_end(png, nullptr);

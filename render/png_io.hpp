@@ -12,8 +12,9 @@ namespace swish::render {
 Image read_png(const std::string& path);
 
 // Writes `path` whole: encoded into "<path>.part" then renamed, so a reader
-// never sees half a frame under the final name. Compression level 1 with the
-// SUB filter: about 4x faster than libpng's defaults for a few % more bytes.
+// never sees half a frame under the final name. As RGB (frames are opaque),
+// the SUB filter and zlib's RLE strategy at level 1: several times faster
+// than libpng's defaults for somewhat larger files.
 void write_png(const std::string& path, const Image& image);
 
 }  // namespace swish::render

@@ -27,6 +27,12 @@ struct RenderOptions {
   int shadow_map = 2048;   // shadow map size, texels
 };
 
+// Where a frame's time went, ms.
+struct FrameTimings {
+  double draw_ms = 0.0;      // issuing and finishing the GL work (shadow pass, main pass, resolve)
+  double readback_ms = 0.0;  // glReadPixels and the row flip
+};
+
 class Renderer {
  public:
   // The context must be current and outlive the renderer.
@@ -36,7 +42,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws one frame and reads it back.
-  Image draw(const DrawList& list);
+  Image draw(const DrawList& list, FrameTimings* timings = nullptr);
 
   // GL_RENDERER and GL_VERSION of the context.
   std::string gl_renderer() const;

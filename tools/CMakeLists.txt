@@ -18,3 +18,8 @@ if(SWISH_BUILD_BENCHMARKS)
   target_compile_definitions(swish_bench PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(swish_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+
+add_executable(swish_render_bench bench/render_bench.cpp)
+target_link_libraries(swish_render_bench PRIVATE swish_render swish_flags)
+target_compile_definitions(swish_render_bench PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(swish_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

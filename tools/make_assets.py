@@ -63,7 +63,7 @@ def ground_pixel(x, y, n=256):
     h = ((h ^ (h >> 13)) * 1274126177) & 0xffffffff
     noise = (h & 0xff) / 255.0
     # A faint mowing stripe every tile, so the eye can read distance.
-    g = 0.82 + 0.18 * noise
+    g = 0.92 + 0.08 * noise
     if x < 3 or y < 3: g *= 1.18
     return (min(255, int(88 * g)), min(255, int(128 * g)), min(255, int(68 * g)))
 

@@ -134,7 +134,8 @@ TEST(PngIo, RoundTripIsExactAndLeavesNoPartFile) {
   img.width = 37;
   img.height = 11;
   img.rgba.resize(37 * 11 * 4);
-  for (std::size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = static_cast<std::uint8_t>((k * 7919) % 256);
+  // Frames are opaque: alpha is not stored, and reads back as 255.
+  for (std::size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = k % 4 == 3 ? 255 : static_cast<std::uint8_t>((k * 7919) % 256);
   const std::string path = testing::TempDir() + "/swish_roundtrip.png";
   write_png(path, img);
   EXPECT_FALSE(std::filesystem::exists(path + ".part"));

@@ -1,0 +1,94 @@
+// Per-frame milliseconds of the render pipeline for the reference basket at
+// 1280 x 720 with shadows and 4x MSAA: simulation, view, drawing, read-back
+// and PNG encoding, and frames per second end to end (frames simulated,
+// drawn and written by the PNG pool, as swish render does).
+//
+//   build/swish_render_bench [frames=90] [WIDTHxHEIGHT] [samples=4] [shadow map=2048]
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "frame_writer.hpp"
+#include "png_io.hpp"
+#include "renderer.hpp"
+#include "scene_assets.hpp"
+#include "scene_loader.hpp"
+#include "simulation.hpp"
+#include "view.hpp"
+
+using namespace swish;
+using Clock = std::chrono::steady_clock;
+
+static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 90;
+  int w = 1280, h = 720;
+  if (argc > 2) std::sscanf(argv[2], "%dx%d", &w, &h);
+  const int samples = argc > 3 ? std::atoi(argv[3]) : 4, shadow = argc > 4 ? std::atoi(argv[4]) : 2048;
+  const Scene scene = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/basket.toml");
+  auto ctx = render::make_gl_context(render::GlBackend::kOsmesa);
+  render::Renderer renderer(*ctx, render::load_scene_assets(scene), {w, h, samples, shadow});
+  const int fps = 30;
+
+  // Warm-up: llvmpipe compiles its shader variants on first use.
+  {
+    State w0 = initial_state(scene.model);
+    for (int k = 0; k < 3; ++k) renderer.draw(render::make_draw_list(scene.model, w0, scene.view));
+  }
+  // Stage by stage, one frame at a time.
+  State s = initial_state(scene.model);
+  Simulation sim(scene.model, s);
+  double sim_ms = 0, view_ms = 0, draw_ms = 0, read_ms = 0, png_ms = 0;
+  const std::string tmp = (std::filesystem::temp_directory_path() / "swish_render_bench.png").string();
+  for (int k = 0; k < frames; ++k) {
+    const auto t0 = Clock::now();
+    sim.run_until(s, static_cast<double>(k) / fps);
+    const auto t1 = Clock::now();
+    const render::DrawList list = render::make_draw_list(scene.model, s, scene.view);
+    const auto t2 = Clock::now();
+    render::FrameTimings ft;
+    const render::Image img = renderer.draw(list, &ft);
+    const auto t3 = Clock::now();
+    render::write_png(tmp, img);
+    const auto t4 = Clock::now();
+    sim_ms += ms(t0, t1);
+    view_ms += ms(t1, t2);
+    draw_ms += ft.draw_ms;
+    read_ms += ft.readback_ms;
+    png_ms += ms(t3, t4);
+  }
+  std::filesystem::remove(tmp);
+
+  // End to end: the PNG pool encodes while the next frames simulate and draw.
+  const std::string dir = (std::filesystem::temp_directory_path() / "swish_render_bench_frames").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  State e = initial_state(scene.model);
+  Simulation sim2(scene.model, e);
+  const auto start = Clock::now();
+  {
+    render::FrameWriter writer(dir, 2, 4);
+    for (int k = 0; k < frames; ++k) {
+      sim2.run_until(e, static_cast<double>(k) / fps);
+      writer.submit(k, renderer.draw(render::make_draw_list(scene.model, e, scene.view)));
+    }
+    writer.finish();
+  }
+  const double total = ms(start, Clock::now());
+  std::filesystem::remove_all(dir);
+
+  std::printf("render bench: reference basket, %d frames of %d x %d, %dx MSAA, %d shadow map, %s\n", frames, w, h,
+              samples, shadow, renderer.gl_renderer().c_str());
+  std::printf("  simulation   %7.2f ms/frame (%d steps of %g s)\n", sim_ms / frames,
+              static_cast<int>(1.0 / fps / scene.model.dt_s), scene.model.dt_s);
+  std::printf("  view         %7.2f ms/frame\n", view_ms / frames);
+  std::printf("  drawing      %7.2f ms/frame\n", draw_ms / frames);
+  std::printf("  read-back    %7.2f ms/frame\n", read_ms / frames);
+  std::printf("  PNG encoding %7.2f ms/frame (one thread)\n", png_ms / frames);
+  std::printf("  end to end   %7.2f frames/s (%.1f ms/frame; PNG pool of 2 threads)\n", frames * 1000.0 / total,
+              total / frames);
+  return 0;
+}
