@@ -70,6 +70,9 @@ expect 2 "bad frame range" -- "$swish" render "$basket" -o "$tmp/f3" --seconds 0
 expect 0 "render a video" -- "$swish" render "$basket" -o "$tmp/fv" --seconds 0.2 --size 66x38 -q --video "$tmp/v.mp4"
 n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height,pix_fmt -of csv=p=0 "$tmp/v.mp4")
 [ "$n" = "66,38,yuv420p,7" ] || { echo "FAIL: video stream is '$n', expected 66,38,yuv420p,7"; fail=1; }
+expect 2 "--video without ffmpeg is a clear error before any work" -- env PATH=/nonexistent "$swish" render "$basket" -o "$tmp/fnf" --size 64x36 --video "$tmp/nf.mp4"
+contains err "needs the ffmpeg program"
+[ ! -e "$tmp/fnf" ] || { echo "FAIL: the output folder was made before the ffmpeg check"; fail=1; }
 expect 1 "an unstable render stops at the last good state" -- "$swish" render "$basket" -o "$tmp/fu" --size 64x36 -q --set net.structural.damper_n_s_m=150
 contains err "up to the last good state"
 contains err "Likely cause"
