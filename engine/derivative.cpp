@@ -142,8 +142,19 @@ void ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& pro
       const Eigen::Vector3d arm(0.0, -r, 0.0);
       const Eigen::Vector3d slide = spin ? Eigen::Vector3d(s.bv.col(b) + s.bw.col(b).cross(arm))
                                          : Eigen::Vector3d(s.bv.col(b));
+      const double load = std::max(0.0, -buf.bf(1, b));  // the normal force, before contact cancels it
       const Eigen::Vector3d ff = ground_contact(m.ball_friction, slide, buf.bf.col(b));
-      if (spin) buf.btau.col(b) += arm.cross(ff);
+      if (!spin) continue;
+      buf.btau.col(b) += arm.cross(ff);
+      // Rolling resistance: the ground gives under a rolling ball; a torque
+      // c r N against the rolling spin (the part of w along the ground),
+      // fading to zero below the regularisation speed. A ball rolling on
+      // its own then slows at 5/7 c g.
+      if (m.ground_rolling_resistance > 0.0) {
+        const Eigen::Vector3d rolling(s.bw(0, b), 0.0, s.bw(2, b));
+        const double rate = rolling.norm();
+        buf.btau.col(b) -= (m.ground_rolling_resistance * r * load / std::max(rate, kFrictionRegularization_m_s / r)) * rolling;
+      }
     }
     profile.count(Effect::kBallGround, nb);
   }

@@ -109,6 +109,7 @@ struct Model {
   double ball_restitution = 0.5;   // ball-ball, ball-net, ball-frame
   double ball_friction = 0.3;      // ball contact friction (spin)
   double net_rolling_resistance = 0.05;  // a rolling ball loses c N of force to the net's give (spin)
+  double ground_rolling_resistance = 0.0;  // the same on the ground (spin)
 
   // Balls enter the scene by this schedule, sorted by time.
   std::vector<Throw> throws;

@@ -136,6 +136,23 @@ TEST(BallGround, WithSpinFrictionMakesItRollAtFiveSevenths) {
   EXPECT_GT(std::abs(s.bq(3, 0)), 0.1);
 }
 
+TEST(BallGround, RollingResistanceSlowsARollingBallAtFiveSeventhsCG) {
+  // Rolling without slipping, torque c r N against the spin: a = 5/7 c g.
+  const double v0 = 2.0, c = 0.05, g = 9.8;
+  Model m = ground_scene({0, 0.3, 0}, {v0, 0, 0}, true);
+  m.ground_rolling_resistance = c;
+  State s = initial_state(m);
+  Simulation sim(m, s);
+  sim.step(s);
+  s.bw.col(0) = Eigen::Vector3d(0, 0, -s.bv(0, 0) / 0.3);  // start rolling, not sliding
+  const double t0 = s.t_s, u0 = s.bv(0, 0);
+  sim.run_until(s, t0 + 1.0);
+  EXPECT_NEAR(s.bv(0, 0), u0 - 5.0 / 7.0 * c * g * 1.0, 0.01);
+  // And it comes to rest, after about v0 / (5/7 c g) = 5.7 s.
+  sim.run_until(s, 8.0);
+  EXPECT_LT(std::abs(s.bv(0, 0)), 0.01);
+}
+
 TEST(BallNet, StringImpulseGoesToBothEndsByWeight) {
   // A ball falling on the middle of a free string, 1/4 along it.
   Eigen::Matrix3Xd x(3, 2);
