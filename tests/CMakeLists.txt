@@ -19,6 +19,16 @@ target_link_libraries(swish_render_tests PRIVATE swish_render GTest::gtest GTest
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(swish_tools_tests tools/accuracy_study_test.cpp engine/test_models.cpp)
+target_include_directories(swish_tools_tests PRIVATE engine)
+target_link_libraries(swish_tools_tests PRIVATE swish_accuracy GTest::gtest GTest::gtest_main swish_flags)
+gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60)
+
+# The accuracy study of the reference basket at a reduced size, so that its
+# plots are always produced.
+add_test(NAME accuracy.basket_reduced COMMAND bash -c
+         "rm -rf ${CMAKE_BINARY_DIR}/accuracy-basket && $<TARGET_FILE:swish> accuracy ${PROJECT_SOURCE_DIR}/scenes/basket.toml --seconds 0.2 --dt 2e-3,1e-3 --repeats 1 -o ${CMAKE_BINARY_DIR}/accuracy-basket && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/work_precision.png && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/convergence.png && grep -q implicit_euler ${CMAKE_BINARY_DIR}/accuracy-basket/runs.csv")
+
 # The command line: exit codes, messages, nothing written on bad input.
 add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})

@@ -1,13 +1,19 @@
+# The accuracy study: a library, so that its logic has tests of its own.
+add_library(swish_accuracy STATIC accuracy/accuracy_study.cpp)
+target_include_directories(swish_accuracy PUBLIC accuracy)
+target_link_libraries(swish_accuracy PUBLIC swish_engine PRIVATE swish_flags)
+
 add_executable(swish
   swish/main.cpp
   swish/cmd_check.cpp
   swish/cmd_simulate.cpp
   swish/cmd_render.cpp
   swish/cmd_snapshot.cpp
+  swish/cmd_accuracy.cpp
   swish/progress.cpp
   swish/report.cpp)
 target_include_directories(swish PRIVATE swish)
-target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render CLI11::CLI11 swish_flags)
+target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_accuracy CLI11::CLI11 swish_flags)
 # The binary lands at the top of the build tree: build/swish.
 set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

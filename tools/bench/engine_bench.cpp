@@ -21,7 +21,12 @@ void run_scene(benchmark::State& st, const Scene& sc, double warmup_s) {
   State s = initial_state(sc.model);
   Simulation sim(sc.model, s);
   sim.run_until(s, warmup_s);
+  const std::int64_t evals0 = sim.profile().derivative_evaluations;
   for (auto _ : st) sim.step(s);
+  const auto evals = static_cast<double>(sim.profile().derivative_evaluations - evals0);
+  // Cost per derivative evaluation, apart from the integrator's step.
+  st.counters["evals/s"] = benchmark::Counter(evals, benchmark::Counter::kIsRate);
+  st.counters["evals/step"] = evals / static_cast<double>(st.iterations());
   const double knots = static_cast<double>(sc.model.n_particles());
   st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["knot-steps/s"] =

@@ -31,6 +31,7 @@ Runner add_check(CLI::App& app);
 Runner add_simulate(CLI::App& app);
 Runner add_render(CLI::App& app);
 Runner add_snapshot(CLI::App& app);
+Runner add_accuracy(CLI::App& app);
 
 // "1280x720" -> {1280, 720}; throws SceneError naming --size.
 std::pair<int, int> parse_size(const std::string& s);

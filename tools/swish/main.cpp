@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   add(add_simulate);
   add(add_render);
   add(add_snapshot);
+  add(add_accuracy);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,99 @@
+// swish accuracy SCENE: what each integrator and time step buys in accuracy
+// and costs in time, measured against a reference solution.
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "accuracy_study.hpp"
+#include "commands.hpp"
+#include "scene_loader.hpp"
+
+namespace swish::cli {
+
+namespace {
+
+struct AccuracyArgs : SceneArgs {
+  std::string integrators = "explicit_euler,symplectic_euler,midpoint,rk4,implicit_euler";
+  std::string dts = "1e-2:1e-5";
+  std::string out = "accuracy";
+  double seconds = 1.0;
+  int repeats = 3, samples = 10;
+};
+
+std::vector<Integrator> parse_integrators(const std::string& text) {
+  std::vector<Integrator> out;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    bool found = false;
+    for (int i = 0; i < kIntegratorCount; ++i)
+      if (part == integrator_name(static_cast<Integrator>(i))) {
+        out.push_back(static_cast<Integrator>(i));
+        found = true;
+      }
+    if (!found)
+      throw SceneError("--integrators " + text + ": \"" + part +
+                       "\" is not one of explicit_euler, symplectic_euler, midpoint, rk4, implicit_euler");
+  }
+  if (out.empty()) throw SceneError("--integrators: empty list");
+  return out;
+}
+
+}  // namespace
+
+Runner add_accuracy(CLI::App& app) {
+  auto a = std::make_shared<AccuracyArgs>();
+  CLI::App* cmd = app.add_subcommand("accuracy", "Error against cost of integrators and time steps (work-precision study)");
+  add_scene_args(*cmd, *a);
+  cmd->add_option("--integrators", a->integrators, "Comma-separated integrators (default: all five)");
+  cmd->add_option("--dt", a->dts, "Steps: a list 0.01,0.001 or a range 1e-2:1e-5 in half-decades")->default_val("1e-2:1e-5");
+  cmd->add_option("--seconds", a->seconds, "Simulated time of every run, s")->check(CLI::PositiveNumber)->default_val(1.0);
+  cmd->add_option("--repeats", a->repeats, "Timed runs after the warm-up; the minimum counts")->check(CLI::Range(1, 100))
+      ->default_val(3);
+  cmd->add_option("--samples", a->samples, "Times at which errors are sampled")->check(CLI::Range(1, 1000))->default_val(10);
+  cmd->add_option("-o,--output", a->out, "Folder for runs.csv, table.md, work_precision.png, convergence.png")
+      ->default_val("accuracy");
+  return [a]() {
+    a->apply();
+    const Scene scene = load_scene(a->scene, a->set);
+    accuracy::StudySpec spec;
+    spec.integrators = parse_integrators(a->integrators);
+    try {
+      spec.dts_s = accuracy::parse_dts(a->dts);
+    } catch (const std::invalid_argument& e) {
+      throw SceneError(e.what());
+    }
+    spec.seconds = a->seconds;
+    spec.repeats = a->repeats;
+    spec.samples = a->samples;
+    std::filesystem::create_directories(a->out);
+    std::cerr << "swish accuracy: " << spec.integrators.size() * spec.dts_s.size() << " runs of " << spec.seconds
+              << " s, and two RK4 references\n";
+    const accuracy::Study st = accuracy::run_study(scene.model, spec);
+    accuracy::write_csv(st, a->out + "/runs.csv");
+    accuracy::write_markdown(st, scene.path, a->out + "/table.md");
+    accuracy::write_plots(st, scene.path, a->out);
+    std::cout << "reference   RK4 at dt " << st.reference_dt_s << " s; against twice that step it differs by "
+              << st.reference_check_m << " m: " << (st.reference_converged ? "converged" : "NOT converged")
+              << " (it must be 10x below the median error, " << st.median_error_m << " m)\n";
+    for (Integrator integ : spec.integrators) {
+      const double order = accuracy::fitted_order(st, integ);
+      int unstable = 0;
+      for (const auto& r : st.runs) unstable += r.integrator == integ && !r.stable;
+      std::cout << std::left << std::setw(18) << integrator_name(integ) << " order "
+                << (std::isnan(order) ? std::string("-") : (std::ostringstream() << std::setprecision(3) << order).str())
+                << (unstable ? ", unstable at " + std::to_string(unstable) + " of the steps" : "") << "\n";
+    }
+    std::cout << "written     " << a->out << "/runs.csv, table.md, work_precision.png, convergence.png\n";
+    if (!st.reference_converged)
+      std::cerr << "swish accuracy: warning: the reference has not converged: errors below "
+                << st.reference_check_m << " m cannot be told apart (with contact, trajectories are not smooth; "
+                   "a smaller --dt range, or a scene without contact, shows the orders)\n";
+    return kExitOk;
+  };
+}
+
+}  // namespace swish::cli
