@@ -100,7 +100,7 @@ Study run_study(const Model& model, const StudySpec& spec) {
       r.stable = warm.stable;
       r.stopped_at_s = warm.stopped_at;
       r.message = warm.message;
-      r.evaluations_per_s = static_cast<double>(warm.evaluations) / spec.seconds;
+      r.evaluations_per_s = static_cast<double>(warm.evaluations) / (r.stable ? spec.seconds : std::max(warm.stopped_at, dt));
       if (r.stable) {
         for (std::size_t k = 0; k < ref.samples.size(); ++k)
           r.max_sampled_m = std::max(r.max_sampled_m, rms(warm.samples[k], ref.samples[k]));
@@ -195,25 +195,30 @@ std::string g(double v, int p = 3) {
 
 void write_markdown(const Study& st, const std::string& scene, const std::string& path) {
   std::ofstream o(path);
-  o << "# Accuracy study of " << scene << "\n\n"
+  o << "# Accuracy study of " << scene << "\n\nEnergy drift: the run's energy at the end less its start and what "
+       "thrown balls brought (negative: dissipated).\n\n"
     << "Reference: RK4 at dt " << g(st.reference_dt_s) << " s; against RK4 at twice that step it differs by "
     << g(st.reference_check_m) << " m (RMS), "
     << (st.reference_converged ? "far below" : "NOT far below") << " the median error measured (" << g(st.median_error_m)
     << " m); errors within 10x of it are marked.\n\n"
-    << "| integrator | fitted order | dt (s) | RMS error at end (m) | max over samples (m) | energy error (J) | wall (ms) "
-       "| evaluations / s |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    << "| integrator | fitted order | dt (s) | RMS error at end (m) | max over samples (m) | energy error (J) | energy drift (J) "
+       "| wall (ms) | evaluations / s |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const Run& r : st.runs) {
     const double order = fitted_order(st, r.integrator);
     o << "| " << integrator_name(r.integrator) << " | " << (std::isnan(order) ? std::string("-") : g(order, 2)) << " | "
       << g(r.dt_s) << " | ";
     if (r.stable && r.max_sampled_m < 10 * st.reference_check_m)
       o << g(r.rms_end_m) << " (at the reference's resolution) | " << g(r.max_sampled_m) << " | " << g(r.energy_error_j)
-        << " | " << g(1000 * r.wall_s) << " | " << g(r.evaluations_per_s) << " |\n";
+        << " | " << g(r.energy_drift_j) << " | " << g(1000 * r.wall_s) << " | " << g(r.evaluations_per_s) << " |\n";
     else if (r.stable)
-      o << g(r.rms_end_m) << " | " << g(r.max_sampled_m) << " | " << g(r.energy_error_j) << " | " << g(1000 * r.wall_s)
-        << " | " << g(r.evaluations_per_s) << " |\n";
-    else
-      o << "unstable at t = " << g(r.stopped_at_s) << " s | | | | " << g(r.evaluations_per_s) << " |\n";
+      o << g(r.rms_end_m) << " | " << g(r.max_sampled_m) << " | " << g(r.energy_error_j) << " | " << g(r.energy_drift_j)
+        << " | " << g(1000 * r.wall_s) << " | " << g(r.evaluations_per_s) << " |\n";
+    else {
+      // The monitor's symptom, without the remedy (the CSV has all of it).
+      std::string why = r.message.substr(0, r.message.find(". Likely cause"));
+      std::replace(why.begin(), why.end(), '|', '/');
+      o << why << " | | | | | " << g(r.evaluations_per_s) << " |\n";
+    }
   }
 }
 
