@@ -64,14 +64,12 @@ void weave(SpringCollector& c, int nu, int nv, Id id) {
 }
 
 void check_spec(const NetSpec& s) {
-  const int dims = s.shape == NetShape::kBox ? 3 : 2;
   for (int a = 0; a < 3; ++a) {
     if (s.shape == NetShape::kFlat && a == 1) continue;
     if (s.points[a] < 2)
       throw std::invalid_argument("points: need at least 2 grid points per axis");
     if (!(s.size_m[a] > 0.0)) throw std::invalid_argument("size_m: must be positive");
   }
-  (void)dims;
   if (s.total_mass_kg <= 0.0 && !(s.particle_mass_kg > 0.0))
     throw std::invalid_argument("particle_mass_kg: must be positive");
   for (const auto& p : s.pins) {

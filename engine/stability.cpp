@@ -207,7 +207,6 @@ void StabilityMonitor::fail(const Model& m, const State& s, const std::string& s
             ", so a collision response or an extreme input (a ball too fast, a spring of zero length) is likely";
     remedy = "check the throws and the net for extreme values, or lower simulation.dt_s";
   }
-  (void)s;
   throw InstabilityError(s.t_s, symptom, cause, remedy);
 }
 
