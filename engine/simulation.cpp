@@ -7,8 +7,6 @@ namespace swish {
 Simulation::Simulation(const Model& model, const State& s) : model_(model), monitor_(model, s) {}
 
 void Simulation::throw_due_balls(State& s) {
-  const auto thrown = static_cast<std::size_t>(s.n_balls());
-  if (thrown >= model_.throws.size()) return;
   while (static_cast<std::size_t>(s.n_balls()) < model_.throws.size() &&
          model_.throws[static_cast<std::size_t>(s.n_balls())].time_s <= s.t_s + 0.5 * model_.dt_s) {
     spawn_ball(model_, s);

@@ -35,6 +35,12 @@ std::string type_name(const toml::node& n) {
   }
 }
 
+std::string one_of(const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  return list;
+}
+
 std::string num(double v) {
   std::ostringstream o;
   o << v;
@@ -125,11 +131,8 @@ std::string TableReader::choice(const std::string& key, const std::string& def, 
   if (!n) return def;
   if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
   const std::string v = n->value<std::string>().value_or("");
-  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw SceneError(where(n, key) + full(key) + ": \"" + v + "\" is not one of " + list);
-  }
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+    throw SceneError(where(n, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(allowed));
   return v;
 }
 
@@ -170,11 +173,8 @@ std::vector<std::string> TableReader::strings(const std::string& key, const std:
     const toml::node* e = a->get(k);
     if (!e->is_string()) throw SceneError(where(e, key) + full(key) + ": expected strings, found " + type_name(*e));
     const std::string v = e->value<std::string>().value_or("");
-    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-      std::string list;
-      for (const auto& s : allowed) list += (list.empty() ? "" : ", ") + s;
-      throw SceneError(where(e, key) + full(key) + ": \"" + v + "\" is not one of " + list);
-    }
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+      throw SceneError(where(e, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(allowed));
     out.push_back(v);
   }
   return out;
