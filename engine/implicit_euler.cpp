@@ -1,6 +1,5 @@
 // Backward Euler for the coupled system: see integrators.hpp.
 
-#include <Eigen/LU>
 #include <array>
 #include <cmath>
 
@@ -53,68 +52,78 @@ void spring_blocks(const Model& m, const State& s, double h, IntegratorBuffers& 
   gather_spring_values(m, b.spring_y, b.rhs);
 }
 
-// y = A x for A = M + h c_drag I + sum_s A_s over (i,i), (j,j), -(i,j), -(j,i).
-// Two passes, as the forces: each spring's A_s (x_i - x_j) into b.spring_y,
-// then gathered per particle over the adjacency. Pinned rows are left to the
-// filter.
-// b.spring_y = A_s (x_i - x_j) for every spring (the matvec's first pass).
-void spring_pass(const Model& m, IntegratorBuffers& b, const Eigen::Matrix3Xd& x) {
-  const std::size_t ns = m.n_springs();
-  b.spring_y.resize(3, static_cast<Eigen::Index>(ns));
-  const double* X = x.data();
+// Copies each spring's block into the adjacency order, so that the matvec
+// and the preconditioner read them in one stream per particle.
+void spread_blocks(const Model& m, IntegratorBuffers& b) {
+  b.adj_block.resize(m.adjacency.size());
   const double* U = b.u.data();
-  const double* alpha = b.alpha.data();
-  const double* beta = b.beta.data();
-  const std::int32_t* I = m.spring_i.data();
-  const std::int32_t* J = m.spring_j.data();
-  double* Y = b.spring_y.data();
-  parallel_for(ns, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t i = 3 * static_cast<std::size_t>(I[k]), j = 3 * static_cast<std::size_t>(J[k]);
-      const double dx = X[i] - X[j], dy = X[i + 1] - X[j + 1], dz = X[i + 2] - X[j + 2];
-      const double* u = U + 3 * k;
-      const double au = alpha[k] * (u[0] * dx + u[1] * dy + u[2] * dz), bt = beta[k];
-      Y[3 * k] = au * u[0] + bt * dx;
-      Y[3 * k + 1] = au * u[1] + bt * dy;
-      Y[3 * k + 2] = au * u[2] + bt * dz;
+  parallel_for(static_cast<std::size_t>(m.n_particles()), [&](std::size_t begin, std::size_t end) {
+    for (auto e = static_cast<std::size_t>(m.adjacency_start[begin]); e < static_cast<std::size_t>(m.adjacency_start[end]); ++e) {
+      const auto k = static_cast<std::size_t>(m.adjacency[e] >> 1);
+      const auto ki = static_cast<Eigen::Index>(k);
+      b.adj_block[e] = {static_cast<BlockReal>(U[3 * k]), static_cast<BlockReal>(U[3 * k + 1]),
+                        static_cast<BlockReal>(U[3 * k + 2]), static_cast<BlockReal>(b.alpha[ki]),
+                        static_cast<BlockReal>(b.beta[ki])};
     }
   });
 }
 
-void apply_system(const Model& m, IntegratorBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
+// (A x)_p = (m_p + h c_drag) x_p + sum over p's springs of A_s (x_p - x_o),
+// o the spring's other end; own is x_p, other(o) gives x_o.
+template <typename Other>
+inline void apply_row(const Model& m, const IntegratorBuffers& b, double diag, std::size_t p, const double* own,
+                      Other other, double* y) {
+  y[0] = diag * own[0];
+  y[1] = diag * own[1];
+  y[2] = diag * own[2];
+  const auto e1 = static_cast<std::size_t>(m.adjacency_start[p + 1]);
+  for (auto e = static_cast<std::size_t>(m.adjacency_start[p]); e < e1; ++e) {
+    double xo[3];
+    other(static_cast<std::size_t>(m.adjacency_other[e]), xo);
+    const SpringBlock& a = b.adj_block[e];
+    const double dx = own[0] - xo[0], dy = own[1] - xo[1], dz = own[2] - xo[2];
+    const double u0 = a.u[0], u1 = a.u[1], u2 = a.u[2], be = a.beta;
+    const double au = static_cast<double>(a.alpha) * (u0 * dx + u1 * dy + u2 * dz);
+    y[0] += au * u0 + be * dx;
+    y[1] += au * u1 + be * dy;
+    y[2] += au * u2 + be * dz;
+  }
+}
+
+// y = A x for A = M + h c_drag I + sum_s A_s over (i,i), (j,j), -(i,j), -(j,i).
+// Pinned rows are left to the filter.
+void apply_system(const Model& m, const IntegratorBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
                   Eigen::Matrix3Xd& y) {
-  spring_pass(m, b, x);
-  const double* X = x.data();
-  const double* Y = b.spring_y.data();
   y.resize(3, x.cols());
-  const std::int32_t* start = m.adjacency_start.data();
-  const std::int32_t* adj = m.adjacency.data();
+  const double* X = x.data();
   double* out = y.data();
   parallel_for(static_cast<std::size_t>(x.cols()), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t p = begin; p < end; ++p) {
-      const double d = m.mass_kg[static_cast<Eigen::Index>(p)] + diag_drag;
-      double yx = d * X[3 * p], yy = d * X[3 * p + 1], yz = d * X[3 * p + 2];
-      for (std::int32_t e = start[p]; e < start[p + 1]; ++e) {
-        const double* a = Y + 3 * static_cast<std::size_t>(adj[e] >> 1);
-        if (adj[e] & 1) {
-          yx -= a[0];
-          yy -= a[1];
-          yz -= a[2];
-        } else {
-          yx += a[0];
-          yy += a[1];
-          yz += a[2];
-        }
-      }
-      out[3 * p] = yx;
-      out[3 * p + 1] = yy;
-      out[3 * p + 2] = yz;
-    }
+    for (std::size_t p = begin; p < end; ++p)
+      apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + diag_drag, p, X + 3 * p,
+                [X](std::size_t o, double* xo) {
+                  xo[0] = X[3 * o];
+                  xo[1] = X[3 * o + 1];
+                  xo[2] = X[3 * o + 2];
+                },
+                out + 3 * p);
   }, 1024);
 }
 
+// z = P r for one particle's symmetric 3 x 3 block (xx, yy, zz, xy, xz, yz).
+inline void apply_block(const std::array<double, 6>& a, const double* r, double* z) {
+  z[0] = a[0] * r[0] + a[3] * r[1] + a[4] * r[2];
+  z[1] = a[3] * r[0] + a[1] * r[1] + a[5] * r[2];
+  z[2] = a[4] * r[0] + a[5] * r[1] + a[2] * r[2];
+}
+
+void precondition(const IntegratorBuffers& b, const Eigen::Matrix3Xd& r, Eigen::Matrix3Xd& z) {
+  parallel_for(static_cast<std::size_t>(r.cols()), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) apply_block(b.precond[p], r.data() + 3 * p, z.data() + 3 * p);
+  }, 2048);
+}
+
 // Block-Jacobi: per particle the inverse of its 3 x 3 diagonal block of A,
-// gathered over its springs.
+// gathered over its springs (symmetric, so six numbers each way).
 void build_preconditioner(const Model& m, IntegratorBuffers& b, double diag_drag) {
   const auto np = static_cast<std::size_t>(m.n_particles());
   b.precond.resize(np);
@@ -122,27 +131,28 @@ void build_preconditioner(const Model& m, IntegratorBuffers& b, double diag_drag
     for (std::size_t p = begin; p < end; ++p) {
       const auto pi = static_cast<Eigen::Index>(p);
       if (m.inv_mass[pi] == 0.0) {
-        b.precond[p].setZero();
+        b.precond[p].fill(0.0);
         continue;
       }
-      Eigen::Matrix3d block = Eigen::Matrix3d::Identity() * (m.mass_kg[pi] + diag_drag);
-      for (std::int32_t e = m.adjacency_start[p]; e < m.adjacency_start[p + 1]; ++e) {
-        const Eigen::Index k = m.adjacency[static_cast<std::size_t>(e)] >> 1;
-        block += b.alpha[k] * b.u.col(k) * b.u.col(k).transpose();
-        block.diagonal().array() += b.beta[k];
+      const double d = m.mass_kg[pi] + diag_drag;
+      double xx = d, yy = d, zz = d, xy = 0.0, xz = 0.0, yz = 0.0;
+      for (auto e = static_cast<std::size_t>(m.adjacency_start[p]); e < static_cast<std::size_t>(m.adjacency_start[p + 1]); ++e) {
+        const SpringBlock& a = b.adj_block[e];
+        const double u0 = a.u[0], u1 = a.u[1], u2 = a.u[2], al = a.alpha, be = a.beta;
+        xx += al * u0 * u0 + be;
+        yy += al * u1 * u1 + be;
+        zz += al * u2 * u2 + be;
+        xy += al * u0 * u1;
+        xz += al * u0 * u2;
+        yz += al * u1 * u2;
       }
-      b.precond[p] = block.inverse();
+      // The inverse by cofactors; the block is positive definite (mass on the diagonal).
+      const double c00 = yy * zz - yz * yz, c01 = xz * yz - xy * zz, c02 = xy * yz - xz * yy;
+      const double inv_det = 1.0 / (xx * c00 + xy * c01 + xz * c02);
+      b.precond[p] = {c00 * inv_det, (xx * zz - xz * xz) * inv_det, (xx * yy - xy * xy) * inv_det,
+                      c01 * inv_det, c02 * inv_det, (xy * xz - xx * yz) * inv_det};
     }
   }, 1024);
-}
-
-void precondition(const IntegratorBuffers& b, const Eigen::Matrix3Xd& r, Eigen::Matrix3Xd& z) {
-  parallel_for(static_cast<std::size_t>(r.cols()), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t p = begin; p < end; ++p) {
-      const auto pi = static_cast<Eigen::Index>(p);
-      z.col(pi) = b.precond[p] * r.col(pi);
-    }
-  }, 2048);
 }
 
 // Baraff & Witkin's filter: pinned particles lose all three components,
@@ -197,21 +207,6 @@ int hold_contact_knots(const Model& m, const State& s, double h, IntegratorBuffe
 // over the blocks in order: the same sums whatever the thread count.
 constexpr std::size_t kBlock = 512;
 
-template <typename F>
-std::array<double, 2> blocked_sums(IntegratorBuffers& b, std::size_t n, F per_range) {
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  b.partial.resize(blocks);
-  parallel_for(blocks, [&](std::size_t b0, std::size_t b1) {
-    for (std::size_t k = b0; k < b1; ++k) b.partial[k] = per_range(k * kBlock, std::min(n, (k + 1) * kBlock));
-  }, 2);
-  std::array<double, 2> sum{0.0, 0.0};
-  for (const auto& part : b.partial) {
-    sum[0] += part[0];
-    sum[1] += part[1];
-  }
-  return sum;
-}
-
 inline void filter_one(const Model& m, const IntegratorBuffers& b, std::size_t p, double* v) {
   if (m.inv_mass[static_cast<Eigen::Index>(p)] == 0.0) {
     v[0] = v[1] = v[2] = 0.0;
@@ -224,84 +219,161 @@ inline void filter_one(const Model& m, const IntegratorBuffers& b, std::size_t p
   }
 }
 
+// r -= A dv_target, where dv_target is zero but at the held knots: only
+// their rows and their spring neighbours' change.
+void subtract_held_rows(const Model& m, IntegratorBuffers& b, double drag) {
+  double* R = b.r.data();
+  const double* T = b.dv_target.data();
+  for (std::size_t p = 0; p < b.contact_ball.size(); ++p) {
+    if (b.contact_ball[p] < 0) continue;
+    const double* t = T + 3 * p;
+    const double d = m.mass_kg[static_cast<Eigen::Index>(p)] + drag;
+    for (int c = 0; c < 3; ++c) R[3 * p + c] -= d * t[c];
+    for (auto e = static_cast<std::size_t>(m.adjacency_start[p]); e < static_cast<std::size_t>(m.adjacency_start[p + 1]); ++e) {
+      // A_s t: into p's row with a minus, into the other end's with a plus.
+      const SpringBlock& a = b.adj_block[e];
+      const double u0 = a.u[0], u1 = a.u[1], u2 = a.u[2], be = a.beta;
+      const double au = static_cast<double>(a.alpha) * (u0 * t[0] + u1 * t[1] + u2 * t[2]);
+      const double y[3] = {au * u0 + be * t[0], au * u1 + be * t[1], au * u2 + be * t[2]};
+      const auto o = 3 * static_cast<std::size_t>(m.adjacency_other[e]);
+      for (int c = 0; c < 3; ++c) {
+        R[3 * p + c] -= y[c];
+        R[o + c] += y[c];
+      }
+    }
+  }
+}
+
 // Baraff & Witkin's modified PCG: dv = dv_target on the held components, the
-// system solved on the rest, warm-started from the last solution. Each
-// iteration is four parallel passes: the springs' A_s p, then per particle
-// q = A p with p.q, the updates of dv, r and z with r.z and r.r, and the new
-// direction.
-void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, Profile& prof) {
+// system solved on the rest, started from the last solution scaled (below).
+// The iterations run as one team of threads, each owning a fixed range of
+// particle blocks, in two passes between barriers: the new direction
+// p = z + beta p' (formed where it is read, for the particle and its spring
+// neighbours, so it needs no pass of its own) with q = A p and p.q; then the
+// updates of dv, r and z = S P r with r.z and r.r. Every thread sums the
+// blocks' partial dot products in block order, so all take the same decisions
+// and the result does not depend on the thread count.
+void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, int held, Profile& prof) {
   const Eigen::Index np = b.rhs.cols();
   const auto n = static_cast<std::size_t>(np);
   b.r.resize(3, np);
   b.q.resize(3, np);
   b.z.resize(3, np);
   if (b.dv.cols() != np) b.dv.setZero(3, np);
-  filter(m, b, b.dv);
-  b.dv += b.dv_target;
   b.z = b.rhs;
   filter(m, b, b.z);
   const double norm_b = b.z.squaredNorm();
-  apply_system(m, b, drag, b.dv, b.q);
-  b.r = b.rhs - b.q;
+  // The start: dv_target plus the last solution y (filtered) scaled by the s
+  // that minimises the solve's energy 1/2 x.Ax - b.x along it, and never
+  // below zero. A plain warm start lets a truncated solve (a few iterations)
+  // feed energy into the net step after step; the scaled one starts no
+  // worse than zero, and as close as the plain one when the answer changes
+  // slowly. r_t = S (b - A dv_target) is the residual at s = 0.
+  filter(m, b, b.dv);
+  b.r = b.rhs;
+  if (held > 0) subtract_held_rows(m, b, drag);
   filter(m, b, b.r);
+  apply_system(m, b, drag, b.dv, b.q);
+  filter(m, b, b.q);
+  const double yay = (b.dv.array() * b.q.array()).sum(), yr = (b.dv.array() * b.r.array()).sum();
+  const double scale = (yay > 0.0 && yr > 0.0) ? yr / yay : 0.0;
+  b.dv = b.dv_target + scale * b.dv;
+  b.r -= scale * b.q;
   precondition(b, b.r, b.z);
   filter(m, b, b.z);
-  b.p = b.z;
-  double rz = (b.r.array() * b.z.array()).sum();
-  double rr = b.r.squaredNorm();
+  const double rz0 = (b.r.array() * b.z.array()).sum();
+  const double rr0 = b.r.squaredNorm();
   const double target = m.cg_tolerance * m.cg_tolerance * std::max(norm_b, 1e-300);
-  const std::int32_t* start = m.adjacency_start.data();
-  const std::int32_t* adj = m.adjacency.data();
-  for (int it = 0; it < m.cg_max_iterations && rr > target; ++it) {
-    spring_pass(m, b, b.p);
-    const double* Y = b.spring_y.data();
-    const double pq = blocked_sums(b, n, [&](std::size_t p0, std::size_t p1) {
-      double acc = 0.0;
-      for (std::size_t p = p0; p < p1; ++p) {
-        const double d = m.mass_kg[static_cast<Eigen::Index>(p)] + drag;
-        const double* x = b.p.data() + 3 * p;
-        double y[3] = {d * x[0], d * x[1], d * x[2]};
-        for (std::int32_t e = start[p]; e < start[p + 1]; ++e) {
-          const double* a = Y + 3 * static_cast<std::size_t>(adj[e] >> 1);
-          const double sign = (adj[e] & 1) ? -1.0 : 1.0;
-          y[0] += sign * a[0];
-          y[1] += sign * a[1];
-          y[2] += sign * a[2];
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  b.p.setZero(3, np);
+  b.p_next.resize(3, np);
+  b.partial_pq.assign(blocks, 0.0);
+  b.partial.assign(blocks, {0.0, 0.0});
+  int iterations = 0;
+  parallel_team(n >= 2048, [&](Team& team) {
+    const std::size_t b0 = team.begin(blocks), b1 = team.end(blocks);
+    double* Q = b.q.data();
+    double* R = b.r.data();
+    double* Z = b.z.data();
+    double* DV = b.dv.data();
+    double rz = rz0, rr = rr0, beta = 0.0;
+    int it = 0;
+    for (; it < m.cg_max_iterations && rr > target; ++it) {
+      // This iteration's direction goes to `next`, from `last` (p').
+      const double* last = (it % 2 == 0 ? b.p : b.p_next).data();
+      double* next = (it % 2 == 0 ? b.p_next : b.p).data();
+      const auto direction = [&](std::size_t o, double* d) {
+        d[0] = Z[3 * o] + beta * last[3 * o];
+        d[1] = Z[3 * o + 1] + beta * last[3 * o + 1];
+        d[2] = Z[3 * o + 2] + beta * last[3 * o + 2];
+      };
+      for (std::size_t blk = b0; blk < b1; ++blk) {
+        double acc = 0.0;
+        for (std::size_t p = blk * kBlock, pe = std::min(n, p + kBlock); p < pe; ++p) {
+          double* d = next + 3 * p;
+          direction(p, d);
+          double* q = Q + 3 * p;
+          apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + drag, p, d, direction, q);
+          filter_one(m, b, p, q);
+          acc += d[0] * q[0] + d[1] * q[1] + d[2] * q[2];
         }
-        filter_one(m, b, p, y);
-        double* q = b.q.data() + 3 * p;
-        q[0] = y[0];
-        q[1] = y[1];
-        q[2] = y[2];
-        acc += x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+        b.partial_pq[blk] = acc;
       }
-      return std::array<double, 2>{acc, 0.0};
-    })[0];
-    if (!(pq > 0.0)) break;
-    const double alpha = rz / pq;
-    const auto sums = blocked_sums(b, n, [&](std::size_t p0, std::size_t p1) {
-      std::array<double, 2> acc{0.0, 0.0};
-      for (std::size_t p = p0; p < p1; ++p) {
-        const auto pi = static_cast<Eigen::Index>(p);
-        b.dv.col(pi) += alpha * b.p.col(pi);
-        b.r.col(pi) -= alpha * b.q.col(pi);
-        b.z.col(pi) = b.precond[p] * b.r.col(pi);
-        acc[0] += b.r.col(pi).dot(b.z.col(pi));
-        acc[1] += b.r.col(pi).squaredNorm();
+      team.barrier();
+      double pq = 0.0;
+      for (const double part : b.partial_pq) pq += part;
+      if (!(pq > 0.0)) break;
+      const double alpha = rz / pq;
+      for (std::size_t blk = b0; blk < b1; ++blk) {
+        double acc_rz = 0.0, acc_rr = 0.0;
+        for (std::size_t p = blk * kBlock, pe = std::min(n, p + kBlock); p < pe; ++p) {
+          double* r = R + 3 * p;
+          const double* q = Q + 3 * p;
+          const double* d = next + 3 * p;
+          for (int c = 0; c < 3; ++c) {
+            DV[3 * p + c] += alpha * d[c];
+            r[c] -= alpha * q[c];
+          }
+          double* z = Z + 3 * p;
+          apply_block(b.precond[p], r, z);
+          filter_one(m, b, p, z);
+          for (int c = 0; c < 3; ++c) {
+            acc_rz += r[c] * z[c];
+            acc_rr += r[c] * r[c];
+          }
+        }
+        b.partial[blk] = {acc_rz, acc_rr};
       }
-      return acc;
-    });
-    const double beta = sums[0] / rz;
-    rz = sums[0];
-    rr = sums[1];
-    parallel_for(n, [&](std::size_t p0, std::size_t p1) {
-      for (std::size_t p = p0; p < p1; ++p) {
-        const auto pi = static_cast<Eigen::Index>(p);
-        b.p.col(pi) = b.z.col(pi) + beta * b.p.col(pi);
-        filter_one(m, b, p, b.p.data() + 3 * p);
+      team.barrier();
+      double sum_rz = 0.0, sum_rr = 0.0;
+      for (const auto& part : b.partial) {
+        sum_rz += part[0];
+        sum_rr += part[1];
       }
-    }, 2048);
-    ++prof.cg_iterations;
+      beta = sum_rz / rz;
+      rz = sum_rz;
+      rr = sum_rr;
+    }
+    if (team.part() == 0) iterations = it;
+  });
+  prof.cg_iterations += iterations;
+}
+
+// reaction = A dv - b in the held knots' rows (the rest is not read).
+void held_reactions(const Model& m, const IntegratorBuffers& b, double drag, Eigen::Matrix3Xd& reaction) {
+  reaction.resize(3, b.dv.cols());
+  const double* X = b.dv.data();
+  for (std::size_t p = 0; p < b.contact_ball.size(); ++p) {
+    if (b.contact_ball[p] < 0) continue;
+    double* y = reaction.data() + 3 * p;
+    apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + drag, p, X + 3 * p,
+              [X](std::size_t o, double* xo) {
+                xo[0] = X[3 * o];
+                xo[1] = X[3 * o + 1];
+                xo[2] = X[3 * o + 2];
+              },
+              y);
+    for (int c = 0; c < 3; ++c) y[c] -= b.rhs(c, static_cast<Eigen::Index>(p));
   }
 }
 
@@ -316,6 +388,7 @@ void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Pr
   // Right-hand side h f0 + h^2 K v0.
   b.rhs = h * b.forces.f;
   spring_blocks(m, s, h, b);
+  spread_blocks(m, b);
   build_preconditioner(m, b, drag);
   int held = hold_contact_knots(m, s, h, b);
 
@@ -323,11 +396,10 @@ void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Pr
   // ball (the knot was leaving) is let go, and the system solved again.
   Eigen::Matrix3Xd& reaction = b.q;
   for (int pass = 0; pass < 2; ++pass) {
-    solve_filtered(m, b, drag, prof);
+    solve_filtered(m, b, drag, held, prof);
     if (held == 0) break;
     // What the holds did to each held knot, A dv - b along its normal.
-    apply_system(m, b, drag, b.dv, reaction);
-    reaction -= b.rhs;
+    held_reactions(m, b, drag, reaction);
     int released = 0;
     for (Eigen::Index p = 0; p < np; ++p) {
       auto& ball = b.contact_ball[static_cast<std::size_t>(p)];

@@ -15,6 +15,15 @@
 
 namespace swish {
 
+// Implicit Euler: a spring's block alpha u u^T + beta I of the system,
+// stored per adjacency entry for the solve. Single precision halves what
+// each CG iteration reads; vectors and sums stay double.
+using BlockReal = float;
+struct SpringBlock {
+  BlockReal u[3];
+  BlockReal alpha, beta;
+};
+
 // Buffers the integrators stage in, reused across steps.
 struct IntegratorBuffers {
   Rate k1, k2, k3, k4;
@@ -24,10 +33,12 @@ struct IntegratorBuffers {
   // A_s = alpha_s u u^T + beta_s I of  M - h df/dv - h^2 df/dx.
   Eigen::Matrix3Xd u;
   Eigen::VectorXd alpha, beta;
-  Eigen::Matrix3Xd spring_y;             // per spring A_s (x_i - x_j), the matvec's first pass
-  Eigen::Matrix3Xd rhs, dv, r, z, p, q;  // CG vectors (3 x n_particles)
-  std::vector<Eigen::Matrix3d> precond;  // block-Jacobi inverse per particle
-  std::vector<std::array<double, 2>> partial;  // CG: per block partial dot products
+  Eigen::Matrix3Xd spring_y;             // per spring h^2 K_s (v_i - v_j), gathered into rhs
+  std::vector<SpringBlock> adj_block;   // the blocks again, per adjacency entry
+  Eigen::Matrix3Xd rhs, dv, r, z, p, p_next, q;  // CG vectors (3 x n_particles)
+  std::vector<std::array<double, 6>> precond;  // block-Jacobi inverse per particle (xx yy zz xy xz yz)
+  std::vector<double> partial_pq;               // CG: per block partial p.q
+  std::vector<std::array<double, 2>> partial;  // CG: per block partial r.z and r.r
   // Knots held against a ball in the solve: the ball's index (-1: free), its
   // normal, and the velocity change the hold prescribes (3 x n_particles).
   std::vector<std::int32_t> contact_ball;

@@ -88,12 +88,17 @@ void Model::finalize() {
     }
   for (std::size_t p = 0; p < n; ++p) adjacency_start[p + 1] += adjacency_start[p];
   adjacency.assign(static_cast<std::size_t>(adjacency_start[n]), 0);
+  adjacency_other.assign(adjacency.size(), 0);
   std::vector<std::int32_t> fill(adjacency_start.begin(), adjacency_start.end() - 1);
   std::int32_t global = 0;
   for (const SpringSet& s : springs)
     for (std::size_t k = 0; k < s.size(); ++k, ++global) {
-      adjacency[static_cast<std::size_t>(fill[static_cast<std::size_t>(s.i[k])]++)] = 2 * global;
-      adjacency[static_cast<std::size_t>(fill[static_cast<std::size_t>(s.j[k])]++)] = 2 * global + 1;
+      const auto at_i = static_cast<std::size_t>(fill[static_cast<std::size_t>(s.i[k])]++);
+      const auto at_j = static_cast<std::size_t>(fill[static_cast<std::size_t>(s.j[k])]++);
+      adjacency[at_i] = 2 * global;
+      adjacency_other[at_i] = s.j[k];
+      adjacency[at_j] = 2 * global + 1;
+      adjacency_other[at_j] = s.i[k];
     }
 }
 

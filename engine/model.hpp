@@ -140,6 +140,8 @@ struct Model {
   // pulling on it are adjacency[adjacency_start[p] .. adjacency_start[p+1]),
   // each entry 2 k (p is the spring's i end) or 2 k + 1 (its j end).
   std::vector<std::int32_t> adjacency_start, adjacency;
+  // The particle at the other end of each adjacency entry's spring.
+  std::vector<std::int32_t> adjacency_other;
   // Derived by finalize(): the ends of every spring of the net, kinds in order (n_springs).
   std::vector<std::int32_t> spring_i, spring_j;
 };

@@ -86,6 +86,45 @@ class Pool {
   std::condition_variable wake_;
 };
 
+// A sense-reversing barrier: spins briefly, then yields (the team may have
+// more threads than the machine has free cores).
+class SpinBarrier {
+ public:
+  // Spins long when every thread has a core of its own, briefly otherwise.
+  SpinBarrier(int n, int spins) : n_(n), spins_(spins) {}
+  void wait() {
+    const unsigned gen = generation_.load(std::memory_order_acquire);
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) == n_ - 1) {
+      arrived_.store(0, std::memory_order_relaxed);
+      generation_.fetch_add(1, std::memory_order_release);
+      return;
+    }
+    for (int spins = 0; generation_.load(std::memory_order_acquire) == gen; ++spins) {
+      if (spins < spins_) cpu_relax();
+      else std::this_thread::yield();
+    }
+  }
+
+ private:
+  const int n_, spins_;
+  std::atomic<int> arrived_{0};
+  std::atomic<unsigned> generation_{0};
+};
+
+class PoolTeam final : public Team {
+ public:
+  PoolTeam(int part, int parts, SpinBarrier* barrier) : part_(part), parts_(parts), barrier_(barrier) {}
+  int part() const override { return part_; }
+  int parts() const override { return parts_; }
+  void barrier() override {
+    if (barrier_ != nullptr) barrier_->wait();
+  }
+
+ private:
+  int part_, parts_;
+  SpinBarrier* barrier_;
+};
+
 int default_threads() {
   const unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : static_cast<int>(hw);
@@ -117,6 +156,23 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t, std::size
   }
   if (!pool() || pool()->threads() != threads) pool() = std::make_unique<Pool>(threads);
   pool()->run(n, body);
+}
+
+void parallel_team(bool parallel, const std::function<void(Team&)>& body) {
+  const int threads = requested().load();
+  if (!parallel || threads == 1) {
+    PoolTeam solo(0, 1, nullptr);
+    body(solo);
+    return;
+  }
+  if (!pool() || pool()->threads() != threads) pool() = std::make_unique<Pool>(threads);
+  SpinBarrier barrier(threads, threads <= default_threads() ? 1 << 16 : 256);
+  pool()->run(static_cast<std::size_t>(threads), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      PoolTeam team(static_cast<int>(k), threads, &barrier);
+      body(team);
+    }
+  });
 }
 
 }  // namespace swish

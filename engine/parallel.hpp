@@ -17,4 +17,24 @@ int thread_count();
 void parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body,
                   std::size_t grain = 4096);
 
+// The threads of one parallel_team call: which one this is, how many there
+// are, and a barrier they all pass together.
+class Team {
+ public:
+  virtual ~Team() = default;
+  virtual int part() const = 0;
+  virtual int parts() const = 0;
+  // Returns once every thread of the team has called it (as many times).
+  virtual void barrier() = 0;
+  // This thread's share of [0, n): contiguous, in part order.
+  std::size_t begin(std::size_t n) const { return n * static_cast<std::size_t>(part()) / static_cast<std::size_t>(parts()); }
+  std::size_t end(std::size_t n) const { return n * static_cast<std::size_t>(part() + 1) / static_cast<std::size_t>(parts()); }
+};
+
+// Runs body on every thread at once (one Team, each thread its own part) and
+// returns when all are done: for loops of short passes that would otherwise
+// pay a parallel_for hand-off per pass. With `parallel` false, or one thread,
+// body runs inline as a team of one.
+void parallel_team(bool parallel, const std::function<void(Team&)>& body);
+
 }  // namespace swish

@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
 
 #include "scene_loader.hpp"
@@ -61,36 +62,42 @@ BENCHMARK(FlatNet)
     ->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The peer net (scenes/peer_net.toml) at n x n knots under implicit Euler,
-// timed once the ball rests on it (after 3 s), CG capped at range(1) iterations. Reports how far below the net's
-// plane the ball's bottom sits ("sag_m"), and whether it was held (the ball
-// never below the net's lowest knot, from the drop on).
+// CG capped at range(1) iterations: each benchmark iteration runs the whole
+// drop from rest (release, impact, bouncing, settling) for range(2)
+// simulated seconds. Reports the steps per second over all of it, how far
+// below the net's plane the ball's bottom sits at the end ("sag_m"), the
+// deepest it went ("max_sag_m"), and whether it was held (the ball's centre
+// never below the net's lowest knot).
 void PeerNet(benchmark::State& st) {
   const auto n = st.range(0), iterations = st.range(1);
+  const double seconds = static_cast<double>(st.range(2));
   st.SetLabel("implicit_euler " + std::to_string(n) + "x" + std::to_string(n) + ", CG <= " + std::to_string(iterations));
   const Scene sc = load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
                                                           "simulation.cg_max_iterations=" + std::to_string(iterations)});
-  State s = initial_state(sc.model);
-  Simulation sim(sc.model, s);
-  // Held: the ball never below the net's lowest knot, from the drop to the end.
+  const double plane = sc.net.origin_m.y(), radius = sc.model.throws[0].radius_m;
   bool held = true;
-  while (s.t_s < 3.0) {
-    sim.step(s);
-    held = held && s.bx(1, 0) > s.x.row(1).minCoeff();
-  }
+  double sag = 0.0, max_sag = 0.0, cg = 0.0;
+  std::int64_t steps = 0;
   for (auto _ : st) {
-    sim.step(s);
-    held = held && s.bx(1, 0) > s.x.row(1).minCoeff();
+    State s = initial_state(sc.model);
+    Simulation sim(sc.model, s);
+    while (s.t_s < seconds - 0.5 * sc.model.dt_s) {
+      sim.step(s);
+      held = held && s.bx(1, 0) > s.x.row(1).minCoeff();
+      max_sag = std::max(max_sag, plane - (s.bx(1, 0) - radius));
+    }
+    sag = plane - (s.bx(1, 0) - radius);
+    steps += s.steps;
+    cg = static_cast<double>(sim.profile().cg_iterations) / static_cast<double>(s.steps);
   }
-  const double plane = sc.net.origin_m.y();
-  const double bottom = s.bx(1, 0) - sc.model.throws[0].radius_m;
-  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
-  st.counters["sag_m"] = plane - bottom;
+  st.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  st.counters["sag_m"] = sag;
+  st.counters["max_sag_m"] = max_sag;
   st.counters["held"] = held ? 1.0 : 0.0;
-  st.counters["cg/step"] = static_cast<double>(sim.profile().cg_iterations) / static_cast<double>(s.steps);
+  st.counters["cg/step"] = cg;
 }
-// Block-Jacobi CG needs more iterations as the grid grows: 20 hold the ball at
-// 64 x 64, 128 x 128 needs 80.
-BENCHMARK(PeerNet)->Args({64, 20})->Args({128, 80})->Unit(benchmark::kMillisecond)->Iterations(200)->UseRealTime();
+// Capped CG: 10 iterations hold the ball at 64 x 64; 128 x 128 needs more.
+BENCHMARK(PeerNet)->Args({64, 10, 3})->Args({128, 20, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace swish
