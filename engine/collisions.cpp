@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "derivative.hpp"
+#include "energy.hpp"
 
 namespace swish {
 
@@ -21,6 +22,11 @@ struct BallBody {
   double radius;  // m
   double inertia; // kg m^2
 };
+
+// Gravitational energy a body of `mass` gains when moved by `move`, J.
+double lift_energy(const Model& m, double mass, const Vec3& move) {
+  return m.has(Effect::kGravity) ? -mass * m.gravity_m_s2.dot(move) : 0.0;
+}
 
 BallBody ball_body(const Model& m, Eigen::Index b) {
   const Throw& t = m.throws[static_cast<std::size_t>(b)];
@@ -73,14 +79,23 @@ Vec3 contact_slide(const State& s, const BallBody& ball, const Vec3& n, const Ve
 // restitution, and project any particle below the plane back onto it.
 void net_ground(const Model& m, State& s, Profile& profile) {
   const double reach = m.ground_y_m + m.epsilon_m;
+  // Knots found below the ground are put back on it; what that does to the
+  // springs is counted with the lift (rare: a net thrown down hard, or
+  // starting below the ground).
+  const bool below = s.x.cols() > 0 && s.x.row(1).minCoeff() < m.ground_y_m;
+  const double springs_before = below ? spring_energy(m, s) : 0.0;
   for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
     if (m.inv_mass[p] == 0.0 || s.x(1, p) >= reach) continue;
     if (s.v(1, p) < 0.0) {
       s.v(1, p) = -s.v(1, p) < m.rest_speed_m_s ? 0.0 : -m.restitution * s.v(1, p);
       ++profile.contacts;
     }
-    if (s.x(1, p) < m.ground_y_m) s.x(1, p) = m.ground_y_m;
+    if (s.x(1, p) < m.ground_y_m) {
+      profile.projected_j += lift_energy(m, m.mass_kg[p], Vec3(0.0, m.ground_y_m - s.x(1, p), 0.0));
+      s.x(1, p) = m.ground_y_m;
+    }
   }
+  if (below) profile.projected_j += spring_energy(m, s) - springs_before;
   profile.count(Effect::kNetGround, s.x.cols());
 }
 
@@ -99,7 +114,10 @@ void ball_ground(const Model& m, State& s, Profile& profile) {
       apply_ball_impulse(s, ball, n, impulse);
       ++profile.contacts;
     }
-    if (gap < 0.0) s.bx(1, b) -= gap;
+    if (gap < 0.0) {
+      profile.projected_j += lift_energy(m, 1.0 / ball.w, Vec3(0.0, -gap, 0.0));
+      s.bx(1, b) -= gap;
+    }
   }
   profile.count(Effect::kBallGround, s.bx.cols());
 }
@@ -133,8 +151,10 @@ void ball_ball(const Model& m, State& s, Profile& profile) {
       }
       const double depth = A.radius + C.radius - dist;
       if (depth > 0.0) {
-        s.bx.col(a) += depth * A.w / (A.w + C.w) * n;
-        s.bx.col(c) -= depth * C.w / (A.w + C.w) * n;
+        const Vec3 move_a = depth * A.w / (A.w + C.w) * n, move_c = -depth * C.w / (A.w + C.w) * n;
+        profile.projected_j += lift_energy(m, 1.0 / A.w, move_a) + lift_energy(m, 1.0 / C.w, move_c);
+        s.bx.col(a) += move_a;
+        s.bx.col(c) += move_c;
       }
     }
   profile.count(Effect::kBallBall, nb * (nb - 1) / 2);
@@ -168,7 +188,10 @@ void ball_frame(const Model& m, State& s, Profile& profile) {
         apply_ball_impulse(s, ball, n, impulse);
         ++profile.contacts;
       }
-      if (dist < reach) s.bx.col(b) += (reach - dist) * n;
+      if (dist < reach) {
+        profile.projected_j += lift_energy(m, 1.0 / ball.w, (reach - dist) * n);
+        s.bx.col(b) += (reach - dist) * n;
+      }
     }
   }
   profile.count(Effect::kBallFrame, s.bx.cols() * static_cast<Eigen::Index>(m.capsules.size()));

@@ -31,13 +31,19 @@ Energy energy(const Model& m, const State& s) {
                    0.5 * ball_inertia(t.mass_kg, t.radius_m) * s.bw.col(b).squaredNorm();
     e.gravitational_j += height_energy(m, t.mass_kg, s.bx.col(b));
   }
+  e.spring_j = spring_energy(m, s);
+  return e;
+}
+
+double spring_energy(const Model& m, const State& s) {
+  double sum = 0.0;
   if (m.has(Effect::kSprings))
     for (const SpringSet& set : m.springs)
       for (std::size_t k = 0; k < set.size(); ++k) {
         const double stretch = (s.x.col(set.i[k]) - s.x.col(set.j[k])).norm() - set.rest_m[k];
-        e.spring_j += 0.5 * set.stiffness_n_m * stretch * stretch;
+        sum += 0.5 * set.stiffness_n_m * stretch * stretch;
       }
-  return e;
+  return sum;
 }
 
 }  // namespace swish

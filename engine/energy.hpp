@@ -15,6 +15,9 @@ struct Energy {
 
 Energy energy(const Model& model, const State& s);
 
+// Spring energy alone, J (0 without the springs effect).
+double spring_energy(const Model& model, const State& s);
+
 // Kinetic plus gravitational energy of ball b alone, J.
 double ball_energy(const Model& model, const State& s, Eigen::Index b);
 

@@ -17,7 +17,9 @@ void Simulation::throw_due_balls(State& s) {
 void Simulation::step(State& s) {
   throw_due_balls(s);
   integrate(model_.integrator, model_, s, model_.dt_s, integ_, profile_);
+  const double projected = profile_.projected_j;
   respond_to_collisions(model_, s, collide_, profile_);
+  if (profile_.projected_j != projected) monitor_.inject(profile_.projected_j - projected);
   ++s.steps;
   s.t_s = static_cast<double>(s.steps) * model_.dt_s;
   monitor_.check(model_, s);

@@ -7,28 +7,36 @@
 #include <sstream>
 
 #include "energy.hpp"
+#include "simulation.hpp"
 
 namespace swish {
 
 namespace {
 
-// y = M^-1/2 S M^-1/2 x for S = sum over springs of coef(kind) u u^T in the
-// Laplacian pattern, u the rest direction; pinned particles left out.
+// y = M^-1/2 S M^-1/2 x for S = sum over springs of coef(kind) times the
+// spring's block in the Laplacian pattern; pinned particles left out. At rest
+// (at == nullptr) the block is u u^T along the rest direction. At a state,
+// stiffness blocks are the tangent u u^T + t (I - u u^T), t = max(0, 1 - L0/l),
+// so a taut net's sideways stiffness counts; damper blocks stay u u^T.
 template <typename Coef>
-void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& y) {
+void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, const Eigen::Matrix3Xd& x,
+                  Eigen::Matrix3Xd& y) {
   y.setZero(3, x.cols());
+  const Eigen::Matrix3Xd& pos = at != nullptr ? *at : m.rest_position_m;
   for (int k = 0; k < kSpringKinds; ++k) {
     const SpringSet& set = m.springs[k];
     const double c = coef(set);
     if (c == 0.0) continue;
     for (std::size_t n = 0; n < set.size(); ++n) {
       const Eigen::Index i = set.i[n], j = set.j[n];
-      Eigen::Vector3d u = m.rest_position_m.col(i) - m.rest_position_m.col(j);
-      if (u.squaredNorm() == 0.0) continue;
-      u.normalize();
+      Eigen::Vector3d u = pos.col(i) - pos.col(j);
+      const double l = u.norm();
+      if (l == 0.0) continue;
+      u /= l;
+      const double t = tangent ? std::max(0.0, 1.0 - set.rest_m[n] / l) : 0.0;
       const double si = std::sqrt(m.inv_mass[i]), sj = std::sqrt(m.inv_mass[j]);
       const Eigen::Vector3d d = si * x.col(i) - sj * x.col(j);
-      const Eigen::Vector3d f = c * u.dot(d) * u;
+      const Eigen::Vector3d f = c * ((1.0 - t) * u.dot(d) * u + t * d);
       y.col(i) += si * f;
       y.col(j) -= sj * f;
     }
@@ -38,7 +46,7 @@ void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd& x, Eigen::M
 // Largest eigenvalue of M^-1/2 S M^-1/2 by power iteration from a fixed
 // pseudo-random start (rich in the high, alternating modes), and its vector.
 template <typename Coef>
-double top_eigen(const Model& m, Coef coef, Eigen::Matrix3Xd& x) {
+double top_eigen(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, Eigen::Matrix3Xd& x) {
   const Eigen::Index n = static_cast<Eigen::Index>(m.n_particles());
   x.resize(3, n);
   std::uint32_t h = 12345u;
@@ -52,7 +60,7 @@ double top_eigen(const Model& m, Coef coef, Eigen::Matrix3Xd& x) {
   Eigen::Matrix3Xd y;
   double lambda = 0.0;
   for (int it = 0; it < 300; ++it) {
-    apply_scaled(m, coef, x, y);
+    apply_scaled(m, coef, at, at != nullptr, x, y);
     lambda = x.cwiseProduct(y).sum();
     const double norm = y.norm();
     if (norm == 0.0) return 0.0;
@@ -61,9 +69,9 @@ double top_eigen(const Model& m, Coef coef, Eigen::Matrix3Xd& x) {
   return lambda;
 }
 
-double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd& x) {
+double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd* at, const Eigen::Matrix3Xd& x) {
   Eigen::Matrix3Xd y;
-  apply_scaled(m, coef, x, y);
+  apply_scaled(m, coef, at, false, x, y);
   return x.cwiseProduct(y).sum();
 }
 
@@ -119,7 +127,7 @@ std::string fmt(double v) {
 
 }  // namespace
 
-StabilityEstimate estimate_stability(const Model& m) {
+StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
   StabilityEstimate e;
   const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
   auto ks = [&](const SpringSet& s) { return springs ? s.stiffness_n_m : 0.0; };
@@ -138,15 +146,47 @@ StabilityEstimate estimate_stability(const Model& m) {
     }
   Eigen::Matrix3Xd mode;
   if (e.max_stiffness_n_m > 0.0) {
-    e.omega2_max = top_eigen(m, ks, mode);
-    e.gamma_max = rayleigh(m, kd, mode);
+    e.omega2_max = top_eigen(m, ks, at, mode);
+    e.gamma_max = rayleigh(m, kd, at, mode);
   } else if (e.max_damper_n_s_m > 0.0) {
-    e.gamma_max = top_eigen(m, kd, mode);
+    e.gamma_max = top_eigen(m, kd, at, mode);
   }
   const double drag_rate = m.has(Effect::kAirDrag) && max_mass > 0.0 ? m.air_drag_n_s_m / max_mass : 0.0;
   for (int i = 0; i < kIntegratorCount; ++i)
     e.max_dt_s[i] = max_stable_dt(static_cast<Integrator>(i), e, drag_rate);
   return e;
+}
+
+StabilityEstimate estimate_stability(const Model& m) { return estimate_at(m, nullptr); }
+
+StabilityEstimate estimate_stability(const Model& m, const State& s) { return estimate_at(m, &s.x); }
+
+StabilityEstimate probe_stability(const Model& model, double seconds, double every_s) {
+  StabilityEstimate worst = estimate_stability(model);
+  Model probe = model;
+  probe.integrator = Integrator::kImplicitEuler;
+  State s = initial_state(probe);
+  Simulation sim(probe, s);
+  const auto take = [&] {
+    const StabilityEstimate e = estimate_stability(probe, s);
+    if (e.omega2_max > worst.omega2_max) {
+      worst.omega2_max = e.omega2_max;
+      worst.gamma_max = e.gamma_max;
+    }
+    for (int i = 0; i < kIntegratorCount; ++i) worst.max_dt_s[i] = std::min(worst.max_dt_s[i], e.max_dt_s[i]);
+  };
+  try {
+    for (double next = every_s; s.t_s < seconds - 0.5 * probe.dt_s;) {
+      sim.step(s);
+      if (s.t_s >= next - 0.5 * probe.dt_s) {
+        take();
+        next += every_s;
+      }
+    }
+  } catch (const InstabilityError&) {
+    // The probe's own run stopped; what it saw so far stands.
+  }
+  return worst;
 }
 
 InstabilityError::InstabilityError(double t, std::string s, std::string c, std::string r)

@@ -27,6 +27,13 @@ struct StabilityEstimate {
 // integrator's amplification factor must stay within the unit circle for that
 // mode and for the softer modes below it (damping taken proportional).
 StabilityEstimate estimate_stability(const Model& model);
+// The same at a state: the springs' directions there, and their tension's
+// sideways stiffness (a taut net's transverse modes stiffen with its load).
+StabilityEstimate estimate_stability(const Model& model, const State& s);
+// The scene's worst case over a run: the estimate at rest and at the states
+// an implicit-Euler run of the model reaches (sampled every every_s for
+// `seconds`), taking per integrator the smallest stable step seen.
+StabilityEstimate probe_stability(const Model& model, double seconds, double every_s = 0.05);
 
 // Why a run stopped: when, what was seen, the likely cause and a remedy.
 class InstabilityError : public std::runtime_error {

@@ -113,6 +113,27 @@ void read_net(TableReader& root, Scene& scene) {
   read_springs(*t, "structural", n.springs[0]);
   read_springs(*t, "shear", n.springs[1]);
   read_springs(*t, "bending", n.springs[2]);
+  // Extra springs between two knots: [[net.ties]] knots = [a, b], rest_m
+  // (default: their distance at the start), kind (whose coefficients).
+  struct Tie {
+    TableReader where;
+    std::int32_t a, b;
+    double rest_m;
+    int kind;
+  };
+  std::vector<Tie> ties;
+  for (TableReader& tie : t->tables("ties")) {
+    const std::vector<double> knots = tie.numbers("knots", {}, 2, 2, Range{0.0, 2147483647.0});
+    for (double k : knots)
+      if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
+    const double rest = tie.number("rest_m", -1.0, Range::non_negative());
+    const std::string kind = tie.choice("kind", "structural", {"structural", "shear", "bending"});
+    const int kind_index = kind == "structural" ? 0 : kind == "shear" ? 1 : 2;
+    tie.finish();
+    if (knots[0] == knots[1]) tie.fail("knots", "a tie joins two different knots");
+    ties.push_back({tie, static_cast<std::int32_t>(knots[0]), static_cast<std::int32_t>(knots[1]),
+                    tie.has("rest_m") ? rest : -1.0, kind_index});
+  }
   t->finish();
 
   if (auto f = root.table("frame")) {
@@ -126,6 +147,17 @@ void read_net(TableReader& root, Scene& scene) {
     g = build_net(n);
   } catch (const std::invalid_argument& e) {
     throw SceneError(t->where_table() + "net: " + e.what());
+  }
+  for (Tie& tie : ties) {
+    const auto n_knots = static_cast<std::int32_t>(g.x.cols());
+    if (tie.a >= n_knots || tie.b >= n_knots)
+      tie.where.fail("knots", "the net has knots 0 to " + std::to_string(n_knots - 1));
+    SpringSet& set = g.springs[static_cast<std::size_t>(tie.kind)];
+    if (!n.springs[static_cast<std::size_t>(tie.kind)].enabled)
+      tie.where.fail("kind", "that kind of spring is not enabled in this net");
+    set.i.push_back(tie.a);
+    set.j.push_back(tie.b);
+    set.rest_m.push_back(tie.rest_m >= 0.0 ? tie.rest_m : (g.x.col(tie.a) - g.x.col(tie.b)).norm());
   }
   Model& m = scene.model;
   m.rest_position_m = std::move(g.x);

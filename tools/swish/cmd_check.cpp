@@ -1,5 +1,6 @@
 // swish check SCENE: validate a scene and print its model.
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -12,11 +13,20 @@ namespace swish::cli {
 
 Runner add_check(CLI::App& app) {
   auto args = std::make_shared<SceneArgs>();
+  auto probe_s = std::make_shared<double>(3.0);
   CLI::App* cmd = app.add_subcommand("check", "Validate a scene; print its model, effects and stable time step");
   add_scene_args(*cmd, *args);
-  return [args]() {
+  cmd->add_option("--probe", *probe_s,
+                  "Also estimate the stable step at the states a run reaches: simulate this many seconds "
+                  "(at most the scene's duration) under implicit Euler and keep the worst; 0: at rest only")
+      ->default_val(3.0)
+      ->check(CLI::NonNegativeNumber);
+  return [args, probe_s]() {
+    args->apply();
     const Scene scene = load_scene(args->scene, args->set);
-    const StabilityEstimate est = estimate_stability(scene.model);
+    const double seconds = std::min(*probe_s, scene.duration_s);
+    const StabilityEstimate est =
+        seconds > 0.0 ? probe_stability(scene.model, seconds) : estimate_stability(scene.model);
     print_model(std::cout, scene, est);
     const std::string warn = stability_warning(scene.model, est);
     if (!warn.empty()) std::cerr << "swish check: " << warn << "\n";

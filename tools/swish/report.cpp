@@ -50,7 +50,7 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   row("effects off") << (off.empty() ? "(none)" : off) << "\n";
   row("integrator") << integrator_name(m.integrator) << ", dt " << num(m.dt_s) << " s, "
                     << num(scene.duration_s) << " s by default\n";
-  row("stable dt") << "from the stiffest mode: omega " << num(std::sqrt(est.omega2_max)) << " rad/s, damping "
+  row("stable dt") << "from the stiffest mode (at rest, and over the probe run unless --probe 0): omega " << num(std::sqrt(est.omega2_max)) << " rad/s, damping "
                    << num(est.gamma_max) << " 1/s (ks " << num(est.max_stiffness_n_m) << " N/m, kd "
                    << num(est.max_damper_n_s_m) << " N s/m, lightest particle " << num(est.min_mass_kg) << " kg)\n";
   for (int i = 0; i < kIntegratorCount; ++i) {

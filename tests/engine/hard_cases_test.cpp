@@ -1,0 +1,206 @@
+// The stability suite: every hard case (scenes/hard/) under every integrator,
+// each pair's outcome stated here beforehand. "Bounded" means the whole run
+// stays finite, its energy never exceeds the start plus what the effects put
+// in (thrown balls), no particle sits below the ground by more than epsilon,
+// no ball passes through the net, and, where strain limiting is on, no string
+// stretches past its bound. "Diagnosed" means the stability monitor stops the
+// run with its message, before any non-finite state is kept. `swish check`'s
+// stable-step estimate must predict the explicit integrators' outcomes.
+//
+// Each pair also writes its cell of the README's table to
+// $SWISH_HARD_CASES_DIR/<scene>.<integrator>.cell (tools/hard_cases_table.sh
+// assembles them and checks the README).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "energy.hpp"
+#include "scene_loader.hpp"
+#include "simulation.hpp"
+#include "stability.hpp"
+
+namespace swish {
+namespace {
+
+enum class Outcome { kBounded, kDiagnosed };
+
+struct HardCase {
+  const char* scene;
+  // Per integrator, in Integrator order: explicit Euler, symplectic Euler,
+  // midpoint, RK4, implicit Euler.
+  std::array<Outcome, kIntegratorCount> expected;
+};
+
+constexpr Outcome B = Outcome::kBounded, D = Outcome::kDiagnosed;
+
+// Stated beforehand; implicit Euler is bounded on every one.
+const HardCase kCases[] = {
+    {"stiff", {D, D, B, B, B}},          // 1e5 N/m: symplectic's limit 0.90 ms < dt
+    {"heavy_damping", {D, D, D, D, B}},  // damper 150 N s/m: the reference's explosion
+    {"large_step", {D, D, D, D, B}},     // dt 1/60 s
+    {"fast_ball", {B, B, B, B, B}},      // 0.05 m ball at 30 m/s, knots 0.22 m apart
+    {"pile", {B, B, B, B, B}},           // 30 balls in the basket
+    {"long_rest", {B, B, B, B, B}},      // 60 s at rest
+    {"heavy_ball", {D, D, D, D, B}},     // 20 kg on a net pinned at its corners
+    {"degenerate", {B, B, B, B, B}},     // coincident balls, zero-length spring, knots below ground
+};
+
+struct CaseRun {
+  bool stopped = false;
+  double stop_t_s = 0.0;
+  std::string message;
+  std::vector<std::string> failures;  // broken "bounded" conditions, each once
+  double worst_energy_excess_j = -1e300;
+  double deepest_below_ground_m = 0.0;
+
+  void fail(const std::string& what) {
+    if (std::find(failures.begin(), failures.end(), what) == failures.end()) failures.push_back(what);
+  }
+};
+
+// Where the net lets a ball through: for a box net, a ball inside it found
+// beyond one of its walls or its bottom (the current knots' extent, less the
+// ball's radius) while below the rim; for a flat net, a ball over the net's
+// area found below its lowest knot.
+class NetPassage {
+ public:
+  explicit NetPassage(const Scene& sc) : box_(sc.net.shape == NetShape::kBox) {}
+  void check(const Model& m, const State& s, CaseRun& run) {
+    if (s.x.cols() == 0) return;
+    const Eigen::Vector3d lo = s.x.rowwise().minCoeff(), hi = s.x.rowwise().maxCoeff();
+    inside_.resize(static_cast<std::size_t>(s.bx.cols()), 0);
+    for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
+      const Eigen::Vector3d c = s.bx.col(b);
+      const double r = m.throws[static_cast<std::size_t>(b)].radius_m;
+      const bool over = c.x() > lo.x() && c.x() < hi.x() && c.z() > lo.z() && c.z() < hi.z();
+      if (box_) {
+        const bool in = over && c.y() > lo.y() && c.y() < hi.y();
+        auto& was_in = inside_[static_cast<std::size_t>(b)];
+        if (in) was_in = 1;
+        const bool below_rim = c.y() < hi.y();
+        const bool out = c.x() < lo.x() - r || c.x() > hi.x() + r || c.z() < lo.z() - r || c.z() > hi.z() + r ||
+                         c.y() < lo.y() - r;
+        if (was_in && below_rim && out) run.fail("ball " + std::to_string(b) + " passed through the net");
+      } else if (over && c.y() < lo.y()) {
+        run.fail("ball " + std::to_string(b) + " passed through the net");
+      }
+    }
+  }
+
+ private:
+  bool box_;
+  std::vector<std::uint8_t> inside_;
+};
+
+CaseRun run_case(const Scene& sc) {
+  const Model& m = sc.model;
+  CaseRun run;
+  State s = initial_state(m);
+  Simulation sim(m, s);
+  NetPassage passage(sc);
+  const double budget_slack_j = 0.0;
+  try {
+    while (s.t_s < sc.duration_s - 0.5 * m.dt_s) {
+      sim.step(s);
+      if (!std::isfinite(s.x.sum() + s.v.sum() + s.bx.sum() + s.bv.sum() + s.bw.sum())) {
+        run.fail("non-finite state kept");
+        break;
+      }
+      for (Eigen::Index p = 0; p < s.x.cols(); ++p)
+        if (m.inv_mass[p] != 0.0) run.deepest_below_ground_m = std::max(run.deepest_below_ground_m, m.ground_y_m - s.x(1, p));
+      passage.check(m, s, run);
+      if (s.steps % 10 == 0) {
+        const double excess = energy(m, s).total() - (sim.monitor().start_energy_j() + sim.monitor().injected_j());
+        run.worst_energy_excess_j = std::max(run.worst_energy_excess_j, excess);
+      }
+    }
+  } catch (const InstabilityError& e) {
+    run.stopped = true;
+    run.stop_t_s = e.t_s;
+    run.message = e.what();
+  }
+  if (!run.stopped) {
+    if (run.worst_energy_excess_j > budget_slack_j)
+      run.fail("energy rose " + std::to_string(run.worst_energy_excess_j) + " J above what was put in");
+    if (run.deepest_below_ground_m > m.epsilon_m)
+      run.fail("a particle sank " + std::to_string(run.deepest_below_ground_m) + " m below the ground");
+  }
+  return run;
+}
+
+std::string scene_path(const std::string& name) {
+  return std::string(SWISH_SOURCE_DIR) + "/scenes/hard/" + name + ".toml";
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+void write_cell(const std::string& scene, Integrator integ, const std::string& cell) {
+  const char* dir = std::getenv("SWISH_HARD_CASES_DIR");
+  if (dir == nullptr) return;
+  std::filesystem::create_directories(dir);
+  std::ofstream(std::string(dir) + "/" + scene + "." + integrator_name(integ) + ".cell") << cell << "\n";
+}
+
+struct Pair {
+  HardCase c;
+  Integrator integ;
+};
+
+class HardCases : public ::testing::TestWithParam<Pair> {};
+
+TEST_P(HardCases, OutcomeAsStated) {
+  const auto [c, integ] = GetParam();
+  const Scene sc = load_scene(scene_path(c.scene), {std::string("simulation.integrator=") + integrator_name(integ)});
+  const Outcome expected = c.expected[static_cast<int>(integ)];
+  const CaseRun run = run_case(sc);
+
+  // No pair may end in non-finite values, diagnosed or not.
+  for (const auto& f : run.failures) EXPECT_NE(f, "non-finite state kept");
+  if (expected == Outcome::kBounded) {
+    EXPECT_FALSE(run.stopped) << run.message;
+    for (const auto& f : run.failures) ADD_FAILURE() << f;
+  } else {
+    EXPECT_TRUE(run.stopped) << "expected the monitor to stop it";
+    EXPECT_NE(run.message.find("Likely cause"), std::string::npos) << run.message;
+    EXPECT_NE(run.message.find("Remedy"), std::string::npos) << run.message;
+  }
+
+  // swish check's estimate predicts the explicit integrators' outcome.
+  if (integ != Integrator::kImplicitEuler) {
+    const StabilityEstimate est = probe_stability(sc.model, std::min(3.0, sc.duration_s));
+    const bool predicted_stable = est.max_dt_s[static_cast<int>(integ)] >= sc.model.dt_s;
+    EXPECT_EQ(predicted_stable, !run.stopped)
+        << "check estimates dt <= " << est.max_dt_s[static_cast<int>(integ)] << " s against dt " << sc.model.dt_s;
+  }
+
+  const std::string cell = run.stopped ? "diagnosed at " + fixed(run.stop_t_s, 3) + " s"
+                                       : (run.failures.empty() ? "bounded" : "FAILED: " + run.failures.front());
+  write_cell(c.scene, integ, cell);
+}
+
+std::vector<Pair> all_pairs() {
+  std::vector<Pair> out;
+  for (const HardCase& c : kCases)
+    for (int i = 0; i < kIntegratorCount; ++i) out.push_back({c, static_cast<Integrator>(i)});
+  return out;
+}
+
+std::string pair_name(const ::testing::TestParamInfo<Pair>& param) {
+  return std::string(param.param.c.scene) + "_" + integrator_name(param.param.integ);
+}
+
+INSTANTIATE_TEST_SUITE_P(Suite, HardCases, ::testing::ValuesIn(all_pairs()), pair_name);
+
+}  // namespace
+}  // namespace swish
