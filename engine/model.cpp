@@ -23,6 +23,7 @@ const char* effect_name(Effect e) {
     case Effect::kBallNet: return "ball_net";
     case Effect::kBallFrame: return "ball_frame";
     case Effect::kBallSpin: return "ball_spin";
+    case Effect::kStrainLimit: return "strain_limit";
     case Effect::kCount: break;
   }
   return "?";

@@ -36,6 +36,7 @@ enum class Effect : int {
   kBallNet,
   kBallFrame,
   kBallSpin,
+  kStrainLimit,
   kCount
 };
 inline constexpr int kEffectCount = static_cast<int>(Effect::kCount);
@@ -108,6 +109,7 @@ struct Model {
   double rest_speed_m_s = 0.05;    // normal approach speeds below this do not bounce
   double ball_restitution = 0.5;   // ball-ball, ball-net, ball-frame
   double ball_friction = 0.3;      // ball contact friction (spin)
+  double max_stretch = 0.1;  // strain_limit: a string may reach (1 + this) times its rest length
   double net_rolling_resistance = 0.05;  // a rolling ball loses c N of force to the net's give (spin)
   double ground_rolling_resistance = 0.0;  // the same on the ground (spin)
 

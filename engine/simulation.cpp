@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include "energy.hpp"
+#include "strain_limit.hpp"
 
 namespace swish {
 
@@ -18,6 +19,7 @@ void Simulation::step(State& s) {
   throw_due_balls(s);
   integrate(model_.integrator, model_, s, model_.dt_s, integ_, profile_);
   const double projected = profile_.projected_j;
+  if (model_.has(Effect::kStrainLimit)) limit_strain(model_, s, profile_);
   respond_to_collisions(model_, s, collide_, profile_);
   if (profile_.projected_j != projected) monitor_.inject(profile_.projected_j - projected);
   ++s.steps;

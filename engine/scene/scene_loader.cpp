@@ -108,6 +108,7 @@ void read_net(TableReader& root, Scene& scene) {
   if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
     t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
   const bool cells = t->boolean("cells_collide", true);
+  scene.model.max_stretch = t->number("max_stretch", scene.model.max_stretch, Range::positive());
   scene.model.net_rolling_resistance =
       t->number("rolling_resistance", scene.model.net_rolling_resistance, Range::non_negative());
   read_springs(*t, "structural", n.springs[0]);

@@ -23,6 +23,7 @@
 #include "scene_loader.hpp"
 #include "simulation.hpp"
 #include "stability.hpp"
+#include "strain_limit.hpp"
 
 namespace swish {
 namespace {
@@ -114,6 +115,8 @@ CaseRun run_case(const Scene& sc) {
       for (Eigen::Index p = 0; p < s.x.cols(); ++p)
         if (m.inv_mass[p] != 0.0) run.deepest_below_ground_m = std::max(run.deepest_below_ground_m, m.ground_y_m - s.x(1, p));
       passage.check(m, s, run);
+      if (m.has(Effect::kStrainLimit) && max_string_stretch(m, s) > (1.0 + m.max_stretch) * 1.001)
+        run.fail("a string stretched past " + std::to_string(1.0 + m.max_stretch) + " times its rest length");
       if (s.steps % 10 == 0) {
         const double excess = energy(m, s).total() - (sim.monitor().start_energy_j() + sim.monitor().injected_j());
         run.worst_energy_excess_j = std::max(run.worst_energy_excess_j, excess);
