@@ -17,10 +17,21 @@ struct CollisionBuffers {
   std::vector<std::int32_t> near;      // particles near the current ball
   std::vector<std::uint8_t> is_near;   // (n_particles)
   double max_string_m = -1.0;          // longest structural spring, for the broad phase
+  // Where the knots and balls were when the step began (remember()), for the
+  // swept tests of fast balls.
+  Eigen::Matrix3Xd x0, bx0;
+  bool have_start = false;
+  // Keeps s's positions as the step's start, when a swept test may need them.
+  void remember(const Model& model, const State& s);
 };
 
 // Runs every collision effect the Model lists, in a fixed order:
-// net-ground, ball-ground, ball-ball, ball-frame, ball-net.
+// net-ground, ball-ground, ball-ball, ball-frame, ball-net. Before them, a
+// ball that moved more than half its radius relative to the net in the step
+// is swept (continuous detection): its path is tested in sub-intervals of
+// half a radius against the knots, strings and cells (moving linearly over
+// the step) and the frame, and it is put back where it first touched, so the
+// contact is answered there instead of the ball tunnelling through.
 void respond_to_collisions(const Model& model, State& s, CollisionBuffers& buf, Profile& profile);
 
 }  // namespace swish

@@ -17,6 +17,7 @@ void Simulation::throw_due_balls(State& s) {
 
 void Simulation::step(State& s) {
   throw_due_balls(s);
+  collide_.remember(model_, s);
   integrate(model_.integrator, model_, s, model_.dt_s, integ_, profile_);
   const double projected = profile_.projected_j;
   if (model_.has(Effect::kStrainLimit)) limit_strain(model_, s, profile_);

@@ -178,9 +178,9 @@ TEST(BallNet, StringImpulseGoesToBothEndsByWeight) {
 }
 
 // A 10 x 10 flat net of spacing 0.22 m pinned at its border, and a ball of
-// radius 0.05 m (smaller than the mesh) shot at it at 20 m/s: at the middle of
-// a cell, of a string, and at a knot. It must stay on its side.
-TEST(BallNet, SmallFastBallDoesNotSlipThroughTheMesh) {
+// radius 0.05 m (smaller than the mesh) shot down at it at `speed`: at the
+// middle of a cell, of a string, and at a knot. It must stay on its side.
+void shoot_through_mesh(double speed) {
   const Eigen::Vector3d aims[] = {{0.0, 1.5, 0.0}, {0.0, 1.5, 0.11}, {0.11, 1.5, 0.11}, {0.05, 1.5, -0.03}};
   for (Integrator integ : test::all_integrators())
     for (const Eigen::Vector3d& aim : aims) {
@@ -203,7 +203,7 @@ TEST(BallNet, SmallFastBallDoesNotSlipThroughTheMesh) {
       m.finalize();
       m.set_effects({Effect::kGravity, Effect::kSprings, Effect::kDampers, Effect::kBallNet});
       m.integrator = integ;
-      m.throws = {ball_at(aim, {0, -20, 0}, 0.05, 0.5)};
+      m.throws = {ball_at(aim, {0, -speed, 0}, 0.05, 0.5)};
       State s = initial_state(m);
       Simulation sim(m, s);
       double lowest_gap = 1e9;
@@ -212,9 +212,30 @@ TEST(BallNet, SmallFastBallDoesNotSlipThroughTheMesh) {
         // Through the net, the ball would fall below its lowest knot.
         lowest_gap = std::min(lowest_gap, s.bx(1, 0) - s.x.row(1).minCoeff());
       }
-      EXPECT_GT(lowest_gap, 0.0) << integrator_name(integ) << " aimed at " << aim.transpose()
+      EXPECT_GT(lowest_gap, 0.0) << integrator_name(integ) << " at " << speed << " m/s aimed at " << aim.transpose()
                                  << ": the ball went through the net";
     }
+}
+
+TEST(BallNet, SmallFastBallDoesNotSlipThroughTheMesh) { shoot_through_mesh(20.0); }
+
+// At 300 m/s the ball moves 0.3 m a step, three of its diameters and more
+// than a cell: the end-of-step tests alone miss the net (without the swept
+// test every one of these goes through); continuous detection catches it.
+TEST(BallNet, BulletFastBallIsCaughtBySweptTests) { shoot_through_mesh(300.0); }
+
+// A ball of radius 0.05 m at 300 m/s against a bar (capsule) of radius
+// 0.05 m: a step jumps 0.3 m, from 0.25 m before the bar to 0.05 m past its
+// axis, where the end-of-step test alone would push it out beyond the bar.
+TEST(BallFrame, BulletFastBallBouncesOffABar) {
+  Model m = test::balls_only({ball_at({-0.55, 0, 0}, {300, 0, 0}, 0.05, 0.5)}, {Effect::kBallFrame});
+  m.capsules = {{Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, 1), 0.05}};
+  m.monitor.enabled = false;
+  State s = initial_state(m);
+  Simulation sim(m, s);
+  for (int k = 0; k < 10; ++k) sim.step(s);
+  EXPECT_LT(s.bx(0, 0), -0.1) << "the ball passed the bar";
+  EXPECT_LT(s.bv(0, 0), 0.0) << "the ball did not bounce back";
 }
 
 }  // namespace
