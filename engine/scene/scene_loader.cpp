@@ -226,17 +226,20 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
     v.fov_deg = t->number("fov_deg", v.fov_deg, Range{1.0, 170.0});
     t->finish();
   }
+  // A path the scene gives is relative to the scene file; by default the
+  // project's own assets/ folder is used, wherever the scene lives.
   auto asset = [&](std::optional<TableReader>& t, const char* key, const char* def) {
-    std::string rel = t ? t->text(key, def) : std::string(def);
+    if (!t || !t->has(key)) return AssetRef{std::string(SWISH_ASSETS_DIR) + "/" + def, std::string("render.") + key};
+    std::string rel = t->text(key, def);
     const std::string path = rel.empty() || rel[0] == '/' ? rel : folder + rel;
     return AssetRef{path, std::string("render.") + key};
   };
   auto t = root.table("render");
   SceneAssets& a = scene.assets;
-  a.ball_mesh = asset(t, "ball_mesh", "../assets/ball.obj");
-  a.ball_texture = asset(t, "ball_texture", "../assets/ball.png");
-  a.frame_mesh = asset(t, "frame_mesh", "../assets/cylinder.obj");
-  a.ground_texture = asset(t, "ground_texture", "../assets/ground.png");
+  a.ball_mesh = asset(t, "ball_mesh", "ball.obj");
+  a.ball_texture = asset(t, "ball_texture", "ball.png");
+  a.frame_mesh = asset(t, "frame_mesh", "cylinder.obj");
+  a.ground_texture = asset(t, "ground_texture", "ground.png");
   if (!t) return;
   v.draw_springs[0] = t->boolean("draw_structural", v.draw_springs[0]);
   v.draw_springs[1] = t->boolean("draw_shear", v.draw_springs[1]);
