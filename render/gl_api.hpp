@@ -13,6 +13,7 @@ namespace swish::render {
   X(PFNGLGETSTRINGPROC, GetString)                                                                     \
   X(PFNGLGETERRORPROC, GetError)                                                                       \
   X(PFNGLVIEWPORTPROC, Viewport)                                                                       \
+  X(PFNGLSCISSORPROC, Scissor)                                                                         \
   X(PFNGLCLEARPROC, Clear)                                                                             \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                                                   \
   X(PFNGLENABLEPROC, Enable)                                                                           \

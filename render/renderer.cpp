@@ -1,6 +1,8 @@
 #include "renderer.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -24,7 +26,9 @@ uniform vec3 u_light_dir;
 uniform vec3 u_eye;
 uniform vec3 u_horizon_linear;
 uniform sampler2DShadow u_shadow;
+uniform int u_unshadowed;  // 1: the sun is seen everywhere (the cached background)
 float sun_visibility(vec4 lp, float ndl) {
+  if (u_unshadowed != 0) return 1.0;
   vec3 p = lp.xyz / lp.w * 0.5 + 0.5;
   if (p.z > 1.0 || p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) return 1.0;
   float bias = 0.0008 + 0.0025 * (1.0 - ndl);
@@ -211,6 +215,10 @@ struct Renderer::Impl {
   GpuMesh ball, cylinder, ground;
   GLuint ball_tex = 0, ground_tex = 0;
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
+  // The background (ground in full sun, and sky) as last drawn, multisampled
+  // like the frame, and what it was drawn for.
+  GLuint background_fbo = 0, background_color = 0, background_depth = 0;
+  std::vector<float> background_key;
   GLuint shadow_fbo = 0, shadow_tex = 0;
   GLuint impostor_vao = 0, impostor_vbo = 0, empty_vao = 0;
   std::vector<float> impostors;
@@ -251,10 +259,10 @@ struct Renderer::Impl {
     }
     GLuint tex[] = {ball_tex, ground_tex, shadow_tex};
     gl.DeleteTextures(3, tex);
-    GLuint fbos[] = {msaa_fbo, resolve_fbo, shadow_fbo};
-    gl.DeleteFramebuffers(3, fbos);
-    GLuint rbs[] = {msaa_color, msaa_depth, resolve_color};
-    gl.DeleteRenderbuffers(3, rbs);
+    GLuint fbos[] = {msaa_fbo, resolve_fbo, shadow_fbo, background_fbo};
+    gl.DeleteFramebuffers(4, fbos);
+    GLuint rbs[] = {msaa_color, msaa_depth, resolve_color, background_color, background_depth};
+    gl.DeleteRenderbuffers(5, rbs);
     gl.DeleteVertexArrays(1, &impostor_vao);
     gl.DeleteVertexArrays(1, &empty_vao);
     gl.DeleteBuffers(1, &impostor_vbo);
@@ -336,21 +344,30 @@ struct Renderer::Impl {
     return t;
   }
 
+  // A colour and depth framebuffer of the frame's size and samples.
+  void multisampled(GLuint& fbo, GLuint& color, GLuint& depth, int samples, const char* what) {
+    const int w = opt.width, h = opt.height;
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.GenRenderbuffers(1, &color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, color);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    gl.GenRenderbuffers(1, &depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError(std::string("the ") + what + " framebuffer is incomplete (" + std::to_string(w) + " x " +
+                    std::to_string(h) + ")");
+  }
+
   void framebuffers() {
     // 0 asks for no multisampling; 1 would be rounded up (llvmpipe gives 4).
-    const int w = opt.width, h = opt.height, samples = opt.samples <= 1 ? 0 : opt.samples;
-    gl.GenFramebuffers(1, &msaa_fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
-    gl.GenRenderbuffers(1, &msaa_color);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_color);
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
-    gl.GenRenderbuffers(1, &msaa_depth);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw GlError("the multisampled framebuffer is incomplete (" + std::to_string(w) + " x " + std::to_string(h) + ")");
+    const int w = opt.width, h = opt.height;
+    const int samples = opt.samples <= 1 ? 0 : opt.samples;
+    multisampled(msaa_fbo, msaa_color, msaa_depth, samples, "multisampled");
+    multisampled(background_fbo, background_color, background_depth, samples, "background");
 
     gl.GenFramebuffers(1, &resolve_fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
@@ -447,6 +464,61 @@ struct Renderer::Impl {
     }
   }
 
+  // The sky at the far plane, where nothing else was drawn.
+  void draw_sky(const DrawList& list, const Mat4& view_proj) {
+    gl.DepthFunc(GL_LEQUAL);
+    gl.DepthMask(GL_FALSE);
+    gl.UseProgram(sky_prog);
+    set(sky_prog, "u_inv_view_proj", Mat4(view_proj.inverse()));
+    set(sky_prog, "u_top", list.sky_top);
+    set(sky_prog, "u_horizon", list.sky_horizon);
+    set(sky_prog, "u_light_dir", list.light_dir.normalized());
+    gl.BindVertexArray(empty_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.DepthMask(GL_TRUE);
+    gl.DepthFunc(GL_LESS);
+  }
+
+  // Everything the background depends on.
+  static std::vector<float> background_key_of(const DrawList& l) {
+    const auto& c = l.camera;
+    return {c.eye.x(),       c.eye.y(),       c.eye.z(),       c.target.x(),    c.target.y(),    c.target.z(),
+            c.up.x(),        c.up.y(),        c.up.z(),        c.fov_deg,       l.light_dir.x(), l.light_dir.y(),
+            l.light_dir.z(), l.sky_top.x(),   l.sky_top.y(),   l.sky_top.z(),   l.sky_horizon.x(),
+            l.sky_horizon.y(), l.sky_horizon.z(), l.ground_y,  l.ground_tile_m};
+  }
+
+  // The screen rectangle (x, y, width, height in pixels) holding every point
+  // of the ground that the casters (within list.bounds) can shade: the
+  // bounds' corners and their shadows along the sun onto the ground, seen by
+  // the camera, plus a pixel of margin. The whole screen when a shadow runs
+  // off to the horizon or a point is behind the camera.
+  std::array<int, 4> shadow_rect(const DrawList& list, const Vec3& light, const Mat4& view_proj) const {
+    const std::array<int, 4> full{0, 0, opt.width, opt.height};
+    if (light.y() < 0.05f) return full;
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner((k & 1) ? list.bounds_max.x() : list.bounds_min.x(), (k & 2) ? list.bounds_max.y() : list.bounds_min.y(),
+                        (k & 4) ? list.bounds_max.z() : list.bounds_min.z());
+      const float above = std::max(corner.y() - list.ground_y, 0.0f);
+      const Vec3 on_ground(corner.x(), list.ground_y, corner.z());
+      for (const Vec3& p : {on_ground, Vec3(on_ground - (above / light.y()) * Vec3(light.x(), 0.0f, light.z()))}) {
+        const Eigen::Vector4f q = view_proj * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+        if (q.w() <= 1e-4f) return full;
+        const float sx = (q.x() / q.w() * 0.5f + 0.5f) * static_cast<float>(opt.width), sy = (q.y() / q.w() * 0.5f + 0.5f) * static_cast<float>(opt.height);
+        x0 = std::min(x0, sx);
+        x1 = std::max(x1, sx);
+        y0 = std::min(y0, sy);
+        y1 = std::max(y1, sy);
+      }
+    }
+    const int ix0 = std::clamp(static_cast<int>(std::floor(x0)) - 2, 0, opt.width);
+    const int iy0 = std::clamp(static_cast<int>(std::floor(y0)) - 2, 0, opt.height);
+    const int ix1 = std::clamp(static_cast<int>(std::ceil(x1)) + 2, 0, opt.width);
+    const int iy1 = std::clamp(static_cast<int>(std::ceil(y1)) + 2, 0, opt.height);
+    return {ix0, iy0, ix1 - ix0, iy1 - iy0};
+  }
+
   Image draw(const DrawList& list, FrameTimings* timings) {
     const auto t0 = std::chrono::steady_clock::now();
     const Vec3 light = list.light_dir.normalized();
@@ -477,14 +549,7 @@ struct Renderer::Impl {
     gl.BindVertexArray(impostor_vao);
     gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impostors.size() / kImpostorFloats));
 
-    // Main pass into the multisampled framebuffer.
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
-    gl.Viewport(0, 0, opt.width, opt.height);
-    gl.ClearColor(list.sky_horizon.x(), list.sky_horizon.y(), list.sky_horizon.z(), 1.0f);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-
-    auto lit = [&](GLuint prog) {
+    auto lit = [&](GLuint prog, int unshadowed) {
       gl.UseProgram(prog);
       set(prog, "u_view_proj", view_proj);
       set(prog, "u_light_view_proj", light_view_proj);
@@ -495,40 +560,65 @@ struct Renderer::Impl {
       gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
       gl.Uniform1i(loc(prog, "u_shadow"), 1);
       gl.Uniform1i(loc(prog, "u_texture"), 0);
+      gl.Uniform1i(loc(prog, "u_unshadowed"), unshadowed);
     };
-    lit(mesh_prog);
-    // Ground.
-    Mat4 ground_model = Mat4::Identity();
-    ground_model(1, 3) = list.ground_y;
-    set(mesh_prog, "u_model", ground_model);
-    set(mesh_prog, "u_normal_matrix", Mat4(Mat4::Identity()));
-    set(mesh_prog, "u_tint_linear", Vec3(1, 1, 1));
-    gl.Uniform1i(loc(mesh_prog, "u_textured"), 1);
-    gl.Uniform1f(loc(mesh_prog, "u_shininess"), 0.0f);
-    gl.Uniform1f(loc(mesh_prog, "u_uv_scale"), 1.0f / list.ground_tile_m);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_2D, ground_tex);
-    gl.BindVertexArray(ground.vao);
-    gl.DrawElementsInstanced(GL_TRIANGLES, ground.count, GL_UNSIGNED_INT, nullptr, 1);
-    draw_meshes(list, mesh_prog, false);
+    auto ground_quad = [&] {
+      Mat4 ground_model = Mat4::Identity();
+      ground_model(1, 3) = list.ground_y;
+      set(mesh_prog, "u_model", ground_model);
+      set(mesh_prog, "u_normal_matrix", Mat4(Mat4::Identity()));
+      set(mesh_prog, "u_tint_linear", Vec3(1, 1, 1));
+      gl.Uniform1i(loc(mesh_prog, "u_textured"), 1);
+      gl.Uniform1f(loc(mesh_prog, "u_shininess"), 0.0f);
+      gl.Uniform1f(loc(mesh_prog, "u_uv_scale"), 1.0f / list.ground_tile_m);
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, ground_tex);
+      gl.BindVertexArray(ground.vao);
+      gl.DrawElementsInstanced(GL_TRIANGLES, ground.count, GL_UNSIGNED_INT, nullptr, 1);
+    };
 
-    lit(impostor_prog);
+    // The background, the ground in full sun and the sky behind it, depends
+    // on the camera, the sun and the ground alone: drawn once, then copied
+    // into each frame. Most of the screen is ground or sky, and shading it
+    // was half of a frame's drawing on llvmpipe.
+    const std::vector<float> key = background_key_of(list);
+    if (key != background_key) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, background_fbo);
+      gl.Viewport(0, 0, opt.width, opt.height);
+      gl.ClearColor(list.sky_horizon.x(), list.sky_horizon.y(), list.sky_horizon.z(), 1.0f);
+      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      lit(mesh_prog, 1);
+      ground_quad();
+      draw_sky(list, view_proj);
+      background_key = key;
+    }
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, msaa_fbo);
+    gl.BlitFramebuffer(0, 0, opt.width, opt.height, 0, 0, opt.width, opt.height,
+                       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    gl.Viewport(0, 0, opt.width, opt.height);
+
+    // The ground again, with its shadows, where they can fall: the same quad
+    // (so the same depths and the same pixels elsewhere), cut to the screen
+    // rectangle around the casters' shadow on the ground.
+    const std::array<int, 4> rect = shadow_rect(list, light, view_proj);
+    if (rect[2] > 0 && rect[3] > 0) {
+      gl.Enable(GL_SCISSOR_TEST);
+      gl.Scissor(rect[0], rect[1], rect[2], rect[3]);
+      gl.DepthFunc(GL_LEQUAL);
+      lit(mesh_prog, 0);
+      ground_quad();
+      gl.DepthFunc(GL_LESS);
+      gl.Disable(GL_SCISSOR_TEST);
+    }
+
+    lit(mesh_prog, 0);
+    draw_meshes(list, mesh_prog, false);
+    lit(impostor_prog, 0);
     build_impostors(list, list.camera.eye, false, light);
     gl.BindVertexArray(impostor_vao);
     gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impostors.size() / kImpostorFloats));
-
-    // The sky last, at the far plane, only where nothing else was drawn.
-    gl.DepthFunc(GL_LEQUAL);
-    gl.DepthMask(GL_FALSE);
-    gl.UseProgram(sky_prog);
-    set(sky_prog, "u_inv_view_proj", Mat4(view_proj.inverse()));
-    set(sky_prog, "u_top", list.sky_top);
-    set(sky_prog, "u_horizon", list.sky_horizon);
-    set(sky_prog, "u_light_dir", light);
-    gl.BindVertexArray(empty_vao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    gl.DepthMask(GL_TRUE);
-    gl.DepthFunc(GL_LESS);
 
     // Resolve and read back (GL rows run bottom to top).
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);

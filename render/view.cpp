@@ -1,5 +1,9 @@
 #include "view.hpp"
 
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 #include <Eigen/Geometry>
 
 namespace swish::render {
@@ -53,14 +57,26 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
     grow(f(s.x.col(p)), 0.0f);
     if (v.draw_knots) d.knots.push_back({f(s.x.col(p)), static_cast<float>(v.knot_radius_m), f(v.knot_color)});
   }
+  // The frame: a cylinder mesh per capsule, and a sphere impostor (like the
+  // knots) at each distinct end, where capsules meet. Spheres as meshes cost
+  // 2,200 triangles each, most of them hidden inside the joints.
+  std::vector<std::pair<Eigen::Vector3f, float>> joints;
   for (const Capsule& c : model.capsules) {
     const float r = static_cast<float>(c.radius_m);
     d.meshes.push_back({MeshKind::kCylinder, cylinder(f(c.a), f(c.b), r), f(v.frame_color), false});
-    for (const Eigen::Vector3d& end : {c.a, c.b})
-      d.meshes.push_back({MeshKind::kBall, sphere(f(end), r, Eigen::Matrix3f::Identity()), f(v.frame_color), false});
+    for (const Eigen::Vector3d& end : {c.a, c.b}) {
+      const Eigen::Vector3f e = f(end);
+      const bool seen = std::any_of(joints.begin(), joints.end(), [&](const auto& j) { return j.first == e && j.second == r; });
+      if (!seen) joints.emplace_back(e, r);
+    }
     grow(f(c.a), r);
     grow(f(c.b), r);
   }
+  // Joints first: a knot pinned at a corner lies at the joint's centre, and
+  // the first drawn of two impostors at one depth is the one seen.
+  std::vector<Knot> joint_knots;
+  for (const auto& [at, r] : joints) joint_knots.push_back({at, r, f(v.frame_color)});
+  d.knots.insert(d.knots.begin(), joint_knots.begin(), joint_knots.end());
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const float r = static_cast<float>(model.throws[static_cast<std::size_t>(b)].radius_m);
     const Eigen::Vector4d q = s.bq.col(b);

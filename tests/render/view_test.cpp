@@ -17,9 +17,12 @@ TEST(View, DrawsTheChosenSpringKindsKnotsFrameAndBalls) {
   spawn_ball(sc.model, s);
   const DrawList d = make_draw_list(sc.model, s, sc.view);
   EXPECT_EQ(d.segments.size(), sc.model.springs[0].size());  // structural only by default
-  EXPECT_EQ(d.knots.size(), sc.model.n_particles());
-  // Each capsule is a cylinder and two end spheres; then the ball.
-  EXPECT_EQ(d.meshes.size(), 3 * sc.model.capsules.size() + 1);
+  // A sphere at each of the frame's 8 distinct capsule ends (4 rim corners,
+  // 4 leg feet), drawn like knots in the frame's colour, then the knots.
+  EXPECT_EQ(d.knots.size(), sc.model.n_particles() + 8);
+  EXPECT_EQ(d.knots.front().color, Eigen::Vector3f(sc.view.frame_color.cast<float>()));
+  // Each capsule is a cylinder; then the ball.
+  EXPECT_EQ(d.meshes.size(), sc.model.capsules.size() + 1);
   EXPECT_TRUE(d.meshes.back().textured);
   // The shadow bounds hold the net and the ball.
   EXPECT_LE(d.bounds_min.y(), -1.0f);
@@ -30,7 +33,7 @@ TEST(View, DrawsTheChosenSpringKindsKnotsFrameAndBalls) {
   shear_only.draw_knots = false;
   const DrawList e = make_draw_list(sc.model, s, shear_only);
   EXPECT_EQ(e.segments.size(), sc.model.springs[1].size());
-  EXPECT_TRUE(e.knots.empty());
+  EXPECT_EQ(e.knots.size(), 8u);  // the frame's joints only
 }
 
 TEST(View, TheCameraIsTheScenes) {
