@@ -1,5 +1,9 @@
 #include "frame_writer.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -27,6 +31,10 @@ FrameWriter::~FrameWriter() {
 }
 
 void FrameWriter::work() {
+  // Encoding yields to drawing: the renderer's threads (llvmpipe's among
+  // them) take the cores first, and PNG encoding fills the time they leave,
+  // as when llvmpipe bins a frame on one thread.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
   while (true) {
     std::pair<int, Image> job;
     {

@@ -445,6 +445,12 @@ struct Renderer::Impl {
   void set(GLuint p, const char* name, const Vec3& v) { gl.Uniform3fv(loc(p, name), 1, v.data()); }
 
   void draw_meshes(const DrawList& list, GLuint prog, bool shadow_pass) {
+    // The meshes are closed (a cylinder's ends sit inside its joints), so
+    // their far sides need no shading: llvmpipe shades thin slivers (a
+    // cylinder's sides, seen from afar) in whole 4 x 4 blocks, and culling
+    // them took a sixth off a frame's drawing (measured).
+    gl.Enable(GL_CULL_FACE);
+    gl.CullFace(GL_BACK);
     for (const MeshInstance& mi : list.meshes) {
       const GpuMesh& g = mi.mesh == MeshKind::kBall ? ball : cylinder;
       set(prog, "u_model", mi.model);
@@ -462,6 +468,7 @@ struct Renderer::Impl {
       gl.BindVertexArray(g.vao);
       gl.DrawElementsInstanced(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr, 1);
     }
+    gl.Disable(GL_CULL_FACE);
   }
 
   // The sky at the far plane, where nothing else was drawn.
@@ -489,17 +496,18 @@ struct Renderer::Impl {
   }
 
   // The screen rectangle (x, y, width, height in pixels) holding every point
-  // of the ground that the casters (within list.bounds) can shade: the
-  // bounds' corners and their shadows along the sun onto the ground, seen by
-  // the camera, plus a pixel of margin. The whole screen when a shadow runs
+  // of the ground that casters within the box can shade: the box's corners
+  // and their shadows along the sun onto the ground, seen by the camera,
+  // plus two pixels of margin. The whole screen when a shadow runs
   // off to the horizon or a point is behind the camera.
-  std::array<int, 4> shadow_rect(const DrawList& list, const Vec3& light, const Mat4& view_proj) const {
+  std::array<int, 4> shadow_rect(const DrawList& list, const Vec3& box_min, const Vec3& box_max, const Vec3& light,
+                                 const Mat4& view_proj) const {
     const std::array<int, 4> full{0, 0, opt.width, opt.height};
     if (light.y() < 0.05f) return full;
     float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
     for (int k = 0; k < 8; ++k) {
-      const Vec3 corner((k & 1) ? list.bounds_max.x() : list.bounds_min.x(), (k & 2) ? list.bounds_max.y() : list.bounds_min.y(),
-                        (k & 4) ? list.bounds_max.z() : list.bounds_min.z());
+      const Vec3 corner((k & 1) ? box_max.x() : box_min.x(), (k & 2) ? box_max.y() : box_min.y(),
+                        (k & 4) ? box_max.z() : box_min.z());
       const float above = std::max(corner.y() - list.ground_y, 0.0f);
       const Vec3 on_ground(corner.x(), list.ground_y, corner.z());
       for (const Vec3& p : {on_ground, Vec3(on_ground - (above / light.y()) * Vec3(light.x(), 0.0f, light.z()))}) {
@@ -517,6 +525,38 @@ struct Renderer::Impl {
     const int ix1 = std::clamp(static_cast<int>(std::ceil(x1)) + 2, 0, opt.width);
     const int iy1 = std::clamp(static_cast<int>(std::ceil(y1)) + 2, 0, opt.height);
     return {ix0, iy0, ix1 - ix0, iy1 - iy0};
+  }
+
+  // One rectangle for the net and frame, one per ball.
+  std::vector<std::array<int, 4>> shadow_rects(const DrawList& list, const Vec3& light, const Mat4& view_proj) const {
+    std::vector<std::array<int, 4>> out;
+    Vec3 lo = Vec3::Constant(1e30f), hi = Vec3::Constant(-1e30f);
+    auto grow = [&](const Vec3& p, float r) {
+      lo = lo.cwiseMin(p - Vec3::Constant(r));
+      hi = hi.cwiseMax(p + Vec3::Constant(r));
+    };
+    for (const Segment& seg : list.segments) {
+      grow(seg.a, seg.radius);
+      grow(seg.b, seg.radius);
+    }
+    for (const Knot& k : list.knots) grow(k.center, k.radius);
+    for (const MeshInstance& mi : list.meshes) {
+      // A mesh's box: its unit mesh (within [-1, 1]^3) through its transform.
+      Vec3 mlo = Vec3::Constant(1e30f), mhi = Vec3::Constant(-1e30f);
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector4f c = mi.model * Eigen::Vector4f((k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f, 1.0f);
+        mlo = mlo.cwiseMin(c.head<3>());
+        mhi = mhi.cwiseMax(c.head<3>());
+      }
+      if (mi.mesh == MeshKind::kBall && mi.textured) {
+        out.push_back(shadow_rect(list, mlo, mhi, light, view_proj));
+      } else {
+        grow(mlo, 0.0f);
+        grow(mhi, 0.0f);
+      }
+    }
+    if (lo.x() <= hi.x()) out.push_back(shadow_rect(list, lo, hi, light, view_proj));
+    return out;
   }
 
   Image draw(const DrawList& list, FrameTimings* timings) {
@@ -600,18 +640,21 @@ struct Renderer::Impl {
     gl.Viewport(0, 0, opt.width, opt.height);
 
     // The ground again, with its shadows, where they can fall: the same quad
-    // (so the same depths and the same pixels elsewhere), cut to the screen
-    // rectangle around the casters' shadow on the ground.
-    const std::array<int, 4> rect = shadow_rect(list, light, view_proj);
-    if (rect[2] > 0 && rect[3] > 0) {
-      gl.Enable(GL_SCISSOR_TEST);
+    // (so the same depths, and the same pixels where no shadow falls), cut to
+    // the screen rectangles around the net's and frame's shadow and each
+    // ball's. (One rectangle round them all grew to a third of the screen
+    // while a ball flew.) Where rectangles overlap, the pixels come out the
+    // same twice.
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.DepthFunc(GL_LEQUAL);
+    lit(mesh_prog, 0);
+    for (const std::array<int, 4>& rect : shadow_rects(list, light, view_proj)) {
+      if (rect[2] <= 0 || rect[3] <= 0) continue;
       gl.Scissor(rect[0], rect[1], rect[2], rect[3]);
-      gl.DepthFunc(GL_LEQUAL);
-      lit(mesh_prog, 0);
       ground_quad();
-      gl.DepthFunc(GL_LESS);
-      gl.Disable(GL_SCISSOR_TEST);
     }
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_SCISSOR_TEST);
 
     lit(mesh_prog, 0);
     draw_meshes(list, mesh_prog, false);
