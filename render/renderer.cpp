@@ -26,9 +26,10 @@ uniform vec3 u_light_dir;
 uniform vec3 u_eye;
 uniform vec3 u_horizon_linear;
 uniform sampler2DShadow u_shadow;
-uniform int u_unshadowed;  // 1: the sun is seen everywhere (the cached background)
+uniform int u_unshadowed;  // 1: the sun is seen everywhere, 2: nowhere (the cached backgrounds)
 float sun_visibility(vec4 lp, float ndl) {
-  if (u_unshadowed != 0) return 1.0;
+  if (u_unshadowed == 1) return 1.0;
+  if (u_unshadowed == 2) return 0.0;
   vec3 p = lp.xyz / lp.w * 0.5 + 0.5;
   if (p.z > 1.0 || p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) return 1.0;
   float bias = 0.0008 + 0.0025 * (1.0 - ndl);
@@ -41,7 +42,8 @@ float sun_visibility(vec4 lp, float ndl) {
             texture(u_shadow, vec3(p.xy + vec2(t.x, t.y), p.z - bias));
   return 0.25 * s;
 }
-vec3 shade(vec3 albedo, vec3 n, vec3 world, vec4 lp, float shininess) {
+// The light a surface sends back, before tone mapping, and its fog.
+vec4 radiance_fog(vec3 albedo, vec3 n, vec3 world, vec4 lp, float shininess) {
   vec3 l = normalize(u_light_dir);
   float ndl = max(dot(n, l), 0.0);
   float vis = sun_visibility(lp, ndl);
@@ -52,12 +54,19 @@ vec3 shade(vec3 albedo, vec3 n, vec3 world, vec4 lp, float shininess) {
   vec3 h = normalize(l + v);
   float spec = shininess > 0.0 ? pow(max(dot(n, h), 0.0), shininess) * 0.35 * vis * step(0.0, dot(n, l)) : 0.0;
   vec3 c = albedo * (sun + fill + bounce) + vec3(spec);
-  c = c / (c + vec3(0.85));  // Reinhard-style tone map
   float fog = 1.0 - exp(-max(length(u_eye - world) - 25.0, 0.0) / 70.0);
-  c = mix(c, u_horizon_linear, fog);
+  return vec4(c, fog);
+}
+// Tone map, fog, and the display encoding.
+vec3 encode(vec4 c) {
+  vec3 t = c.rgb / (c.rgb + vec3(0.85));  // Reinhard-style tone map
+  t = mix(t, u_horizon_linear, c.a);
   // Encoded here, not by an sRGB framebuffer: llvmpipe's sRGB store path made
   // frames 30% slower (measured).
-  return pow(c, vec3(1.0 / 2.2));
+  return pow(t, vec3(1.0 / 2.2));
+}
+vec3 shade(vec3 albedo, vec3 n, vec3 world, vec4 lp, float shininess) {
+  return encode(radiance_fog(albedo, n, world, lp, shininess));
 }
 )";
 
@@ -84,12 +93,31 @@ uniform sampler2D u_texture;
 uniform int u_textured;
 uniform vec3 u_tint_linear;
 uniform float u_shininess;
+uniform int u_linear_out;
 out vec4 color;
 void main() {
   // sRGB textures: the sampler returns linear values.
   vec3 albedo = u_tint_linear;
   if (u_textured != 0) albedo *= texture(u_texture, v_uv).rgb;
-  color = vec4(shade(albedo, normalize(v_normal), v_world, v_light, u_shininess), 1.0);
+  vec4 rf = radiance_fog(albedo, normalize(v_normal), v_world, v_light, u_shininess);
+  // 1: the light itself, for the ground's caches (float textures).
+  color = u_linear_out != 0 ? rf : vec4(encode(rf), 1.0);
+}
+)";
+
+// The shadowed ground, cheaply: the light the ground sends back in full sun
+// and in full shadow is cached per camera (with its fog); a pixel mixes the
+// two by how much of the sun it sees, which is exactly how the sun's term
+// enters, then tone-maps and encodes as every surface does.
+const char* kGroundFs = R"(
+in vec3 v_world; in vec3 v_normal; in vec2 v_uv; in vec4 v_light;
+uniform sampler2D u_lit, u_dark;
+out vec4 color;
+void main() {
+  float vis = sun_visibility(v_light, max(dot(normalize(v_normal), normalize(u_light_dir)), 0.0));
+  ivec2 at = ivec2(gl_FragCoord.xy);
+  vec4 lit = texelFetch(u_lit, at, 0), dark = texelFetch(u_dark, at, 0);
+  color = vec4(encode(vec4(dark.rgb + vis * (lit.rgb - dark.rgb), lit.a)), 1.0);
 }
 )";
 
@@ -211,7 +239,9 @@ constexpr int kImpostorFloats = 17;
 struct Renderer::Impl {
   Gl gl;
   RenderOptions opt;
-  GLuint mesh_prog = 0, impostor_prog = 0, depth_prog = 0, sky_prog = 0;
+  GLuint mesh_prog = 0, impostor_prog = 0, depth_prog = 0, sky_prog = 0, ground_prog = 0;
+  // The ground in full sun and in full shadow, resolved, for ground_prog.
+  GLuint lit_fbo = 0, lit_tex = 0, dark_fbo = 0, dark_tex = 0;
   GpuMesh ball, cylinder, ground;
   GLuint ball_tex = 0, ground_tex = 0;
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
@@ -228,6 +258,7 @@ struct Renderer::Impl {
     const std::string header = "#version 330 core\n";
     mesh_prog = program(kMeshVs, (header + kLighting + kMeshFs).c_str());
     impostor_prog = program(kImpostorVs, (header + kLighting + kImpostorFs).c_str());
+    ground_prog = program(kMeshVs, (header + kLighting + kGroundFs).c_str());
     depth_prog = program(kDepthVs, kDepthFs);
     sky_prog = program(kSkyVs, kSkyFs);
     ball = upload(assets.ball);
@@ -252,7 +283,11 @@ struct Renderer::Impl {
   }
 
   ~Impl() {
-    for (GLuint p : {mesh_prog, impostor_prog, depth_prog, sky_prog}) gl.DeleteProgram(p);
+    for (GLuint p : {mesh_prog, impostor_prog, depth_prog, sky_prog, ground_prog}) gl.DeleteProgram(p);
+    GLuint cache_fbos[] = {lit_fbo, dark_fbo};
+    gl.DeleteFramebuffers(2, cache_fbos);
+    GLuint cache_tex[] = {lit_tex, dark_tex};
+    gl.DeleteTextures(2, cache_tex);
     for (GpuMesh* m : {&ball, &cylinder, &ground}) {
       gl.DeleteVertexArrays(1, &m->vao);
       gl.DeleteBuffers(4, m->vbo);
@@ -362,12 +397,29 @@ struct Renderer::Impl {
                     std::to_string(h) + ")");
   }
 
+  // A float colour texture of the frame's size as a framebuffer.
+  void single_sampled(GLuint& fbo, GLuint& tex, const char* what) {
+    gl.GenTextures(1, &tex);
+    gl.BindTexture(GL_TEXTURE_2D, tex);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, opt.width, opt.height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError(std::string("the ") + what + " framebuffer is incomplete");
+
+  }
+
   void framebuffers() {
     // 0 asks for no multisampling; 1 would be rounded up (llvmpipe gives 4).
     const int w = opt.width, h = opt.height;
     const int samples = opt.samples <= 1 ? 0 : opt.samples;
     multisampled(msaa_fbo, msaa_color, msaa_depth, samples, "multisampled");
     multisampled(background_fbo, background_color, background_depth, samples, "background");
+    single_sampled(lit_fbo, lit_tex, "sunlit ground");
+    single_sampled(dark_fbo, dark_tex, "shadowed ground");
 
     gl.GenFramebuffers(1, &resolve_fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
@@ -602,15 +654,15 @@ struct Renderer::Impl {
       gl.Uniform1i(loc(prog, "u_texture"), 0);
       gl.Uniform1i(loc(prog, "u_unshadowed"), unshadowed);
     };
-    auto ground_quad = [&] {
+    auto ground_quad = [&](GLuint prog) {
       Mat4 ground_model = Mat4::Identity();
       ground_model(1, 3) = list.ground_y;
-      set(mesh_prog, "u_model", ground_model);
-      set(mesh_prog, "u_normal_matrix", Mat4(Mat4::Identity()));
-      set(mesh_prog, "u_tint_linear", Vec3(1, 1, 1));
-      gl.Uniform1i(loc(mesh_prog, "u_textured"), 1);
-      gl.Uniform1f(loc(mesh_prog, "u_shininess"), 0.0f);
-      gl.Uniform1f(loc(mesh_prog, "u_uv_scale"), 1.0f / list.ground_tile_m);
+      set(prog, "u_model", ground_model);
+      set(prog, "u_normal_matrix", Mat4(Mat4::Identity()));
+      set(prog, "u_tint_linear", Vec3(1, 1, 1));
+      gl.Uniform1i(loc(prog, "u_textured"), 1);
+      gl.Uniform1f(loc(prog, "u_shininess"), 0.0f);
+      gl.Uniform1f(loc(prog, "u_uv_scale"), 1.0f / list.ground_tile_m);
       gl.ActiveTexture(GL_TEXTURE0);
       gl.BindTexture(GL_TEXTURE_2D, ground_tex);
       gl.BindVertexArray(ground.vao);
@@ -628,8 +680,22 @@ struct Renderer::Impl {
       gl.ClearColor(list.sky_horizon.x(), list.sky_horizon.y(), list.sky_horizon.z(), 1.0f);
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       lit(mesh_prog, 1);
-      ground_quad();
+      ground_quad(mesh_prog);
       draw_sky(list, view_proj);
+      // The ground's light in full sun and in full shadow, per pixel centre
+      // (where the frame's shading samples it too).
+      gl.Disable(GL_DEPTH_TEST);
+      lit(mesh_prog, 1);  // the sky's program was the last in use
+      gl.Uniform1i(loc(mesh_prog, "u_linear_out"), 1);
+      for (const auto& [fbo, unshadowed] : {std::pair{lit_fbo, 1}, std::pair{dark_fbo, 2}}) {
+        gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+        gl.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        gl.Clear(GL_COLOR_BUFFER_BIT);
+        gl.Uniform1i(loc(mesh_prog, "u_unshadowed"), unshadowed);
+        ground_quad(mesh_prog);
+      }
+      gl.Uniform1i(loc(mesh_prog, "u_linear_out"), 0);
+      gl.Enable(GL_DEPTH_TEST);
       background_key = key;
     }
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, background_fbo);
@@ -647,11 +713,17 @@ struct Renderer::Impl {
     // same twice.
     gl.Enable(GL_SCISSOR_TEST);
     gl.DepthFunc(GL_LEQUAL);
-    lit(mesh_prog, 0);
+    lit(ground_prog, 0);
+    gl.ActiveTexture(GL_TEXTURE2);
+    gl.BindTexture(GL_TEXTURE_2D, lit_tex);
+    gl.ActiveTexture(GL_TEXTURE3);
+    gl.BindTexture(GL_TEXTURE_2D, dark_tex);
+    gl.Uniform1i(loc(ground_prog, "u_lit"), 2);
+    gl.Uniform1i(loc(ground_prog, "u_dark"), 3);
     for (const std::array<int, 4>& rect : shadow_rects(list, light, view_proj)) {
       if (rect[2] <= 0 || rect[3] <= 0) continue;
       gl.Scissor(rect[0], rect[1], rect[2], rect[3]);
-      ground_quad();
+      ground_quad(ground_prog);
     }
     gl.DepthFunc(GL_LESS);
     gl.Disable(GL_SCISSOR_TEST);
