@@ -160,6 +160,9 @@ struct Pair {
   Integrator integ;
 };
 
+// How GoogleTest names a pair in its output (instead of its bytes).
+void PrintTo(const Pair& p, std::ostream* os) { *os << p.c.scene << " under " << integrator_name(p.integ); }
+
 class HardCases : public ::testing::TestWithParam<Pair> {};
 
 TEST_P(HardCases, OutcomeAsStated) {
