@@ -1,17 +1,34 @@
 #include "frame_loop.hpp"
 
+#include <chrono>
+
+#include "energy.hpp"
 #include "view.hpp"
 
 namespace swish::render {
 
 void render_frames(const Scene& scene, Renderer& renderer, int fps, const std::vector<int>& frames,
-                   const std::function<void(int, Image)>& frame, const std::function<bool()>& keep_going) {
+                   const std::function<void(int, Image)>& frame, const std::function<bool()>& keep_going,
+                   RunStats* stats) {
   const Model& m = scene.model;
   State s = initial_state(m);
   Simulation sim(m, s);
+  double sim_wall_s = 0.0;
+  auto record = [&] {
+    if (stats) *stats = {s.steps, s.t_s, energy(m, s).total(), sim_wall_s};
+  };
   for (int k : frames) {
     if (keep_going && !keep_going()) return;
-    sim.run_until(s, static_cast<double>(k) / fps);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      sim.run_until(s, static_cast<double>(k) / fps);
+    } catch (const InstabilityError&) {
+      sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      record();
+      throw;
+    }
+    sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    record();
     frame(k, renderer.draw(make_draw_list(m, s, scene.view)));
   }
 }

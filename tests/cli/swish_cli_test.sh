@@ -77,6 +77,14 @@ expect 1 "an unstable render stops at the last good state" -- "$swish" render "$
 contains err "up to the last good state"
 contains err "Likely cause"
 [ -z "$(ls "$tmp/fu" | grep part)" ] || { echo "FAIL: half frames left"; fail=1; }
+# The run's summary, for scripts: how it ended and what it cost.
+expect 0 "render with a summary" -- "$swish" render "$basket" -o "$tmp/fs" --seconds 0.1 --size 64x36 -q --summary "$tmp/s.json"
+contains s.json '"status": "ok"'
+contains s.json '"frames_written": 4'
+contains s.json '"steps": 100'
+expect 1 "an unstable render's summary says so" -- "$swish" render "$basket" -o "$tmp/fsu" --size 64x36 -q --set net.structural.damper_n_s_m=150 --summary "$tmp/su.json"
+contains su.json '"status": "unstable"'
+contains su.json 'Likely cause'
 "$swish" render "$basket" -o "$tmp/fi" --seconds 30 --size 320x180 -q >"$tmp/out" 2>"$tmp/err" &
 pid=$!
 sleep 2

@@ -3,7 +3,10 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 
@@ -23,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArgs : SceneArgs {
-  std::string out, size = "1280x720", frames, video, gl = "osmesa";
+  std::string out, size = "1280x720", frames, video, gl = "osmesa", summary;
   double seconds = -1.0;
   int fps = 30, samples = 4;
   bool force = false, quiet = false;
@@ -48,6 +51,51 @@ std::pair<int, int> parse_frames(const std::string& s, int total) {
   } catch (const std::out_of_range&) {
   }
   throw SceneError("--frames " + s + ": expected FIRST:LAST, e.g. 0:89");
+}
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// The run in a few numbers, for scripts (and comparison videos): what was
+// rendered, how far the simulation got, what it cost (all of it, and the
+// simulation alone per simulated second), and how it ended.
+struct Summary {
+  std::string status = "ok";  // ok | unstable | interrupted
+  int first = 0, written = 0;
+  double wall_s = 0.0;
+  render::RunStats stats;
+  std::string message;  // the stability monitor's, when unstable
+};
+
+void write_summary(const RenderArgs& a, const Summary& r) {
+  if (a.summary.empty()) return;
+  std::ostringstream o;
+  o.precision(10);
+  o << "{\n  \"scene\": " << json_string(a.scene) << ",\n  \"set\": [";
+  for (std::size_t k = 0; k < a.set.size(); ++k) o << (k ? ", " : "") << json_string(a.set[k]);
+  o << "],\n  \"status\": " << json_string(r.status) << ",\n  \"frames_written\": " << r.written
+    << ",\n  \"first_frame\": " << r.first << ",\n  \"steps\": " << r.stats.steps
+    << ",\n  \"simulated_s\": " << r.stats.t_s << ",\n  \"wall_s\": " << r.wall_s
+    << ",\n  \"simulation_wall_s\": " << r.stats.simulation_wall_s
+    << ",\n  \"simulation_ms_per_simulated_s\": "
+    << (r.stats.t_s > 0.0 ? 1000.0 * r.stats.simulation_wall_s / r.stats.t_s : 0.0)
+    << ",\n  \"final_energy_j\": " << r.stats.energy_j << ",\n  \"message\": " << json_string(r.message)
+    << "\n}\n";
+  const std::string tmp = a.summary + ".part";
+  std::ofstream(tmp) << o.str();
+  fs::rename(tmp, a.summary);
 }
 
 void prepare_output(const std::string& dir, bool force) {
@@ -75,6 +123,9 @@ Runner add_render(CLI::App& app) {
   cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
   cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
   cmd->add_option("--samples", a->samples, "MSAA samples (1: none)")->check(CLI::Range(1, 16))->default_val(4);
+  cmd->add_option("--summary", a->summary,
+                  "Write a JSON summary of the run to this file: frames written, steps, simulated and wall time, "
+                  "how it ended (ok, unstable with the monitor's message, interrupted), final energy");
   cmd->add_flag("--force", a->force, "Write into a folder that is not empty");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   return [a]() {
@@ -110,6 +161,9 @@ Runner add_render(CLI::App& app) {
     std::vector<int> frames;
     for (int k = first; k <= last; ++k) frames.push_back(k);
     int rendered = 0;
+    Summary summary;
+    summary.first = first;
+    auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     try {
       render::render_frames(
           scene, renderer, a->fps, frames,
@@ -118,18 +172,27 @@ Runner add_render(CLI::App& app) {
             ++rendered;
             if (!a->quiet) progress.update(rendered);
           },
-          [] { return g_signal == 0; });
+          [] { return g_signal == 0; }, &summary.stats);
     } catch (const InstabilityError& e) {
       progress.finish();
       writer.finish();
       std::cerr << "swish render: wrote " << writer.written() << " whole frames (" << first << " to "
                 << first + writer.written() - 1 << ") up to the last good state\n";
+      summary.status = "unstable";
+      summary.message = e.what();
+      summary.written = writer.written();
+      summary.wall_s = wall_s();
+      write_summary(*a, summary);
       throw;
     }
     const std::string stopped = g_signal == 0 ? "" : (g_signal == SIGINT ? "interrupted" : "terminated");
     progress.finish();
     writer.finish();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall = wall_s();
+    summary.written = writer.written();
+    summary.wall_s = wall;
+    if (!stopped.empty()) summary.status = "interrupted";
+    write_summary(*a, summary);
     if (!stopped.empty()) {
       std::cerr << "swish render: " << stopped << "; wrote " << writer.written() << " whole frames (" << first
                 << " to " << first + writer.written() - 1 << ") in " << a->out << "\n";
