@@ -79,11 +79,11 @@ Vec3 contact_slide(const State& s, const BallBody& ball, const Vec3& n, const Ve
 // restitution, and project any particle below the plane back onto it.
 void net_ground(const Model& m, State& s, Profile& profile) {
   const double reach = m.ground_y_m + m.epsilon_m;
-  // Knots found below the ground are put back on it; what that does to the
-  // springs is counted with the lift (rare: a net thrown down hard, or
-  // starting below the ground).
-  const bool below = s.x.cols() > 0 && s.x.row(1).minCoeff() < m.ground_y_m;
-  const double springs_before = below ? spring_energy(m, s) : 0.0;
+  // Free knots found below the ground are put back on it; what that does to
+  // the springs is counted with the lift (rare: a net thrown down hard, or
+  // starting below the ground), the springs' energy taken before the first.
+  bool lifted = false;
+  double springs_before = 0.0;
   for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
     if (m.inv_mass[p] == 0.0 || s.x(1, p) >= reach) continue;
     if (s.v(1, p) < 0.0) {
@@ -91,11 +91,13 @@ void net_ground(const Model& m, State& s, Profile& profile) {
       ++profile.contacts;
     }
     if (s.x(1, p) < m.ground_y_m) {
+      if (!lifted) springs_before = spring_energy(m, s);
+      lifted = true;
       profile.projected_j += lift_energy(m, m.mass_kg[p], Vec3(0.0, m.ground_y_m - s.x(1, p), 0.0));
       s.x(1, p) = m.ground_y_m;
     }
   }
-  if (below) profile.projected_j += spring_energy(m, s) - springs_before;
+  if (lifted) profile.projected_j += spring_energy(m, s) - springs_before;
   profile.count(Effect::kNetGround, s.x.cols());
 }
 
@@ -352,7 +354,8 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
   if (!net && !frame) return;
   const double longest = net ? longest_string(m, buf) : 0.0;
   const auto& strings = m.springs[static_cast<int>(SpringKind::kStructural)];
-  std::vector<std::int32_t> near;
+  std::vector<std::int32_t>& near = buf.near;
+  buf.is_near.assign(static_cast<std::size_t>(s.x.cols()), 0);
   std::int64_t tests = 0;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
@@ -374,7 +377,7 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
     tests += s.x.cols();
     if (near.empty() && (!frame || m.capsules.empty())) continue;
     const int steps = static_cast<int>(std::ceil((travel + knot_travel) / sub));
-    std::vector<std::uint8_t> is_near(static_cast<std::size_t>(s.x.cols()), 0);
+    std::vector<std::uint8_t>& is_near = buf.is_near;
     for (std::int32_t p : near) is_near[static_cast<std::size_t>(p)] = 1;
     auto at = [&](std::int32_t p, double t) -> Vec3 { return buf.x0.col(p) + t * (s.x.col(p) - buf.x0.col(p)); };
     auto vel = [&](std::int32_t p) -> Vec3 { return (s.x.col(p) - buf.x0.col(p)) / m.dt_s; };
@@ -424,6 +427,7 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
       }
       break;
     }
+    for (std::int32_t p : near) is_near[static_cast<std::size_t>(p)] = 0;
   }
   profile.count(Effect::kBallNet, tests);
 }

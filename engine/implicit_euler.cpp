@@ -18,9 +18,7 @@ namespace {
 void spring_blocks(const Model& m, const State& s, double h, IntegratorBuffers& b) {
   const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
   const auto total = static_cast<Eigen::Index>(m.n_springs());
-  b.u.resize(3, total);
-  b.alpha.resize(total);
-  b.beta.resize(total);
+  b.spring_block.resize(static_cast<std::size_t>(total));
   b.spring_y.resize(3, total);
   Eigen::Index offset = 0;
   for (const SpringSet& set : m.springs) {
@@ -31,17 +29,18 @@ void spring_blocks(const Model& m, const State& s, double h, IntegratorBuffers& 
         const Eigen::Index i = set.i[k], j = set.j[k];
         const Eigen::Vector3d d = s.x.col(i) - s.x.col(j);
         const double l = d.norm();
+        SpringBlock& block = b.spring_block[static_cast<std::size_t>(n)];
         if (!(l > 0.0) || (ks == 0.0 && kd == 0.0)) {
-          b.u.col(n).setZero();
-          b.alpha[n] = b.beta[n] = 0.0;
+          block = {};
           b.spring_y.col(n).setZero();
           continue;
         }
         const Eigen::Vector3d u = d / l;
         const double c = std::max(0.0, 1.0 - set.rest_m[k] / l);
-        b.u.col(n) = u;
-        b.beta[n] = h * h * ks * c;
-        b.alpha[n] = h * kd + h * h * ks - b.beta[n];
+        const double beta = h * h * ks * c;
+        block = {{static_cast<BlockReal>(u.x()), static_cast<BlockReal>(u.y()), static_cast<BlockReal>(u.z())},
+                 static_cast<BlockReal>(h * kd + h * h * ks - beta),
+                 static_cast<BlockReal>(beta)};
         // h^2 K_s dv with K_s dv = -ks (c dv + (1 - c) u (u.dv)).
         const Eigen::Vector3d dv = s.v.col(i) - s.v.col(j);
         b.spring_y.col(n) = (-h * h * ks) * (c * dv + (1.0 - c) * u.dot(dv) * u);
@@ -56,15 +55,9 @@ void spring_blocks(const Model& m, const State& s, double h, IntegratorBuffers& 
 // and the preconditioner read them in one stream per particle.
 void spread_blocks(const Model& m, IntegratorBuffers& b) {
   b.adj_block.resize(m.adjacency.size());
-  const double* U = b.u.data();
   parallel_for(static_cast<std::size_t>(m.n_particles()), [&](std::size_t begin, std::size_t end) {
-    for (auto e = static_cast<std::size_t>(m.adjacency_start[begin]); e < static_cast<std::size_t>(m.adjacency_start[end]); ++e) {
-      const auto k = static_cast<std::size_t>(m.adjacency[e] >> 1);
-      const auto ki = static_cast<Eigen::Index>(k);
-      b.adj_block[e] = {static_cast<BlockReal>(U[3 * k]), static_cast<BlockReal>(U[3 * k + 1]),
-                        static_cast<BlockReal>(U[3 * k + 2]), static_cast<BlockReal>(b.alpha[ki]),
-                        static_cast<BlockReal>(b.beta[ki])};
-    }
+    for (auto e = static_cast<std::size_t>(m.adjacency_start[begin]); e < static_cast<std::size_t>(m.adjacency_start[end]); ++e)
+      b.adj_block[e] = b.spring_block[static_cast<std::size_t>(m.adjacency[e] >> 1)];
   });
 }
 

@@ -31,8 +31,7 @@ struct IntegratorBuffers {
   ForceBuffers forces;
   // Implicit Euler: per spring (all kinds in order), the block
   // A_s = alpha_s u u^T + beta_s I of  M - h df/dv - h^2 df/dx.
-  Eigen::Matrix3Xd u;
-  Eigen::VectorXd alpha, beta;
+  std::vector<SpringBlock> spring_block;
   Eigen::Matrix3Xd spring_y;             // per spring h^2 K_s (v_i - v_j), gathered into rhs
   std::vector<SpringBlock> adj_block;   // the blocks again, per adjacency entry
   Eigen::Matrix3Xd rhs, dv, r, z, p, p_next, q;  // CG vectors (3 x n_particles)

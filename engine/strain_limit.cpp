@@ -14,18 +14,16 @@ constexpr double kSlack = 1e-3;  // a sweep ends the work once all are within (1
 
 const SpringSet& strings(const Model& m) { return m.springs[static_cast<int>(SpringKind::kStructural)]; }
 
-// One sweep; returns the worst stretch it found before correcting.
-double sweep(const Model& m, State& s) {
+// One sweep over the strings in order.
+void sweep(const Model& m, State& s) {
   const SpringSet& set = strings(m);
   const double limit = 1.0 + m.max_stretch;
-  double worst = 0.0;
   for (std::size_t k = 0; k < set.size(); ++k) {
     const Eigen::Index i = set.i[k], j = set.j[k];
     const double wi = m.inv_mass[i], wj = m.inv_mass[j], w = wi + wj;
     if (w == 0.0 || set.rest_m[k] <= 0.0) continue;
     const Eigen::Vector3d d = s.x.col(i) - s.x.col(j);
     const double l = d.norm(), bound = limit * set.rest_m[k];
-    worst = std::max(worst, l / set.rest_m[k]);
     if (l <= bound) continue;
     const Eigen::Vector3d u = d / l;
     const double excess = l - bound;
@@ -37,7 +35,6 @@ double sweep(const Model& m, State& s) {
       s.v.col(j) += (wj / w * separating) * u;
     }
   }
-  return worst;
 }
 
 }  // namespace

@@ -14,11 +14,12 @@ void render_frames(const Scene& scene, Renderer& renderer, int fps, const std::v
   State s = initial_state(m);
   Simulation sim(m, s);
   double sim_wall_s = 0.0;
+  // Where the run got to, once the loop ends (by an instability too).
   auto record = [&] {
     if (stats) *stats = {s.steps, s.t_s, energy(m, s).total(), sim_wall_s};
   };
   for (int k : frames) {
-    if (keep_going && !keep_going()) return;
+    if (keep_going && !keep_going()) break;
     const auto t0 = std::chrono::steady_clock::now();
     try {
       sim.run_until(s, static_cast<double>(k) / fps);
@@ -28,9 +29,9 @@ void render_frames(const Scene& scene, Renderer& renderer, int fps, const std::v
       throw;
     }
     sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    record();
     frame(k, renderer.draw(make_draw_list(m, s, scene.view)));
   }
+  record();
 }
 
 }  // namespace swish::render

@@ -24,7 +24,7 @@ struct RunStats {
 // Calls `frame(k, image)` for each k of `frames` (ascending), simulating from
 // t = 0. `keep_going()` is asked before each frame; returning false stops the
 // loop early. InstabilityError passes through, after the last good frame.
-// `stats`, when given, is kept up to date.
+// `stats`, when given, is filled in when the loop ends (or stops).
 void render_frames(const Scene& scene, Renderer& renderer, int fps, const std::vector<int>& frames,
                    const std::function<void(int, Image)>& frame, const std::function<bool()>& keep_going = {},
                    RunStats* stats = nullptr);

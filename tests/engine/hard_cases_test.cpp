@@ -104,7 +104,6 @@ CaseRun run_case(const Scene& sc) {
   State s = initial_state(m);
   Simulation sim(m, s);
   NetPassage passage(sc);
-  const double budget_slack_j = 0.0;
   try {
     while (s.t_s < sc.duration_s - 0.5 * m.dt_s) {
       sim.step(s);
@@ -128,7 +127,7 @@ CaseRun run_case(const Scene& sc) {
     run.message = e.what();
   }
   if (!run.stopped) {
-    if (run.worst_energy_excess_j > budget_slack_j)
+    if (run.worst_energy_excess_j > 0.0)
       run.fail("energy rose " + std::to_string(run.worst_energy_excess_j) + " J above what was put in");
     if (run.deepest_below_ground_m > m.epsilon_m)
       run.fail("a particle sank " + std::to_string(run.deepest_below_ground_m) + " m below the ground");
