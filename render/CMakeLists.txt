@@ -3,6 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(assimp CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 
@@ -22,4 +23,4 @@ add_library(swish_render STATIC
   image_compare.cpp)
 target_include_directories(swish_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swish_render PUBLIC swish_engine swish_scene
-  PRIVATE PkgConfig::OSMESA PkgConfig::EGL assimp::assimp PNG::PNG Threads::Threads swish_flags)
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL assimp::assimp PNG::PNG PkgConfig::DEFLATE Threads::Threads swish_flags)

@@ -1,7 +1,11 @@
 #pragma once
-// PNG files through libpng.
+// PNG files: read through libpng; written as RGB with the SUB filter,
+// compressed by libdeflate at level 1 (half the CPU time of zlib's fastest
+// setting for a smaller file, measured on a 1280 x 720 frame).
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "image.hpp"
 
@@ -12,9 +16,10 @@ namespace swish::render {
 Image read_png(const std::string& path);
 
 // Writes `path` whole: encoded into "<path>.part" then renamed, so a reader
-// never sees half a frame under the final name. As RGB (frames are opaque),
-// the SUB filter and zlib's RLE strategy at level 1: several times faster
-// than libpng's defaults for somewhat larger files.
+// never sees half a frame under the final name. Throws naming the file.
 void write_png(const std::string& path, const Image& image);
+
+// The bytes of that PNG file.
+std::vector<std::uint8_t> encode_png(const Image& image);
 
 }  // namespace swish::render

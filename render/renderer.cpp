@@ -431,8 +431,8 @@ struct Renderer::Impl {
       throw GlError("the resolve framebuffer is incomplete");
     gl.GenTextures(1, &shadow_tex);
     gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, opt.shadow_map, opt.shadow_map, 0, GL_DEPTH_COMPONENT,
-                  GL_FLOAT, nullptr);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, opt.shadow_map, opt.shadow_map, 0, GL_DEPTH_COMPONENT,
+                  GL_UNSIGNED_SHORT, nullptr);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libassimp-dev libpng-dev ffmpeg gnuplot-nox
+  libassimp-dev libpng-dev libdeflate-dev ffmpeg gnuplot-nox
 )
 
 missing=()

@@ -146,6 +146,27 @@ TEST(PngIo, RoundTripIsExactAndLeavesNoPartFile) {
   std::filesystem::remove(path);
 }
 
+// Noise does not compress: its 1.5 MB go into more than one IDAT chunk,
+// and libpng must read them back as they were.
+TEST(PngIo, ImagesOverOneIdatChunkRoundTrip) {
+  Image img;
+  img.width = 1024;
+  img.height = 512;
+  img.rgba.resize(std::size_t(1024) * 512 * 4);
+  std::uint32_t x = 12345;
+  for (std::size_t k = 0; k < img.rgba.size(); ++k) {
+    x = x * 1664525u + 1013904223u;
+    img.rgba[k] = k % 4 == 3 ? 255 : static_cast<std::uint8_t>(x >> 24);
+  }
+  const std::vector<std::uint8_t> bytes = encode_png(img);
+  EXPECT_GT(bytes.size(), std::size_t(1) << 20);
+  const std::string path = testing::TempDir() + "/swish_noise.png";
+  write_png(path, img);
+  EXPECT_EQ(std::filesystem::file_size(path), bytes.size());
+  EXPECT_TRUE(read_png(path).rgba == img.rgba);
+  std::filesystem::remove(path);
+}
+
 TEST(AssetImport, MissingAndBrokenMeshesAreClearErrors) {
   EXPECT_THROW(load_mesh("/nonexistent/ball.obj"), std::runtime_error);
   const std::string bad = testing::TempDir() + "/swish_bad.obj";
@@ -176,8 +197,9 @@ TEST(ImageCompare, OneMissingStringIsReported) {
   d.camera.eye = {0, 0.4f, 3};
   d.camera.target = {0, 0, 0};
   for (int i = -5; i <= 5; ++i) {
-    d.segments.push_back({{-1.1f, i * 0.22f, 0}, {1.1f, i * 0.22f, 0}, 0.012f, {0.93f, 0.93f, 0.88f}});
-    d.segments.push_back({{i * 0.22f, -1.1f, 0}, {i * 0.22f, 1.1f, 0}, 0.012f, {0.93f, 0.93f, 0.88f}});
+    const float c = 0.22f * static_cast<float>(i);
+    d.segments.push_back({{-1.1f, c, 0}, {1.1f, c, 0}, 0.012f, {0.93f, 0.93f, 0.88f}});
+    d.segments.push_back({{c, -1.1f, 0}, {c, 1.1f, 0}, 0.012f, {0.93f, 0.93f, 0.88f}});
   }
   DrawList missing = d;
   missing.segments.erase(missing.segments.begin() + 7);
