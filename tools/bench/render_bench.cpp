@@ -24,6 +24,10 @@ using Clock = std::chrono::steady_clock;
 static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (argv[1][0] == '-' || std::atoi(argv[1]) <= 0)) {
+    std::printf("usage: swish_render_bench [frames=90] [WIDTHxHEIGHT=1280x720] [samples=4] [shadow map=2048]\n");
+    return std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ? 0 : 2;
+  }
   const int frames = argc > 1 ? std::atoi(argv[1]) : 90;
   int w = 1280, h = 720;
   if (argc > 2) std::sscanf(argv[2], "%dx%d", &w, &h);
