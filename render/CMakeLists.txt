@@ -19,6 +19,7 @@ add_library(swish_render STATIC
   scene_assets.cpp
   frame_writer.cpp
   video.cpp
+  process.cpp
   frame_loop.cpp
   image_compare.cpp)
 target_include_directories(swish_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

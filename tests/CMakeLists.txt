@@ -47,6 +47,15 @@ add_test(NAME accuracy.basket_reduced COMMAND bash -c
 add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
 
+# swish compare end to end (the binary, ffmpeg, GNU parallel): one process,
+# since its tests share one comparison.
+add_executable(swish_compare_tests cli/compare_test.cpp)
+target_link_libraries(swish_compare_tests PRIVATE swish_render GTest::gtest GTest::gtest_main swish_flags)
+target_compile_definitions(swish_compare_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SWISH_BINARY="$<TARGET_FILE:swish>")
+add_dependencies(swish_compare_tests swish)
+add_test(NAME compare.end_to_end COMMAND swish_compare_tests)
+
 # Snapshot tests: the project's own frames against baselines in
 # tests/snapshots (update them with SWISH_UPDATE_SNAPSHOTS=1 ctest -R snapshot).
 set(SNAP ${CMAKE_CURRENT_SOURCE_DIR}/snapshots)

@@ -11,9 +11,12 @@ add_executable(swish
   swish/cmd_snapshot.cpp
   swish/cmd_accuracy.cpp
   swish/progress.cpp
-  swish/report.cpp)
+  swish/report.cpp
+  swish/compare.cpp
+  swish/cmd_compare.cpp)
 target_include_directories(swish PRIVATE swish)
-target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_accuracy CLI11::CLI11 swish_flags)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_accuracy CLI11::CLI11 nlohmann_json::nlohmann_json swish_flags)
 # The binary lands at the top of the build tree: build/swish.
 set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

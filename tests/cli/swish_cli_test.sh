@@ -85,6 +85,41 @@ contains s.json '"steps": 100'
 expect 1 "an unstable render's summary says so" -- "$swish" render "$basket" -o "$tmp/fsu" --size 64x36 -q --set net.structural.damper_n_s_m=150 --summary "$tmp/su.json"
 contains su.json '"status": "unstable"'
 contains su.json 'Likely cause'
+# swish compare: bad --vary input is a clear error before any work (exit 2,
+# nothing written); the comparison itself is tests/cli/compare_test.cpp.
+for bad in "net.structural.dampr_n_s_m=1,2|unknown key \"dampr_n_s_m\"" \
+           "net.structural.damper_n_s_m=abc,2|the value abc: net.structural.damper_n_s_m: expected a number" \
+           "net.structural.damper_n_s_m=|no values to vary over" \
+           "net.structural.damper_n_s_m=1,,2|an empty value" \
+           "simulation.integrator=rk4,rk5|\"rk5\" is not one of" \
+           "net.structural.damper_n_s_m|expected key.path=value1,value2"; do
+  expect 2 "compare --vary ${bad%%|*}" -- "$swish" compare "$basket" --vary "${bad%%|*}" -o "$tmp/c.mp4" --keep-frames "$tmp/ck"
+  contains err "--vary ${bad%%|*}: "
+  contains err "${bad#*|}"
+  [ ! -e "$tmp/c.mp4" ] && [ ! -e "$tmp/ck" ] || { echo "FAIL: bad --vary wrote output"; fail=1; }
+done
+expect 2 "compare needs a --vary" -- "$swish" compare "$basket" -o "$tmp/c.mp4"
+expect 2 "compare --plan needs --keep-frames" -- "$swish" compare "$basket" --vary thrower.seed=1,2 -o "$tmp/c.mp4" --plan
+expect 2 "compare --assemble needs variant folders" -- "$swish" compare --assemble "$tmp" -o "$tmp/c.mp4"
+contains err "no summary.json"
+# Ctrl-C stops every variant, writes no video and leaves no temporary folder.
+mkdir -p "$tmp/ci"
+"$swish" compare "$basket" --vary thrower.seed=1,2,3 --seconds 30 --size 320x180 -o "$tmp/ci/c.mp4" >"$tmp/out" 2>"$tmp/err" &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid
+rc=$?
+[ $rc -eq 130 ] || { echo "FAIL: compare Ctrl-C exit $rc, expected 130"; cat "$tmp/err"; fail=1; }
+contains err "interrupted; no video written"
+[ -z "$(ls -A "$tmp/ci")" ] || { echo "FAIL: an interrupted compare left files"; ls -A "$tmp/ci"; fail=1; }
+sleep 0.5
+! pgrep -f "render $basket --set thrower.seed" >/dev/null || { echo "FAIL: variants still running after Ctrl-C"; fail=1; }
+echo "ok: compare Ctrl-C"
+expect 0 "compare --help" -- "$swish" compare --help
+contains out "--vary"
+contains out "--assemble"
+
 "$swish" render "$basket" -o "$tmp/fi" --seconds 30 --size 320x180 -q >"$tmp/out" 2>"$tmp/err" &
 pid=$!
 sleep 2

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "frame_loop.hpp"
@@ -53,27 +54,12 @@ std::pair<int, int> parse_frames(const std::string& s, int total) {
   throw SceneError("--frames " + s + ": expected FIRST:LAST, e.g. 0:89");
 }
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-// The run in a few numbers, for scripts (and comparison videos): what was
+// The run in a few numbers, for scripts and comparison videos: what was
 // rendered, how far the simulation got, what it cost (all of it, and the
 // simulation alone per simulated second), and how it ended.
 struct Summary {
   std::string status = "ok";  // ok | unstable | interrupted
-  int first = 0, written = 0;
+  int first = 0, expected = 0, written = 0, width = 0, height = 0;
   double wall_s = 0.0;
   render::RunStats stats;
   std::string message;  // the stability monitor's, when unstable
@@ -81,20 +67,25 @@ struct Summary {
 
 void write_summary(const RenderArgs& a, const Summary& r) {
   if (a.summary.empty()) return;
-  std::ostringstream o;
-  o.precision(10);
-  o << "{\n  \"scene\": " << json_string(a.scene) << ",\n  \"set\": [";
-  for (std::size_t k = 0; k < a.set.size(); ++k) o << (k ? ", " : "") << json_string(a.set[k]);
-  o << "],\n  \"status\": " << json_string(r.status) << ",\n  \"frames_written\": " << r.written
-    << ",\n  \"first_frame\": " << r.first << ",\n  \"steps\": " << r.stats.steps
-    << ",\n  \"simulated_s\": " << r.stats.t_s << ",\n  \"wall_s\": " << r.wall_s
-    << ",\n  \"simulation_wall_s\": " << r.stats.simulation_wall_s
-    << ",\n  \"simulation_ms_per_simulated_s\": "
-    << (r.stats.t_s > 0.0 ? 1000.0 * r.stats.simulation_wall_s / r.stats.t_s : 0.0)
-    << ",\n  \"final_energy_j\": " << r.stats.energy_j << ",\n  \"message\": " << json_string(r.message)
-    << "\n}\n";
+  nlohmann::ordered_json j;
+  j["scene"] = a.scene;
+  j["set"] = a.set;
+  j["status"] = r.status;
+  j["fps"] = a.fps;
+  j["width"] = r.width;
+  j["height"] = r.height;
+  j["first_frame"] = r.first;
+  j["frames_expected"] = r.expected;
+  j["frames_written"] = r.written;
+  j["steps"] = r.stats.steps;
+  j["simulated_s"] = r.stats.t_s;
+  j["wall_s"] = r.wall_s;
+  j["simulation_wall_s"] = r.stats.simulation_wall_s;
+  j["simulation_ms_per_simulated_s"] = r.stats.t_s > 0.0 ? 1000.0 * r.stats.simulation_wall_s / r.stats.t_s : 0.0;
+  j["final_energy_j"] = r.stats.energy_j;
+  j["message"] = r.message;
   const std::string tmp = a.summary + ".part";
-  std::ofstream(tmp) << o.str();
+  std::ofstream(tmp) << j.dump(2) << "\n";
   fs::rename(tmp, a.summary);
 }
 
@@ -163,6 +154,9 @@ Runner add_render(CLI::App& app) {
     int rendered = 0;
     Summary summary;
     summary.first = first;
+    summary.expected = last - first + 1;
+    summary.width = width;
+    summary.height = height;
     auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     try {
       render::render_frames(

@@ -32,6 +32,7 @@ Runner add_simulate(CLI::App& app);
 Runner add_render(CLI::App& app);
 Runner add_snapshot(CLI::App& app);
 Runner add_accuracy(CLI::App& app);
+Runner add_compare(CLI::App& app);
 
 // "1280x720" -> {1280, 720}; throws SceneError naming --size.
 std::pair<int, int> parse_size(const std::string& s);

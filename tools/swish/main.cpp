@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   add(add_render);
   add(add_snapshot);
   add(add_accuracy);
+  add(add_compare);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

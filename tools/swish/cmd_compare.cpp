@@ -1,0 +1,292 @@
+// swish compare SCENE --vary key=v1,v2 ... -o OUT.mp4: the same scene under
+// several settings, side by side in one labelled video, with what each cost.
+
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "compare.hpp"
+#include "process.hpp"
+#include "progress.hpp"
+#include "scene_error.hpp"
+#include "scene_loader.hpp"
+
+namespace swish::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareArgs {
+  std::string scene, out, gif, keep, size = "640x360", gl = "osmesa";
+  std::vector<std::string> vary, set, assemble;
+  double seconds = -1.0;
+  int fps = 30, samples = 4, jobs = 0;
+  bool plan = false, force = false, quiet = false, no_cost = false;
+};
+
+std::atomic<int> g_signal{0};
+extern "C" void on_compare_signal(int sig) { g_signal = sig; }
+
+// The swish program itself, a full path, for the variants' commands.
+std::string self_path() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the swish program's own path");
+  return p.string();
+}
+
+// Where a --vary's value went wrong: "--set K=V: why" from the scene loader
+// becomes "--vary K=V1,V2: the value V: why".
+[[noreturn]] void rethrow_for_vary(const SceneError& e, const std::vector<compare::Vary>& varies,
+                                   const std::vector<std::string>& specs) {
+  const std::string what = e.what();
+  for (std::size_t k = 0; k < varies.size(); ++k)
+    for (const std::string& v : varies[k].values) {
+      const std::string prefix = "--set " + varies[k].key + "=" + v + ": ";
+      if (what.rfind(prefix, 0) != 0) continue;
+      const std::string why = what.substr(prefix.size());
+      // A wrong key is wrong for every value; a wrong value is named.
+      const bool key_wrong = why.find("unknown key") != std::string::npos || why.find("not a table") != std::string::npos;
+      throw SceneError("--vary " + specs[k] + ": " + (key_wrong ? "" : "the value " + v + ": ") + why);
+    }
+  throw e;
+}
+
+void prepare_folder(const std::string& dir, bool force) {
+  if (fs::exists(dir)) {
+    if (!fs::is_directory(dir)) throw SceneError("--keep-frames " + dir + ": exists and is not a folder");
+    if (!fs::is_empty(dir) && !force)
+      throw SceneError("--keep-frames " + dir + ": the folder is not empty (use --force to write into it)");
+  } else {
+    fs::create_directories(dir);
+  }
+}
+
+// The summary tables beside the video: OUT.mp4 -> OUT.csv, OUT.md.
+std::string beside(const std::string& out, const std::string& ext) {
+  return (fs::path(out).parent_path() / fs::path(out).stem()).string() + ext;
+}
+
+// Assembles the variant folders into the video and the tables, and prints the table.
+int assemble_and_report(std::vector<compare::Result> results, const CompareArgs& a) {
+  const auto [rows, columns] = compare::layout(results);
+  {
+    std::unique_ptr<Progress> progress;
+    compare::assemble(results, rows, columns, a.out, a.gif, !a.no_cost, [&](int done, int total) {
+      if (a.quiet) return;
+      if (!progress) progress = std::make_unique<Progress>("assemble", total, "frames");
+      progress->update(done);
+    });
+  }
+  compare::write_tables(results, beside(a.out, ".csv"), beside(a.out, ".md"));
+  std::cout << compare::markdown_table(results);
+  std::cout << "video       " << a.out << " (" << rows << " x " << columns << " tiles of " << results[0].width << " x "
+            << results[0].height << ", H.264, " << results[0].fps << " fps)\n";
+  if (!a.gif.empty()) std::cout << "gif         " << a.gif << "\n";
+  std::cout << "tables      " << beside(a.out, ".csv") << ", " << beside(a.out, ".md") << "\n";
+  return kExitOk;
+}
+
+// A variant's render, running.
+struct Job {
+  std::size_t index;
+  pid_t pid;
+};
+
+}  // namespace
+
+Runner add_compare(CLI::App& app) {
+  auto a = std::make_shared<CompareArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Render a scene under several settings and tile them into one labelled video, with what each cost");
+  cmd->add_option("SCENE", a->scene, "Scene file (TOML); not with --assemble");
+  cmd->add_option("--vary", a->vary,
+                  "A scene value and the values it takes, e.g. --vary net.structural.damper_n_s_m=10,50,150. "
+                  "Every combination is one variant; two --vary make a grid (rows for the first)")
+      ->type_name("KEY.PATH=V1,V2,...")
+      ->allow_extra_args(false);
+  cmd->add_option("--set", a->set, "A scene value every variant shares, e.g. --set thrower.count=1")
+      ->type_name("KEY.PATH=VALUE")
+      ->allow_extra_args(false);
+  cmd->add_option("-o,--output", a->out, "The video (H.264 .mp4); the tables go beside it as .csv and .md")
+      ->required();
+  cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
+  cmd->add_option("--size", a->size, "Each tile's size WIDTHxHEIGHT")->default_val("640x360");
+  cmd->add_option("--samples", a->samples, "MSAA samples (1: none)")->check(CLI::Range(1, 16))->default_val(4);
+  cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
+  cmd->add_option("--jobs", a->jobs, "Variants rendered at once (default: one per core)")->check(CLI::PositiveNumber);
+  cmd->add_option("--gif", a->gif, "Also write the comparison as a GIF (palettegen/paletteuse)");
+  cmd->add_option("--keep-frames", a->keep, "Keep each variant's frames and summary.json in a folder of this one");
+  cmd->add_flag("--plan", a->plan,
+                "Write one swish render command per variant to stdout (for GNU parallel or a Slurm job array) "
+                "instead of running them; needs --keep-frames");
+  cmd->add_option("--assemble", a->assemble,
+                  "Tile these variant folders (as --plan's commands wrote them) into the video, instead of rendering")
+      ->type_name("DIR ...")
+      ->expected(1, -1);
+  cmd->add_flag("--no-cost", a->no_cost,
+                "Leave each tile's measured cost (simulation ms per simulated s) off, so that the video is the same "
+                "bit for bit from run to run (the tables still have it)");
+  cmd->add_flag("--force", a->force, "Write into a --keep-frames folder that is not empty");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  cmd->footer(
+      "A variant the stability monitor stops keeps its last good frame, marked UNSTABLE; the others play on, and "
+      "swish compare still exits 0.");
+  return [a]() -> int {
+    // Everything that can be wrong with the input is found before any work.
+    if (!a->gif.empty() && fs::path(a->gif).extension() != ".gif")
+      throw SceneError("--gif " + a->gif + ": expected a file name ending in .gif");
+    if (render::find_program("ffmpeg").empty() && !a->plan)
+      throw SceneError("swish compare needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+    if (!a->assemble.empty()) {
+      if (!a->scene.empty() || !a->vary.empty())
+        throw SceneError("--assemble takes variant folders, not a SCENE or --vary");
+      std::vector<compare::Result> results;
+      for (const std::string& dir : a->assemble) results.push_back(compare::read_result(dir));
+      return assemble_and_report(std::move(results), *a);
+    }
+    if (a->scene.empty()) throw SceneError("compare: a SCENE is needed (or --assemble DIRS...)");
+    if (a->vary.empty()) throw SceneError("compare: give at least one --vary key.path=value1,value2,...");
+    std::vector<compare::Vary> varies;
+    for (const std::string& spec : a->vary) varies.push_back(compare::parse_vary(spec));
+    for (std::size_t i = 0; i < varies.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (varies[i].key == varies[j].key) throw SceneError("--vary " + a->vary[i] + ": " + varies[i].key + " varies twice");
+    const std::vector<compare::Variant> variants = compare::variants(a->set, varies);
+    double seconds = a->seconds;
+    for (const compare::Variant& v : variants) {
+      try {
+        const Scene scene = load_scene(a->scene, v.set);
+        if (seconds < 0) seconds = scene.duration_s;
+      } catch (const SceneError& e) {
+        rethrow_for_vary(e, varies, a->vary);
+      }
+    }
+    parse_size(a->size);
+    if (a->plan && a->keep.empty())
+      throw SceneError("--plan needs --keep-frames DIR: the folder the variants' commands write their frames to");
+
+    compare::RenderSpec spec;
+    spec.swish = self_path();
+    spec.scene = fs::absolute(a->scene).string();
+    spec.seconds = seconds;
+    spec.fps = a->fps;
+    spec.samples = a->samples;
+    spec.size = a->size;
+    spec.gl = a->gl;
+
+    // The variants' folders: --keep-frames, or a temporary one beside the video.
+    std::string root;
+    struct Cleanup {
+      std::string dir;
+      ~Cleanup() {
+        std::error_code ec;
+        if (!dir.empty()) fs::remove_all(dir, ec);
+      }
+    } cleanup;
+    if (!a->keep.empty()) {
+      prepare_folder(a->keep, a->force);
+      root = fs::absolute(a->keep).string();
+    } else {
+      const fs::path parent = fs::absolute(a->out).parent_path();
+      if (!fs::is_directory(parent)) throw SceneError("-o " + a->out + ": the folder " + parent.string() + " does not exist");
+      std::string t = (parent / ("." + fs::path(a->out).filename().string() + ".frames-XXXXXX")).string();
+      if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + parent.string());
+      root = cleanup.dir = t;
+    }
+    std::vector<std::vector<std::string>> commands;
+    std::vector<std::string> dirs;
+    for (const compare::Variant& v : variants) {
+      dirs.push_back(root + "/" + v.name);
+      commands.push_back(compare::render_command(spec, v, dirs.back()));
+    }
+
+    if (a->plan) {
+      for (const auto& c : commands) std::cout << compare::shell_line(c) << "\n";
+      std::string assemble = "swish compare --assemble";
+      for (const std::string& d : dirs) assemble += " " + compare::shell_line({d});
+      std::cerr << "swish compare: " << commands.size() << " commands, one per variant; run them (e.g. parallel < plan.txt), then:\n  "
+                << assemble << " -o " << compare::shell_line({a->out}) << "\n";
+      return kExitOk;
+    }
+
+    // Run the plan here: `jobs` renders at once, each with its share of the cores.
+    const int cores = std::max(1u, std::thread::hardware_concurrency());
+    const int jobs = std::min<int>(a->jobs > 0 ? a->jobs : cores, static_cast<int>(commands.size()));
+    const int share = std::max(1, cores / jobs);
+    const int frames_each = static_cast<int>(std::floor(seconds * a->fps + 1e-9)) + 1;
+    g_signal = 0;
+    auto old_int = std::signal(SIGINT, on_compare_signal);
+    auto old_term = std::signal(SIGTERM, on_compare_signal);
+    struct Restore {
+      void (*i)(int);
+      void (*t)(int);
+      ~Restore() {
+        std::signal(SIGINT, i);
+        std::signal(SIGTERM, t);
+      }
+    } restore{old_int, old_term};
+
+    Progress progress("compare", static_cast<double>(frames_each) * static_cast<double>(commands.size()), "frames");
+    std::vector<Job> running;
+    std::vector<bool> done(commands.size(), false);
+    std::size_t next = 0;
+    std::string failure;
+    auto log_of = [&](std::size_t k) { return root + "/" + variants[k].name + ".log"; };
+    // Until every variant ran, or one failed or a signal came and the running ones ended.
+    while ((next < commands.size() && failure.empty() && g_signal == 0) || !running.empty()) {
+      while (failure.empty() && g_signal == 0 && next < commands.size() && static_cast<int>(running.size()) < jobs) {
+        std::vector<std::string> c = commands[next];
+        c.insert(c.begin() + 3, {"--threads", std::to_string(share)});
+        running.push_back({next, render::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)})});
+        ++next;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (g_signal != 0 || !failure.empty())
+        for (const Job& j : running) kill(j.pid, SIGTERM);
+      for (auto it = running.begin(); it != running.end();) {
+        const int code = render::poll_exit(it->pid);
+        if (code < 0) {
+          ++it;
+          continue;
+        }
+        done[it->index] = true;
+        if (code != 0 && code != kExitUnstable && failure.empty() && g_signal == 0)
+          failure = "variant " + variants[it->index].name + " failed (swish render exit " + std::to_string(code) +
+                    "): " + render::read_text(log_of(it->index));
+        it = running.erase(it);
+      }
+      double frames = 0;
+      for (std::size_t k = 0; k < commands.size(); ++k)
+        frames += done[k] ? frames_each : (k < next ? compare::count_frames(dirs[k]) : 0);
+      if (!a->quiet) progress.update(frames);
+    }
+    progress.finish();
+    if (g_signal != 0) {
+      std::cerr << "swish compare: " << (g_signal == SIGINT ? "interrupted" : "terminated")
+                << "; no video written" << (a->keep.empty() ? "" : ", the finished variants are in " + a->keep) << "\n";
+      return 128 + g_signal.load();
+    }
+    if (!failure.empty()) throw std::runtime_error(failure);
+    std::vector<compare::Result> results;
+    for (std::size_t k = 0; k < dirs.size(); ++k) {
+      results.push_back(compare::read_result(dirs[k]));
+      fs::remove(log_of(k));
+    }
+    return assemble_and_report(std::move(results), *a);
+  };
+}
+
+}  // namespace swish::cli
