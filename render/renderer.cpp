@@ -117,6 +117,7 @@ void main() {
   float vis = sun_visibility(v_light, max(dot(normalize(v_normal), normalize(u_light_dir)), 0.0));
   ivec2 at = ivec2(gl_FragCoord.xy);
   vec4 lit = texelFetch(u_lit, at, 0), dark = texelFetch(u_dark, at, 0);
+  if (lit.a < 0.0) discard;  // no ground at this pixel's centre: the background's edge stands
   color = vec4(encode(vec4(dark.rgb + vis * (lit.rgb - dark.rgb), lit.a)), 1.0);
 }
 )";
@@ -689,7 +690,10 @@ struct Renderer::Impl {
       gl.Uniform1i(loc(mesh_prog, "u_linear_out"), 1);
       for (const auto& [fbo, unshadowed] : {std::pair{lit_fbo, 1}, std::pair{dark_fbo, 2}}) {
         gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-        gl.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        // Alpha (the fog) -1 marks a pixel whose centre the ground misses:
+        // the ground's antialiased far edge, where ground_prog leaves the
+        // background as it is.
+        gl.ClearColor(0.0f, 0.0f, 0.0f, -1.0f);
         gl.Clear(GL_COLOR_BUFFER_BIT);
         gl.Uniform1i(loc(mesh_prog, "u_unshadowed"), unshadowed);
         ground_quad(mesh_prog);

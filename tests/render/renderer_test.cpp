@@ -61,6 +61,28 @@ TEST(Renderer, SkyAboveGroundBelow) {
   EXPECT_GT(ground.g, ground.b);
 }
 
+// Under a low sun a shadow may run to the horizon, and the shadowed ground is
+// drawn over the whole screen. Along the ground's far edge, where the ground
+// covers some of a pixel's samples but not its centre, the cached light is
+// not there: those samples keep the background's, and no dark seam shows
+// (it did, as a dashed line along the horizon).
+TEST(Renderer, TheGroundsFarEdgeIsTheSameUnderAFullScreenShadowPass) {
+  DrawList bare = level_view();
+  bare.light_dir = {1.0f, 0.03f, 0.2f};
+  DrawList lit = bare;
+  lit.meshes.push_back(ball_at({0, 0, 12}, 0.5f));  // behind the camera: its shadow is out of view
+  lit.bounds_min = {-0.5f, -0.5f, 11.5f};
+  lit.bounds_max = {0.5f, 0.5f, 12.5f};
+  const Image a = draw(bare, GlBackend::kOsmesa, 4, 320, 120), b = draw(lit, GlBackend::kOsmesa, 4, 320, 120);
+  int worst = 0;
+  for (int y = 0; y < 70; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const Rgb p = at(a, x, y), q = at(b, x, y);
+      worst = std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+    }
+  EXPECT_LE(worst, 3);
+}
+
 TEST(Renderer, ABallCoversTheCentre) {
   DrawList d = level_view();
   d.meshes.push_back(ball_at({0, 0, 0}, 1.0f));

@@ -424,7 +424,11 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
       chain += "," + label(text_file("label" + n, r->label), fit(r->label, size), "white", "x=" + std::to_string(margin) +
                            ":y=" + std::to_string(margin), "");
       if (cost)
-        chain += "," + label(text_file("cost" + n, cost_text(r->ms_per_simulated_s)), size * 4 / 5, "0xd8d8d8",
+        // A run stopped in its first steps has no cost worth a figure: its
+        // wall time is the start-up's.
+        chain += "," + label(text_file("cost" + n, r->status == "ok" ? cost_text(r->ms_per_simulated_s)
+                                                   : "stopped after " + std::to_string(r->steps) + " steps"),
+                             size * 4 / 5, "0xd8d8d8",
                            "x=" + std::to_string(margin) + ":y=" + std::to_string(margin + size * 3 / 2), "");
       if (r->status != "ok") {
         const std::string mark = (r->status == "unstable" ? "UNSTABLE at t = " : "STOPPED at t = ") +
