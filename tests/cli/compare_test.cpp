@@ -7,6 +7,7 @@
 // every tile looks different from its neighbours).
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -59,11 +60,16 @@ struct Comparison : testing::Test {
   static std::string dir;
   static int exit_code;
   static void SetUpTestSuite() {
-    dir = (fs::temp_directory_path() / "swish_compare_test").string();
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    std::string t = (fs::temp_directory_path() / "swish_compare_test_XXXXXX").string();
+    ASSERT_NE(mkdtemp(t.data()), nullptr);
+    dir = t;
     exit_code = run(kSwish + " compare " + kBasket + kVary + " -o " + dir + "/grid.mp4 --gif " + dir +
                     "/grid.gif --keep-frames " + dir + "/variants > " + dir + "/stdout.txt 2> " + dir + "/stderr.txt");
+  }
+  // The comparison's files stay for a look when a test failed.
+  static void TearDownTestSuite() {
+    if (testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir);
+    else std::printf("the comparison's files are in %s\n", dir.c_str());
   }
   // Video frame `n` as an image.
   static Image video_frame(const std::string& video, int n) {
