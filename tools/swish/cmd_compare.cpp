@@ -72,6 +72,16 @@ void prepare_folder(const std::string& dir, bool force) {
   }
 }
 
+// Makes the folder a file of `option` goes into, as swish render -o does.
+void make_parent(const std::string& option, const std::string& file) {
+  if (file.empty()) return;
+  if (fs::is_directory(file)) throw SceneError(option + " " + file + ": is a folder; expected a file name");
+  const fs::path parent = fs::absolute(file).parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (!fs::is_directory(parent)) throw SceneError(option + " " + file + ": cannot make the folder " + parent.string());
+}
+
 // The summary tables beside the video: OUT.mp4 -> OUT.csv, OUT.md.
 std::string beside(const std::string& out, const std::string& ext) {
   return (fs::path(out).parent_path() / fs::path(out).stem()).string() + ext;
@@ -155,6 +165,8 @@ Runner add_compare(CLI::App& app) {
         throw SceneError("--assemble takes variant folders, not a SCENE or --vary");
       std::vector<compare::Result> results;
       for (const std::string& dir : a->assemble) results.push_back(compare::read_result(dir));
+      make_parent("-o", a->out);
+      make_parent("--gif", a->gif);
       return assemble_and_report(std::move(results), *a);
     }
     if (a->scene.empty()) throw SceneError("compare: a SCENE is needed (or --assemble DIRS...)");
@@ -196,12 +208,15 @@ Runner add_compare(CLI::App& app) {
         if (!dir.empty()) fs::remove_all(dir, ec);
       }
     } cleanup;
+    if (!a->plan) {
+      make_parent("-o", a->out);
+      make_parent("--gif", a->gif);
+    }
     if (!a->keep.empty()) {
       prepare_folder(a->keep, a->force);
       root = fs::absolute(a->keep).string();
     } else {
       const fs::path parent = fs::absolute(a->out).parent_path();
-      if (!fs::is_directory(parent)) throw SceneError("-o " + a->out + ": the folder " + parent.string() + " does not exist");
       std::string t = (parent / ("." + fs::path(a->out).filename().string() + ".frames-XXXXXX")).string();
       if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + parent.string());
       root = cleanup.dir = t;
