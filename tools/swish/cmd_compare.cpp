@@ -107,11 +107,97 @@ int assemble_and_report(std::vector<compare::Result> results, const CompareArgs&
   return kExitOk;
 }
 
-// A variant's render, running.
-struct Job {
-  std::size_t index;
-  pid_t pid;
+// The variants' commands and where they write.
+struct Plan {
+  std::vector<std::string> names, dirs;
+  std::vector<std::vector<std::string>> commands;
 };
+
+// Every variant loads (so that a bad --vary fails before any work); gives
+// the simulated time, --seconds or the scene's.
+double check_variants(const CompareArgs& a, const std::vector<compare::Vary>& varies,
+                      const std::vector<compare::Variant>& variants) {
+  double seconds = a.seconds;
+  for (const compare::Variant& v : variants) {
+    try {
+      const Scene scene = load_scene(a.scene, v.set);
+      if (seconds < 0) seconds = scene.duration_s;
+    } catch (const SceneError& e) {
+      rethrow_for_vary(e, varies, a.vary);
+    }
+  }
+  return seconds;
+}
+
+// Runs the plan here, `jobs` renders at once, each with its share of the
+// cores, with one progress bar over all their frames. Gives 0, or 128 + the
+// signal that stopped it (the running renders are stopped too); throws when
+// a render fails other than by instability.
+int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, int frames_each) {
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = std::min<int>(a.jobs > 0 ? a.jobs : cores, static_cast<int>(plan.commands.size()));
+  const int share = std::max(1, cores / jobs);
+  g_signal = 0;
+  auto old_int = std::signal(SIGINT, on_compare_signal);
+  auto old_term = std::signal(SIGTERM, on_compare_signal);
+  struct Restore {
+    void (*i)(int);
+    void (*t)(int);
+    ~Restore() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+    }
+  } restore{old_int, old_term};
+
+  const std::size_t n = plan.commands.size();
+  Progress progress("compare", static_cast<double>(frames_each) * static_cast<double>(n), "frames");
+  struct Job {
+    std::size_t index;
+    pid_t pid;
+  };
+  std::vector<Job> running;
+  std::vector<bool> done(n, false);
+  std::size_t next = 0;
+  std::string failure;
+  auto log_of = [&](std::size_t k) { return root + "/" + plan.names[k] + ".log"; };
+  // Until every variant ran, or one failed or a signal came and the running ones ended.
+  while ((next < n && failure.empty() && g_signal == 0) || !running.empty()) {
+    while (failure.empty() && g_signal == 0 && next < n && static_cast<int>(running.size()) < jobs) {
+      std::vector<std::string> c = plan.commands[next];
+      c.insert(c.begin() + 3, {"--threads", std::to_string(share)});
+      running.push_back({next, render::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)})});
+      ++next;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (g_signal != 0 || !failure.empty())
+      for (const Job& j : running) kill(j.pid, SIGTERM);
+    for (auto it = running.begin(); it != running.end();) {
+      const int code = render::poll_exit(it->pid);
+      if (code < 0) {
+        ++it;
+        continue;
+      }
+      done[it->index] = true;
+      if (code != 0 && code != kExitUnstable && failure.empty() && g_signal == 0)
+        failure = "variant " + plan.names[it->index] + " failed (swish render exit " + std::to_string(code) +
+                  "): " + render::read_text(log_of(it->index));
+      it = running.erase(it);
+    }
+    double frames = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      frames += done[k] ? frames_each : (k < next ? compare::count_frames(plan.dirs[k]) : 0);
+    if (!a.quiet) progress.update(frames);
+  }
+  progress.finish();
+  if (g_signal != 0) {
+    std::cerr << "swish compare: " << (g_signal == SIGINT ? "interrupted" : "terminated") << "; no video written"
+              << (a.keep.empty() ? "" : ", the finished variants are in " + a.keep) << "\n";
+    return 128 + g_signal.load();
+  }
+  if (!failure.empty()) throw std::runtime_error(failure);
+  for (std::size_t k = 0; k < n; ++k) fs::remove(log_of(k));
+  return kExitOk;
+}
 
 }  // namespace
 
@@ -177,15 +263,7 @@ Runner add_compare(CLI::App& app) {
       for (std::size_t j = 0; j < i; ++j)
         if (varies[i].key == varies[j].key) throw SceneError("--vary " + a->vary[i] + ": " + varies[i].key + " varies twice");
     const std::vector<compare::Variant> variants = compare::variants(a->set, varies);
-    double seconds = a->seconds;
-    for (const compare::Variant& v : variants) {
-      try {
-        const Scene scene = load_scene(a->scene, v.set);
-        if (seconds < 0) seconds = scene.duration_s;
-      } catch (const SceneError& e) {
-        rethrow_for_vary(e, varies, a->vary);
-      }
-    }
+    const double seconds = check_variants(*a, varies, variants);
     parse_size(a->size);
     if (a->plan && a->keep.empty())
       throw SceneError("--plan needs --keep-frames DIR: the folder the variants' commands write their frames to");
@@ -221,85 +299,26 @@ Runner add_compare(CLI::App& app) {
       if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + parent.string());
       root = cleanup.dir = t;
     }
-    std::vector<std::vector<std::string>> commands;
-    std::vector<std::string> dirs;
+    Plan plan;
     for (const compare::Variant& v : variants) {
-      dirs.push_back(root + "/" + v.name);
-      commands.push_back(compare::render_command(spec, v, dirs.back()));
+      plan.names.push_back(v.name);
+      plan.dirs.push_back(root + "/" + v.name);
+      plan.commands.push_back(compare::render_command(spec, v, plan.dirs.back()));
     }
 
     if (a->plan) {
-      for (const auto& c : commands) std::cout << compare::shell_line(c) << "\n";
+      for (const auto& c : plan.commands) std::cout << compare::shell_line(c) << "\n";
       std::string assemble = "swish compare --assemble";
-      for (const std::string& d : dirs) assemble += " " + compare::shell_line({d});
-      std::cerr << "swish compare: " << commands.size() << " commands, one per variant; run them (e.g. parallel < plan.txt), then:\n  "
-                << assemble << " -o " << compare::shell_line({a->out}) << "\n";
+      for (const std::string& d : plan.dirs) assemble += " " + compare::shell_line({d});
+      std::cerr << "swish compare: " << plan.commands.size()
+                << " commands, one per variant; run them (e.g. parallel < plan.txt), then:\n  " << assemble << " -o "
+                << compare::shell_line({a->out}) << "\n";
       return kExitOk;
     }
-
-    // Run the plan here: `jobs` renders at once, each with its share of the cores.
-    const int cores = std::max(1u, std::thread::hardware_concurrency());
-    const int jobs = std::min<int>(a->jobs > 0 ? a->jobs : cores, static_cast<int>(commands.size()));
-    const int share = std::max(1, cores / jobs);
     const int frames_each = static_cast<int>(std::floor(seconds * a->fps + 1e-9)) + 1;
-    g_signal = 0;
-    auto old_int = std::signal(SIGINT, on_compare_signal);
-    auto old_term = std::signal(SIGTERM, on_compare_signal);
-    struct Restore {
-      void (*i)(int);
-      void (*t)(int);
-      ~Restore() {
-        std::signal(SIGINT, i);
-        std::signal(SIGTERM, t);
-      }
-    } restore{old_int, old_term};
-
-    Progress progress("compare", static_cast<double>(frames_each) * static_cast<double>(commands.size()), "frames");
-    std::vector<Job> running;
-    std::vector<bool> done(commands.size(), false);
-    std::size_t next = 0;
-    std::string failure;
-    auto log_of = [&](std::size_t k) { return root + "/" + variants[k].name + ".log"; };
-    // Until every variant ran, or one failed or a signal came and the running ones ended.
-    while ((next < commands.size() && failure.empty() && g_signal == 0) || !running.empty()) {
-      while (failure.empty() && g_signal == 0 && next < commands.size() && static_cast<int>(running.size()) < jobs) {
-        std::vector<std::string> c = commands[next];
-        c.insert(c.begin() + 3, {"--threads", std::to_string(share)});
-        running.push_back({next, render::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)})});
-        ++next;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (g_signal != 0 || !failure.empty())
-        for (const Job& j : running) kill(j.pid, SIGTERM);
-      for (auto it = running.begin(); it != running.end();) {
-        const int code = render::poll_exit(it->pid);
-        if (code < 0) {
-          ++it;
-          continue;
-        }
-        done[it->index] = true;
-        if (code != 0 && code != kExitUnstable && failure.empty() && g_signal == 0)
-          failure = "variant " + variants[it->index].name + " failed (swish render exit " + std::to_string(code) +
-                    "): " + render::read_text(log_of(it->index));
-        it = running.erase(it);
-      }
-      double frames = 0;
-      for (std::size_t k = 0; k < commands.size(); ++k)
-        frames += done[k] ? frames_each : (k < next ? compare::count_frames(dirs[k]) : 0);
-      if (!a->quiet) progress.update(frames);
-    }
-    progress.finish();
-    if (g_signal != 0) {
-      std::cerr << "swish compare: " << (g_signal == SIGINT ? "interrupted" : "terminated")
-                << "; no video written" << (a->keep.empty() ? "" : ", the finished variants are in " + a->keep) << "\n";
-      return 128 + g_signal.load();
-    }
-    if (!failure.empty()) throw std::runtime_error(failure);
+    if (const int code = run_plan(plan, *a, root, frames_each); code != kExitOk) return code;
     std::vector<compare::Result> results;
-    for (std::size_t k = 0; k < dirs.size(); ++k) {
-      results.push_back(compare::read_result(dirs[k]));
-      fs::remove(log_of(k));
-    }
+    for (const std::string& dir : plan.dirs) results.push_back(compare::read_result(dir));
     return assemble_and_report(std::move(results), *a);
   };
 }
