@@ -116,7 +116,8 @@ contains err "interrupted; no video written"
 sleep 0.5
 ! pgrep -f "render $basket --set thrower.seed" >/dev/null || { echo "FAIL: variants still running after Ctrl-C"; fail=1; }
 echo "ok: compare Ctrl-C"
-expect 0 "compare makes the video's folder" -- "$swish" compare "$basket" --vary thrower.seed=1,2 --seconds 0.1 --size 64x36 -q -o "$tmp/cn/sub/c.mp4"
+expect 0 "compare makes the video's folder" -- "$swish" compare "$basket" --vary simulation.integrator=rk4 --vary thrower.seed=1,2 --seconds 0.1 --size 64x36 -q -o "$tmp/cn/sub/c.mp4"
+contains out "| RK4, seed 2 | stable |"
 [ -s "$tmp/cn/sub/c.mp4" ] && [ -s "$tmp/cn/sub/c.csv" ] && [ -s "$tmp/cn/sub/c.md" ] || { echo "FAIL: compare's outputs"; ls -R "$tmp/cn"; fail=1; }
 [ "$(ls -A "$tmp/cn/sub" | wc -l)" -eq 3 ] || { echo "FAIL: compare left more than its three files"; ls -A "$tmp/cn/sub"; fail=1; }
 expect 2 "compare -o a folder" -- "$swish" compare "$basket" --vary thrower.seed=1,2 -o "$tmp/cn"

@@ -27,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArgs : SceneArgs {
-  std::string out, size = "1280x720", frames, video, gl = "osmesa", summary;
+  std::string out, size = "1280x720", frames, video, gl = "osmesa", summary, label;
   double seconds = -1.0;
   int fps = 30, samples = 4;
   bool force = false, quiet = false;
@@ -70,6 +70,7 @@ void write_summary(const RenderArgs& a, const Summary& r) {
   nlohmann::ordered_json j;
   j["scene"] = a.scene;
   j["set"] = a.set;
+  j["label"] = a.label;
   j["status"] = r.status;
   j["fps"] = a.fps;
   j["width"] = r.width;
@@ -114,6 +115,7 @@ Runner add_render(CLI::App& app) {
   cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
   cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
   cmd->add_option("--samples", a->samples, "MSAA samples (1: none)")->check(CLI::Range(1, 16))->default_val(4);
+  cmd->add_option("--label", a->label, "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
   cmd->add_option("--summary", a->summary,
                   "Write a JSON summary of the run to this file: frames written, steps, simulated and wall time, "
                   "how it ended (ok, unstable with the monitor's message, interrupted), final energy");

@@ -187,25 +187,27 @@ Vary parse_vary(const std::string& spec) {
 }
 
 std::vector<Variant> variants(const std::vector<std::string>& base_set, const std::vector<Vary>& varies) {
-  std::vector<Variant> out(1, Variant{base_set, ""});
-  std::vector<std::string> labels(1);
+  // Two varied keys with one short name ("damper") read by their table too.
+  std::map<std::string, int> short_count;
+  for (const Vary& v : varies) ++short_count[short_name(v.key)];
+  std::vector<Variant> out(1, Variant{base_set, "", ""});
   for (const Vary& v : varies) {
     std::vector<Variant> next;
-    std::vector<std::string> next_labels;
-    for (std::size_t k = 0; k < out.size(); ++k)
+    for (const Variant& done : out)
       for (const std::string& value : v.values) {
-        Variant x = out[k];
+        Variant x = done;
         x.set.push_back(v.key + "=" + value);
+        const int parts = short_count[short_name(v.key)] > 1 ? 2 : 1;
+        x.label += (x.label.empty() ? "" : ", ") + describe(v.key, value, parts);
+        x.name += "_" + folder_part(short_name(v.key, parts)) + "_" + folder_part(unquote(value));
         next.push_back(x);
-        next_labels.push_back(labels[k] + "_" + folder_part(short_name(v.key)) + "_" + folder_part(unquote(value)));
       }
     out = std::move(next);
-    labels = std::move(next_labels);
   }
   for (std::size_t k = 0; k < out.size(); ++k) {
     char index[24];
     std::snprintf(index, sizeof index, "%02zu", k);
-    out[k].name = index + labels[k];
+    out[k].name = index + out[k].name;
   }
   return out;
 }
@@ -222,7 +224,7 @@ std::vector<std::string> render_command(const RenderSpec& spec, const Variant& v
     a.insert(a.end(), {"--seconds", s.str()});
   }
   a.insert(a.end(), {"--fps", std::to_string(spec.fps), "--size", spec.size, "--samples", std::to_string(spec.samples),
-                     "--gl", spec.gl, "-q", "--force", "-o", dir, "--summary", dir + "/summary.json"});
+                     "--gl", spec.gl, "-q", "--force", "--label", v.label, "-o", dir, "--summary", dir + "/summary.json"});
   return a;
 }
 
@@ -254,6 +256,7 @@ Result read_result(const std::string& dir) {
     for (const auto& s : j.at("set")) r.set.push_back(split_set(s.get<std::string>()));
     r.status = j.at("status");
     r.message = j.at("message");
+    r.given_label = j.value("label", "");
     r.fps = j.at("fps");
     r.width = j.at("width");
     r.height = j.at("height");
@@ -290,13 +293,16 @@ std::pair<int, int> layout(std::vector<Result>& results) {
   if (varied.empty()) {
     if (results.size() > 1) {
       for (std::size_t i = 0; i < results.size(); ++i) {
-        results[i].label = fs::path(results[i].dir).filename().string();
+        results[i].label = results[i].given_label.empty() ? fs::path(results[i].dir).filename().string()
+                                                           : results[i].given_label;
         results[i].row = 0;
         results[i].column = static_cast<int>(i);
       }
       return {1, static_cast<int>(results.size())};
     }
-    if (!results.empty()) results[0].label = fs::path(results[0].dir).filename().string();
+    if (!results.empty())
+      results[0].label = results[0].given_label.empty() ? fs::path(results[0].dir).filename().string()
+                                                        : results[0].given_label;
     return {1, 1};
   }
   // Two varied keys with one short name ("damper") read by their table too.
@@ -319,7 +325,7 @@ std::pair<int, int> layout(std::vector<Result>& results) {
       if (it == list.end()) it = list.insert(list.end(), v);
       return static_cast<int>(it - list.begin());
     };
-    results[i].label = label;
+    results[i].label = results[i].given_label.empty() ? label : results[i].given_label;
     results[i].row = index_of(row_values, row);
     results[i].column = index_of(column_values, column);
     const auto [it, fresh] = cell.emplace(std::pair{results[i].row, results[i].column}, i);

@@ -21,10 +21,11 @@ struct Vary {
 Vary parse_vary(const std::string& spec);
 
 // One combination: the --set list that makes it (the common --set values
-// first, then one per --vary) and a folder name ("03_damper_150").
+// first, then one per --vary), its label ("damper 150, RK4") and a folder
+// name ("03_damper_150_integrator_rk4").
 struct Variant {
   std::vector<std::string> set;
-  std::string name;
+  std::string label, name;
 };
 // Every combination, the first --vary changing slowest.
 std::vector<Variant> variants(const std::vector<std::string>& base_set, const std::vector<Vary>& varies);
@@ -38,7 +39,7 @@ struct RenderSpec {
   std::string size, gl;
 };
 // The `swish render` command of one variant, writing its frames and
-// summary.json into `dir`.
+// summary.json (with the variant's label) into `dir`.
 std::vector<std::string> render_command(const RenderSpec& spec, const Variant& v, const std::string& dir);
 // The command as one POSIX shell line (each word single-quoted when needed).
 std::string shell_line(const std::vector<std::string>& argv);
@@ -47,7 +48,7 @@ std::string shell_line(const std::vector<std::string>& argv);
 struct Result {
   std::string dir;
   std::vector<std::pair<std::string, std::string>> set;  // key -> value, as --set gave them
-  std::string status, message;
+  std::string status, message, given_label;  // given_label: swish render --label
   int fps = 0, width = 0, height = 0, first = 0, expected = 0, written = 0;
   long long steps = 0;
   double simulated_s = 0, wall_s = 0, ms_per_simulated_s = 0, energy_j = 0;
@@ -58,9 +59,10 @@ struct Result {
 // Throws SceneError naming the folder when it has no readable summary.
 Result read_result(const std::string& dir);
 
-// Labels each result by the settings that differ between them ("damper
-// 150", "RK4, dt 0.004") and places it: rows for the first setting that
-// varies, columns for the rest. Returns {rows, columns}.
+// Places each result by the settings that differ between them: rows for
+// the first setting that varies, columns for the rest; and labels it with
+// its given label or else by those settings ("damper 150", "RK4, dt
+// 0.004"). Returns {rows, columns}.
 std::pair<int, int> layout(std::vector<Result>& results);
 
 // The summary tables: CSV and Markdown, each written whole.
