@@ -115,6 +115,12 @@ void particle_forces(const Model& m, const State& s, ForceBuffers& buf, Profile&
     buf.f -= m.air_drag_n_s_m * s.v;
     profile.count(Effect::kAirDrag, n);
   }
+  if (m.has(Effect::kWind)) {
+    // Drag relative to the moving air: c (w - v).
+    buf.f.colwise() += m.wind_drag_n_s_m * m.wind_m_s;
+    buf.f -= m.wind_drag_n_s_m * s.v;
+    profile.count(Effect::kWind, n);
+  }
   if (m.has(Effect::kNetGround)) {
     const double reach = m.ground_y_m + m.epsilon_m;
     for (Eigen::Index p = 0; p < n; ++p)
@@ -132,6 +138,7 @@ void ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& pro
     const Throw& t = m.throws[static_cast<std::size_t>(b)];
     if (m.has(Effect::kGravity)) buf.bf.col(b) += t.mass_kg * m.gravity_m_s2;
     if (m.has(Effect::kAirDrag)) buf.bf.col(b) -= m.air_drag_n_s_m * s.bv.col(b);
+    if (m.has(Effect::kWind)) buf.bf.col(b) += m.wind_drag_n_s_m * (m.wind_m_s - s.bv.col(b));
   }
   if (m.has(Effect::kBallGround)) {
     const bool spin = m.has(Effect::kBallSpin);

@@ -46,4 +46,13 @@ double spring_energy(const Model& m, const State& s) {
   return sum;
 }
 
+double wind_power(const Model& m, const State& s) {
+  if (!m.has(Effect::kWind)) return 0.0;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (Eigen::Index p = 0; p < s.x.cols(); ++p)
+    if (m.inv_mass[p] != 0.0) v += s.v.col(p);
+  for (Eigen::Index b = 0; b < s.bv.cols(); ++b) v += s.bv.col(b);
+  return m.wind_drag_n_s_m * m.wind_m_s.dot(v);
+}
+
 }  // namespace swish

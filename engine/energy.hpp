@@ -21,4 +21,9 @@ double spring_energy(const Model& model, const State& s);
 // Kinetic plus gravitational energy of ball b alone, J.
 double ball_energy(const Model& model, const State& s, Eigen::Index b);
 
+// The power the wind's push (c w, its part of c (w - v)) puts into the free
+// particles and balls, W (0 without the wind effect). The stability monitor
+// counts its work as energy put in.
+double wind_power(const Model& model, const State& s);
+
 }  // namespace swish

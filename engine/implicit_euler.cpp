@@ -376,7 +376,9 @@ void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Pr
   ++prof.derivative_evaluations;
   accumulate_forces(m, s, b.forces, prof);
   const Eigen::Index np = s.x.cols();
-  const double drag = m.has(Effect::kAirDrag) ? h * m.air_drag_n_s_m : 0.0;
+  // Air drag and wind are -c v in the velocity: one diagonal term of the solve.
+  const double drag = h * ((m.has(Effect::kAirDrag) ? m.air_drag_n_s_m : 0.0) +
+                           (m.has(Effect::kWind) ? m.wind_drag_n_s_m : 0.0));
 
   // Right-hand side h f0 + h^2 K v0.
   b.rhs = h * b.forces.f;

@@ -30,6 +30,7 @@ enum class Effect : int {
   kSprings,
   kDampers,
   kAirDrag,
+  kWind,
   kNetGround,
   kBallGround,
   kBallBall,
@@ -103,6 +104,9 @@ struct Model {
   // World constants.
   Eigen::Vector3d gravity_m_s2{0.0, -9.8, 0.0};
   double air_drag_n_s_m = 0.0;     // linear drag coefficient per particle/ball, N s/m
+  // wind: drag relative to air moving at wind_m_s, c (w - v) on every particle and ball.
+  Eigen::Vector3d wind_m_s{0.0, 0.0, 0.0};
+  double wind_drag_n_s_m = 0.05;   // N s/m per particle and ball
   double epsilon_m = 0.01;         // collision tolerance
   double restitution = 0.5;        // ground and net restitution
   double friction = 0.3;           // ground friction coefficient

@@ -18,11 +18,15 @@ void Simulation::throw_due_balls(State& s) {
 void Simulation::step(State& s) {
   throw_due_balls(s);
   collide_.remember(model_, s);
+  const bool wind = model_.has(Effect::kWind);
+  const double wind_before_w = wind ? wind_power(model_, s) : 0.0;
   integrate(model_.integrator, model_, s, model_.dt_s, integ_, profile_);
   const double projected = profile_.projected_j;
   if (model_.has(Effect::kStrainLimit)) limit_strain(model_, s, profile_);
   respond_to_collisions(model_, s, collide_, profile_);
   if (profile_.projected_j != projected) monitor_.inject(profile_.projected_j - projected);
+  // The wind's work over the step, by the trapezoid rule.
+  if (wind) monitor_.inject(0.5 * model_.dt_s * (wind_before_w + wind_power(model_, s)));
   ++s.steps;
   s.t_s = static_cast<double>(s.steps) * model_.dt_s;
   monitor_.check(model_, s);

@@ -151,7 +151,8 @@ StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
   } else if (e.max_damper_n_s_m > 0.0) {
     e.gamma_max = top_eigen(m, kd, at, mode);
   }
-  const double drag_rate = m.has(Effect::kAirDrag) && max_mass > 0.0 ? m.air_drag_n_s_m / max_mass : 0.0;
+  const double drag = (m.has(Effect::kAirDrag) ? m.air_drag_n_s_m : 0.0) + (m.has(Effect::kWind) ? m.wind_drag_n_s_m : 0.0);
+  const double drag_rate = max_mass > 0.0 ? drag / max_mass : 0.0;
   for (int i = 0; i < kIntegratorCount; ++i)
     e.max_dt_s[i] = max_stable_dt(static_cast<Integrator>(i), e, drag_rate);
   return e;

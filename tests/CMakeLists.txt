@@ -9,6 +9,7 @@ add_executable(swish_engine_tests
   engine/stability_test.cpp
   engine/simulation_test.cpp
   engine/strain_limit_test.cpp
+  engine/wind_test.cpp
   engine/scene/scene_loader_test.cpp)
 target_include_directories(swish_engine_tests PRIVATE engine)
 target_link_libraries(swish_engine_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)

@@ -55,6 +55,8 @@ void read_world(TableReader& root, Model& m) {
   m.friction = t->number("friction", m.friction, Range::non_negative());
   m.rest_speed_m_s = t->number("rest_speed_m_s", m.rest_speed_m_s, Range::non_negative());
   m.air_drag_n_s_m = t->number("air_drag_n_s_m", m.air_drag_n_s_m, Range::non_negative());
+  m.wind_m_s = t->vec3("wind_m_s", m.wind_m_s);
+  m.wind_drag_n_s_m = t->number("wind_drag_n_s_m", m.wind_drag_n_s_m, Range::non_negative());
   m.ground_rolling_resistance = t->number("rolling_resistance", m.ground_rolling_resistance, Range::non_negative());
   t->finish();
 }

@@ -53,9 +53,9 @@ TEST(NetBuilder, SpringsAreUniquePairsOfTheRightLengths) {
       const int a = std::min(g.springs[k].i[n], g.springs[k].j[n]), b = std::max(g.springs[k].i[n], g.springs[k].j[n]);
       EXPECT_TRUE(seen.insert({a, b}).second) << "duplicate spring " << a << "-" << b;
       const double l = g.springs[k].rest_m[n];
-      if (k == 0) EXPECT_TRUE(std::abs(l - dx) < 1e-12 || std::abs(l - dy) < 1e-12);
-      if (k == 1) EXPECT_TRUE(std::abs(l - std::hypot(dx, dy)) < 1e-12 || std::abs(l - std::hypot(dx, dx)) < 1e-12);
-      if (k == 2) EXPECT_TRUE(std::abs(l - 2 * dx) < 1e-12 || std::abs(l - 2 * dy) < 1e-12);
+      if (k == 0) { EXPECT_TRUE(std::abs(l - dx) < 1e-12 || std::abs(l - dy) < 1e-12); }
+      if (k == 1) { EXPECT_TRUE(std::abs(l - std::hypot(dx, dy)) < 1e-12 || std::abs(l - std::hypot(dx, dx)) < 1e-12); }
+      if (k == 2) { EXPECT_TRUE(std::abs(l - 2 * dx) < 1e-12 || std::abs(l - 2 * dy) < 1e-12); }
     }
 }
 
