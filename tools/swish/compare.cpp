@@ -117,9 +117,14 @@ std::string font_option() {
 // A temporary folder, removed with its contents when it goes out of scope.
 struct TempDir {
   std::string path;
+  // Its path goes into ffmpeg's filter script unquoted-safe: a $TMPDIR with
+  // characters the filter syntax uses falls back to /tmp.
   TempDir() {
-    std::string t = (fs::temp_directory_path() / "swish-compare-XXXXXX").string();
-    if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + fs::temp_directory_path().string());
+    std::string base = fs::temp_directory_path().string();
+    if (base.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-") != std::string::npos)
+      base = "/tmp";
+    std::string t = base + "/swish-compare-XXXXXX";
+    if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + base);
     path = t;
   }
   ~TempDir() {
