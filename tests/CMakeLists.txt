@@ -34,9 +34,9 @@ target_link_libraries(swish_render_tests PRIVATE swish_render GTest::gtest GTest
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(swish_tools_tests tools/accuracy_study_test.cpp engine/test_models.cpp)
+add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp engine/test_models.cpp)
 target_include_directories(swish_tools_tests PRIVATE engine)
-target_link_libraries(swish_tools_tests PRIVATE swish_accuracy GTest::gtest GTest::gtest_main swish_flags)
+target_link_libraries(swish_tools_tests PRIVATE swish_accuracy swish_compare GTest::gtest GTest::gtest_main swish_flags)
 gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60)
 
 # The accuracy study of the reference basket at a reduced size, so that its
@@ -50,7 +50,7 @@ add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_t
 
 # swish compare end to end (the binary, ffmpeg, GNU parallel): one process,
 # since its tests share one comparison.
-add_executable(swish_compare_tests cli/compare_test.cpp)
+add_executable(swish_compare_tests cli/compare_end_to_end_test.cpp)
 target_link_libraries(swish_compare_tests PRIVATE swish_render GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_compare_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SWISH_BINARY="$<TARGET_FILE:swish>")

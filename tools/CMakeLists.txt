@@ -3,6 +3,12 @@ add_library(swish_accuracy STATIC accuracy/accuracy_study.cpp)
 target_include_directories(swish_accuracy PUBLIC accuracy)
 target_link_libraries(swish_accuracy PUBLIC swish_engine PRIVATE swish_flags)
 
+# The comparison's plan, layout and tiling: a library for the same reason.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(swish_compare STATIC compare/compare.cpp)
+target_include_directories(swish_compare PUBLIC compare)
+target_link_libraries(swish_compare PUBLIC swish_scene PRIVATE swish_render nlohmann_json::nlohmann_json swish_flags)
+
 add_executable(swish
   swish/main.cpp
   swish/cmd_check.cpp
@@ -12,11 +18,10 @@ add_executable(swish
   swish/cmd_accuracy.cpp
   swish/progress.cpp
   swish/report.cpp
-  swish/compare.cpp
   swish/cmd_compare.cpp)
 target_include_directories(swish PRIVATE swish)
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_accuracy CLI11::CLI11 nlohmann_json::nlohmann_json swish_flags)
+target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_accuracy swish_compare CLI11::CLI11
+                      nlohmann_json::nlohmann_json swish_flags)
 # The binary lands at the top of the build tree: build/swish.
 set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

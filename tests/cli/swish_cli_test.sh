@@ -86,7 +86,7 @@ expect 1 "an unstable render's summary says so" -- "$swish" render "$basket" -o 
 contains su.json '"status": "unstable"'
 contains su.json 'Likely cause'
 # swish compare: bad --vary input is a clear error before any work (exit 2,
-# nothing written); the comparison itself is tests/cli/compare_test.cpp.
+# nothing written); the comparison itself is tests/cli/compare_end_to_end_test.cpp.
 for bad in "net.structural.dampr_n_s_m=1,2|unknown key \"dampr_n_s_m\"" \
            "net.structural.damper_n_s_m=abc,2|the value abc: net.structural.damper_n_s_m: expected a number" \
            "net.structural.damper_n_s_m=|no values to vary over" \
