@@ -20,6 +20,7 @@ add_library(swish_render STATIC
   frame_writer.cpp
   video.cpp
   process.cpp
+  text_io.cpp
   frame_loop.cpp
   image_compare.cpp)
 target_include_directories(swish_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

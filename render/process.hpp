@@ -23,8 +23,4 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file
 int wait_exit(pid_t pid);
 int poll_exit(pid_t pid);
 
-// A file's text ("" if unreadable), trailing newlines dropped: a failed
-// child's complaint.
-std::string read_text(const std::string& path);
-
 }  // namespace swish::render

@@ -1,6 +1,7 @@
 #include "video.hpp"
 
 #include "process.hpp"
+#include "text_io.hpp"
 
 #include <filesystem>
 #include <stdexcept>

@@ -17,6 +17,14 @@ expect() {  # expect CODE DESCRIPTION -- command...
     echo "ok: $what (exit $got)"
   fi
 }
+interrupt() {  # interrupt COMMAND...: runs it, sends Ctrl-C after 2 s, sets $rc
+  "$@" >"$tmp/out" 2>"$tmp/err" &
+  local pid=$!
+  sleep 2
+  kill -INT $pid
+  wait $pid
+  rc=$?
+}
 contains() {  # contains FILE TEXT
   grep -qF -- "$2" "$tmp/$1" || { echo "FAIL: $1 lacks: $2"; cat "$tmp/$1"; fail=1; }
 }
@@ -104,12 +112,7 @@ expect 2 "compare --assemble needs variant folders" -- "$swish" compare --assemb
 contains err "no summary.json"
 # Ctrl-C stops every variant, writes no video and leaves no temporary folder.
 mkdir -p "$tmp/ci"
-"$swish" compare "$basket" --vary thrower.seed=1,2,3 --seconds 30 --size 320x180 -o "$tmp/ci/c.mp4" >"$tmp/out" 2>"$tmp/err" &
-pid=$!
-sleep 2
-kill -INT $pid
-wait $pid
-rc=$?
+interrupt "$swish" compare "$basket" --vary thrower.seed=1,2,3 --seconds 30 --size 320x180 -o "$tmp/ci/c.mp4"
 [ $rc -eq 130 ] || { echo "FAIL: compare Ctrl-C exit $rc, expected 130"; cat "$tmp/err"; fail=1; }
 contains err "interrupted; no video written"
 [ -z "$(ls -A "$tmp/ci")" ] || { echo "FAIL: an interrupted compare left files"; ls -A "$tmp/ci"; fail=1; }
@@ -126,12 +129,7 @@ expect 0 "compare --help" -- "$swish" compare --help
 contains out "--vary"
 contains out "--assemble"
 
-"$swish" render "$basket" -o "$tmp/fi" --seconds 30 --size 320x180 -q >"$tmp/out" 2>"$tmp/err" &
-pid=$!
-sleep 2
-kill -INT $pid
-wait $pid
-rc=$?
+interrupt "$swish" render "$basket" -o "$tmp/fi" --seconds 30 --size 320x180 -q
 [ $rc -eq 130 ] || { echo "FAIL: Ctrl-C exit $rc, expected 130"; cat "$tmp/err"; fail=1; }
 contains err "interrupted; wrote"
 [ -z "$(ls "$tmp/fi" | grep part)" ] || { echo "FAIL: Ctrl-C left half frames"; fail=1; }

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "process.hpp"
+#include "text_io.hpp"
 #include "scene_error.hpp"
 
 namespace swish::cli::compare {
@@ -94,16 +95,6 @@ std::string fixed(double v, int decimals) {
 
 std::string cost_text(double ms_per_s) {
   return (ms_per_s >= 100 ? fixed(ms_per_s, 0) : fixed(ms_per_s, 1)) + " ms per simulated s";
-}
-
-void write_whole(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error(path + ": cannot write");
-  }
-  fs::rename(tmp, path);
 }
 
 // The font for the labels (fonts-dejavu-core); ffmpeg's fontconfig default otherwise.
@@ -368,8 +359,8 @@ void write_tables(const std::vector<Result>& results, const std::string& csv, co
          << ',' << csv_field(r.message) << ',' << csv_field(r.dir) << '\n';
     c += line.str();
   }
-  write_whole(csv, c);
-  write_whole(md, markdown_table(results));
+  render::write_text_whole(csv, c);
+  render::write_text_whole(md, markdown_table(results));
 }
 
 void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out,

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -20,6 +19,8 @@
 #include "progress.hpp"
 #include "scene_error.hpp"
 #include "scene_loader.hpp"
+#include "stop_signals.hpp"
+#include "text_io.hpp"
 
 namespace swish::cli {
 
@@ -34,9 +35,6 @@ struct CompareArgs {
   int fps = 30, samples = 4, jobs = 0;
   bool plan = false, force = false, quiet = false, no_cost = false;
 };
-
-std::atomic<int> g_signal{0};
-extern "C" void on_compare_signal(int sig) { g_signal = sig; }
 
 // The swish program itself, a full path, for the variants' commands.
 std::string self_path() {
@@ -61,16 +59,6 @@ std::string self_path() {
       throw SceneError("--vary " + specs[k] + ": " + (key_wrong ? "" : "the value " + v + ": ") + why);
     }
   throw e;
-}
-
-void prepare_folder(const std::string& dir, bool force) {
-  if (fs::exists(dir)) {
-    if (!fs::is_directory(dir)) throw SceneError("--keep-frames " + dir + ": exists and is not a folder");
-    if (!fs::is_empty(dir) && !force)
-      throw SceneError("--keep-frames " + dir + ": the folder is not empty (use --force to write into it)");
-  } else {
-    fs::create_directories(dir);
-  }
 }
 
 // Makes the folder a file of `option` goes into, as swish render -o does.
@@ -138,17 +126,7 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int jobs = std::min<int>(a.jobs > 0 ? a.jobs : cores, static_cast<int>(plan.commands.size()));
   const int share = std::max(1, cores / jobs);
-  g_signal = 0;
-  auto old_int = std::signal(SIGINT, on_compare_signal);
-  auto old_term = std::signal(SIGTERM, on_compare_signal);
-  struct Restore {
-    void (*i)(int);
-    void (*t)(int);
-    ~Restore() {
-      std::signal(SIGINT, i);
-      std::signal(SIGTERM, t);
-    }
-  } restore{old_int, old_term};
+  StopSignals stop;
 
   const std::size_t n = plan.commands.size();
   Progress progress("compare", static_cast<double>(frames_each) * static_cast<double>(n), "frames");
@@ -162,15 +140,15 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
   std::string failure;
   auto log_of = [&](std::size_t k) { return root + "/" + plan.names[k] + ".log"; };
   // Until every variant ran, or one failed or a signal came and the running ones ended.
-  while ((next < n && failure.empty() && g_signal == 0) || !running.empty()) {
-    while (failure.empty() && g_signal == 0 && next < n && static_cast<int>(running.size()) < jobs) {
+  while ((next < n && failure.empty() && stop.caught() == 0) || !running.empty()) {
+    while (failure.empty() && stop.caught() == 0 && next < n && static_cast<int>(running.size()) < jobs) {
       std::vector<std::string> c = plan.commands[next];
       c.insert(c.begin() + 3, {"--threads", std::to_string(share)});
       running.push_back({next, render::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)})});
       ++next;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (g_signal != 0 || !failure.empty())
+    if (stop.caught() != 0 || !failure.empty())
       for (const Job& j : running) kill(j.pid, SIGTERM);
     for (auto it = running.begin(); it != running.end();) {
       const int code = render::poll_exit(it->pid);
@@ -179,7 +157,7 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
         continue;
       }
       done[it->index] = true;
-      if (code != 0 && code != kExitUnstable && failure.empty() && g_signal == 0)
+      if (code != 0 && code != kExitUnstable && failure.empty() && stop.caught() == 0)
         failure = "variant " + plan.names[it->index] + " failed (swish render exit " + std::to_string(code) +
                   "): " + render::read_text(log_of(it->index));
       it = running.erase(it);
@@ -190,10 +168,10 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
     if (!a.quiet) progress.update(frames);
   }
   progress.finish();
-  if (g_signal != 0) {
-    std::cerr << "swish compare: " << (g_signal == SIGINT ? "interrupted" : "terminated") << "; no video written"
+  if (stop.caught() != 0) {
+    std::cerr << "swish compare: " << stop.what() << "; no video written"
               << (a.keep.empty() ? "" : ", the finished variants are in " + a.keep) << "\n";
-    return 128 + g_signal.load();
+    return 128 + stop.caught();
   }
   if (!failure.empty()) throw std::runtime_error(failure);
   for (std::size_t k = 0; k < n; ++k) fs::remove(log_of(k));
@@ -292,7 +270,7 @@ Runner add_compare(CLI::App& app) {
       make_parent("--gif", a->gif);
     }
     if (!a->keep.empty()) {
-      prepare_folder(a->keep, a->force);
+      prepare_output_folder("--keep-frames", a->keep, a->force);
       root = fs::absolute(a->keep).string();
     } else {
       const fs::path parent = fs::absolute(a->out).parent_path();

@@ -1,12 +1,7 @@
 // swish render SCENE -o DIR: PNG frames of the animation, and a video on request.
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,13 +13,13 @@
 #include "renderer.hpp"
 #include "scene_assets.hpp"
 #include "scene_loader.hpp"
+#include "stop_signals.hpp"
+#include "text_io.hpp"
 #include "video.hpp"
 
 namespace swish::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 struct RenderArgs : SceneArgs {
   std::string out, size = "1280x720", frames, video, gl = "osmesa", summary, label;
@@ -32,9 +27,6 @@ struct RenderArgs : SceneArgs {
   int fps = 30, samples = 4;
   bool force = false, quiet = false;
 };
-
-std::atomic<int> g_signal{0};
-extern "C" void on_signal(int sig) { g_signal = sig; }
 
 // "A:B" -> frames A to B inclusive; "" -> all.
 std::pair<int, int> parse_frames(const std::string& s, int total) {
@@ -85,19 +77,7 @@ void write_summary(const RenderArgs& a, const Summary& r) {
   j["simulation_ms_per_simulated_s"] = r.stats.t_s > 0.0 ? 1000.0 * r.stats.simulation_wall_s / r.stats.t_s : 0.0;
   j["final_energy_j"] = r.stats.energy_j;
   j["message"] = r.message;
-  const std::string tmp = a.summary + ".part";
-  std::ofstream(tmp) << j.dump(2) << "\n";
-  fs::rename(tmp, a.summary);
-}
-
-void prepare_output(const std::string& dir, bool force) {
-  if (fs::exists(dir)) {
-    if (!fs::is_directory(dir)) throw SceneError("-o " + dir + ": exists and is not a folder");
-    if (!fs::is_empty(dir) && !force)
-      throw SceneError("-o " + dir + ": the folder is not empty (use --force to write into it)");
-  } else {
-    fs::create_directories(dir);
-  }
+  render::write_text_whole(a.summary, j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -132,22 +112,12 @@ Runner add_render(CLI::App& app) {
     if (!a->video.empty() && render::find_ffmpeg().empty())
       throw SceneError("--video " + a->video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
     render::RenderAssets assets = render::load_scene_assets(scene);
-    prepare_output(a->out, a->force);
+    prepare_output_folder("-o", a->out, a->force);
 
     auto ctx = render::make_gl_context(render::parse_gl_backend(a->gl));
     render::Renderer renderer(*ctx, assets, {width, height, a->samples, 2048});
     render::FrameWriter writer(a->out, 2, 4);
-    g_signal = 0;
-    auto old_int = std::signal(SIGINT, on_signal);
-    auto old_term = std::signal(SIGTERM, on_signal);
-    struct Restore {
-      void (*i)(int);
-      void (*t)(int);
-      ~Restore() {
-        std::signal(SIGINT, i);
-        std::signal(SIGTERM, t);
-      }
-    } restore{old_int, old_term};
+    StopSignals stop;
 
     Progress progress("render", last - first + 1, "frames");
     const auto start = std::chrono::steady_clock::now();
@@ -168,7 +138,7 @@ Runner add_render(CLI::App& app) {
             ++rendered;
             if (!a->quiet) progress.update(rendered);
           },
-          [] { return g_signal == 0; }, &summary.stats);
+          [&] { return stop.caught() == 0; }, &summary.stats);
     } catch (const InstabilityError& e) {
       progress.finish();
       writer.finish();
@@ -181,7 +151,7 @@ Runner add_render(CLI::App& app) {
       write_summary(*a, summary);
       throw;
     }
-    const std::string stopped = g_signal == 0 ? "" : (g_signal == SIGINT ? "interrupted" : "terminated");
+    const std::string stopped = stop.caught() == 0 ? "" : stop.what();
     progress.finish();
     writer.finish();
     const double wall = wall_s();
@@ -192,7 +162,7 @@ Runner add_render(CLI::App& app) {
     if (!stopped.empty()) {
       std::cerr << "swish render: " << stopped << "; wrote " << writer.written() << " whole frames (" << first
                 << " to " << first + writer.written() - 1 << ") in " << a->out << "\n";
-      return 128 + static_cast<int>(g_signal.load());
+      return 128 + stop.caught();
     }
     std::cout << "frames      " << writer.written() << " (" << first << " to " << last << ") of " << width << " x "
               << height << " in " << a->out << "\n";
