@@ -12,7 +12,8 @@ add_library(swish_engine STATIC
   parallel.cpp
   stability.cpp
   simulation.cpp
-  strain_limit.cpp)
+  strain_limit.cpp
+  limits.cpp)
 target_include_directories(swish_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags)
 

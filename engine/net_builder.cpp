@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <limits>
 #include <unordered_set>
 
 namespace swish {
@@ -96,28 +97,68 @@ void finish_masses(const NetSpec& spec, NetGeometry& g) {
   g.mass_kg = Eigen::VectorXd::Constant(n, m);
 }
 
-NetGeometry build_box(const NetSpec& spec) {
-  const auto [nx, ny, nz] = spec.points;
-  const int N[3] = {nx, ny, nz};
-  bool face[6] = {};
+// Which faces a box has: x-, x+, y-, y+, z-, z+.
+std::array<bool, 6> present_faces(const NetSpec& spec) {
+  std::array<bool, 6> face{};
   for (int f = 0; f < 6; ++f) face[f] = contains(spec.faces, face_names()[f].c_str());
-  if (spec.faces.empty()) throw std::invalid_argument("faces: a box net needs at least one face");
+  return face;
+}
 
-  // A grid point exists when it lies on a present face.
-  auto on_face = [&](int i, int j, int k) {
-    return (face[0] && i == 0) || (face[1] && i == nx - 1) || (face[2] && j == 0) ||
-           (face[3] && j == ny - 1) || (face[4] && k == 0) || (face[5] && k == nz - 1);
-  };
-  std::vector<int> id(static_cast<std::size_t>(nx * ny * nz), -1);
-  auto at = [&](int i, int j, int k) -> int& {
-    return id[static_cast<std::size_t>((i * ny + j) * nz + k)];
-  };
+// The ids of a box net's knots, which lie on its faces only: for each grid
+// row (i, j) either the whole row of nz points exists (the row lies on an x
+// or y face) or only its ends on the z faces. Memory is one entry per row,
+// nx * ny, never nx * ny * nz; ids follow the order of (i, j, k).
+class BoxIds {
+ public:
+  BoxIds(const std::array<int, 3>& n, const std::array<bool, 6>& face) : nx_(n[0]), ny_(n[1]), nz_(n[2]), face_(face) {
+    start_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+    std::int64_t next = 0;
+    for (int i = 0; i < nx_; ++i)
+      for (int j = 0; j < ny_; ++j) {
+        start_[row(i, j)] = next;
+        next += full(i, j) ? nz_ : int(face_[4]) + int(face_[5]);
+      }
+    count_ = next;
+  }
+  std::int64_t count() const { return count_; }
+  // The next k after k worth visiting in row (i, j): interior points of a
+  // row that only has its ends are skipped.
+  int next_k(int i, int j, int k) const { return full(i, j) || k == nz_ - 1 ? k + 1 : nz_ - 1; }
+  // The id of grid point (i, j, k), or -1 where no face has it.
+  int operator()(int i, int j, int k) const {
+    const std::int64_t s = start_[row(i, j)];
+    if (full(i, j)) return static_cast<int>(s + k);
+    if (k == 0 && face_[4]) return static_cast<int>(s);
+    if (k == nz_ - 1 && face_[5]) return static_cast<int>(s + (face_[4] ? 1 : 0));
+    return -1;
+  }
+
+ private:
+  std::size_t row(int i, int j) const { return static_cast<std::size_t>(i) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j); }
+  bool full(int i, int j) const {
+    return (face_[0] && i == 0) || (face_[1] && i == nx_ - 1) || (face_[2] && j == 0) || (face_[3] && j == ny_ - 1);
+  }
+  int nx_, ny_, nz_;
+  std::array<bool, 6> face_;
+  std::vector<std::int64_t> start_;
+  std::int64_t count_ = 0;
+};
+
+NetGeometry build_box(const NetSpec& spec) {
+  const int nx = spec.points[0], ny = spec.points[1], nz = spec.points[2];
+  const int N[3] = {nx, ny, nz};
+  const std::array<bool, 6> face = present_faces(spec);
+  if (spec.faces.empty()) throw std::invalid_argument("faces: a box net needs at least one face");
+  const BoxIds at(spec.points, face);
+  if (at.count() > std::numeric_limits<std::int32_t>::max())
+    throw std::invalid_argument("points: more knots than a 32-bit index holds");
+
   std::vector<Eigen::Vector3d> pos;
+  pos.reserve(static_cast<std::size_t>(at.count()));
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < nz; ++k) {
-        if (!on_face(i, j, k)) continue;
-        at(i, j, k) = static_cast<int>(pos.size());
+      for (int k = 0; k < nz; k = at.next_k(i, j, k)) {
+        if (at(i, j, k) < 0) continue;
         const int idx[3] = {i, j, k};
         Eigen::Vector3d p;
         for (int a = 0; a < 3; ++a)
@@ -136,7 +177,7 @@ NetGeometry build_box(const NetSpec& spec) {
   const bool edges = contains(spec.pins, "edges");
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < nz; ++k) {
+      for (int k = 0; k < nz; k = at.next_k(i, j, k)) {
         const int p = at(i, j, k);
         if (p < 0) continue;
         const bool xe = i == 0 || i == nx - 1, ye = j == 0 || j == ny - 1, ze = k == 0 || k == nz - 1;
@@ -251,6 +292,42 @@ const std::vector<std::string>& pin_names(NetShape shape) {
                                              "edge_z-",     "edge_z+",     "corner_x-z-", "corner_x-z+",
                                              "corner_x+z-", "corner_x+z+"};
   return shape == NetShape::kBox ? box : flat;
+}
+
+NetCounts count_net(const NetSpec& spec) {
+  NetCounts c;
+  const std::int64_t nx = spec.points[0], ny = spec.points[1], nz = spec.points[2];
+  // Springs and cells of one face, a grid of nu x nv points (an upper bound:
+  // faces share their edges).
+  auto face = [&](std::int64_t nu, std::int64_t nv) {
+    const std::int64_t per_kind[kSpringKinds] = {(nu - 1) * nv + nu * (nv - 1), 2 * (nu - 1) * (nv - 1),
+                                                 std::max<std::int64_t>(0, nu - 2) * nv +
+                                                     nu * std::max<std::int64_t>(0, nv - 2)};
+    for (int k = 0; k < kSpringKinds; ++k)
+      if (spec.springs[static_cast<std::size_t>(k)].enabled) c.springs += per_kind[k];
+    c.cells += 2 * (nu - 1) * (nv - 1);
+  };
+  if (spec.shape == NetShape::kFlat) {
+    c.knots = nx * nz;
+    face(nx, nz);
+    return c;
+  }
+  const std::array<bool, 6> f = present_faces(spec);
+  const std::int64_t n[3] = {nx, ny, nz};
+  std::int64_t all = 1, inside = 1;
+  for (int a = 0; a < 3; ++a) {
+    all *= n[a];
+    inside *= n[a] - int(f[2 * a]) - int(f[2 * a + 1]);
+  }
+  c.knots = all - inside;
+  c.index_rows = nx * ny;
+  for (int a = 0; a < 3; ++a)
+    if (f[2 * a] || f[2 * a + 1]) {
+      const std::int64_t nu = n[a == 0 ? 1 : 0], nv = n[a == 2 ? 1 : 2];
+      for (int side = 0; side < 2; ++side)
+        if (f[2 * a + side]) face(nu, nv);
+    }
+  return c;
 }
 
 NetGeometry build_net(const NetSpec& spec) {

@@ -51,6 +51,14 @@ struct NetGeometry {
   std::vector<std::array<std::int32_t, 3>> cells;  // two triangles per grid cell
 };
 
+// How big a net a spec makes, computed without building it (64-bit, so that
+// no grid overflows): knots exactly, springs and cell triangles as upper
+// bounds, and the rows of a box net's id table.
+struct NetCounts {
+  std::int64_t knots = 0, springs = 0, cells = 0, index_rows = 0;
+};
+NetCounts count_net(const NetSpec& spec);
+
 // Throws std::invalid_argument naming the offending field on bad specs.
 NetGeometry build_net(const NetSpec& spec);
 

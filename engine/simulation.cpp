@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include "energy.hpp"
+#include "limits.hpp"
 #include "strain_limit.hpp"
 
 namespace swish {
@@ -16,6 +17,8 @@ void Simulation::throw_due_balls(State& s) {
 }
 
 void Simulation::step(State& s) {
+  // Ctrl-C or SIGTERM: stop between steps, with s whole.
+  honour_stop_request();
   throw_due_balls(s);
   collide_.remember(model_, s);
   const bool wind = model_.has(Effect::kWind);

@@ -17,7 +17,8 @@ class Simulation {
 
   // One step of dt: throw the balls that are due, integrate the coupled
   // system, answer collisions, advance time, check stability (which throws
-  // InstabilityError and leaves s at the failed state).
+  // InstabilityError and leaves s at the failed state). Throws StopRequested,
+  // before changing s, once a stop was requested (limits.hpp).
   void step(State& s);
 
   // Steps until s.t_s reaches t_end_s (to within half a step).

@@ -89,4 +89,16 @@ struct Gl {
   explicit Gl(const GlContext& ctx);
 };
 
+// What the context can do, asked before any work so that options beyond it
+// are refused up front.
+struct GlLimits {
+  int max_samples = 1;        // GL_MAX_SAMPLES
+  int max_renderbuffer = 0;   // GL_MAX_RENDERBUFFER_SIZE, pixels
+  int max_viewport[2] = {0, 0};  // GL_MAX_VIEWPORT_DIMS
+  int max_texture = 0;        // GL_MAX_TEXTURE_SIZE
+  // The largest frame side both a renderbuffer and the viewport allow.
+  int max_frame_side() const;
+};
+GlLimits gl_limits(const GlContext& ctx);
+
 }  // namespace swish::render

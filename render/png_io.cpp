@@ -1,4 +1,5 @@
 #include "png_io.hpp"
+#include "text_io.hpp"
 
 #include <libdeflate.h>
 #include <png.h>
@@ -22,28 +23,54 @@ struct File {
 };
 }  // namespace
 
-Image read_png(const std::string& path) {
+namespace {
+// libpng's complaints become the exception's text instead of lines of its own
+// on stderr.
+struct PngMessages {
+  std::string error;
+};
+extern "C" void on_png_error(png_structp png, png_const_charp msg) {
+  static_cast<PngMessages*>(png_get_error_ptr(png))->error = msg ? msg : "";
+  png_longjmp(png, 1);
+}
+extern "C" void on_png_warning(png_structp, png_const_charp) {}
+}  // namespace
+
+Image read_png(const std::string& path, const PngLimits& limits) {
   File file{std::fopen(path.c_str(), "rb")};
   if (!file.f) throw std::runtime_error(path + ": cannot open the image");
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  PngMessages messages;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) throw std::runtime_error(path + ": out of memory reading the image");
   Image img;
   std::vector<png_bytep> rows;
+  std::string refused;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw std::runtime_error(path + ": not a readable PNG file");
+    if (!refused.empty()) throw std::runtime_error(path + ": " + refused);
+    throw std::runtime_error(path + ": not a readable PNG file" + (messages.error.empty() ? "" : " (" + messages.error + ")"));
   }
   png_init_io(png, file.f);
   png_read_info(png, info);
+  // The header's size is checked before a byte of pixels is allocated.
+  const std::uint64_t w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+  if (w > static_cast<std::uint64_t>(limits.max_side) || h > static_cast<std::uint64_t>(limits.max_side))
+    refused = std::to_string(w) + " x " + std::to_string(h) + " pixels; the largest side allowed is " +
+              std::to_string(limits.max_side) + " (the GL's largest texture)";
+  else if (4.0 * static_cast<double>(w) * static_cast<double>(h) > limits.max_bytes)
+    refused = std::to_string(w) + " x " + std::to_string(h) + " pixels need " +
+              std::to_string(static_cast<long long>(4 * w * h / 1000000)) + " MB as RGBA, beyond the " +
+              std::to_string(static_cast<long long>(limits.max_bytes / 1e6)) + " MB allowed for an image";
+  if (!refused.empty()) png_longjmp(png, 1);
   png_set_expand(png);
   png_set_strip_16(png);
   png_set_gray_to_rgb(png);
   png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
   png_read_update_info(png, info);
-  img.width = static_cast<int>(png_get_image_width(png, info));
-  img.height = static_cast<int>(png_get_image_height(png, info));
-  img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
+  img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
   rows.resize(static_cast<std::size_t>(img.height));
   for (int y = 0; y < img.height; ++y) rows[static_cast<std::size_t>(y)] = img.row(y);
   png_read_image(png, rows.data());
@@ -111,19 +138,7 @@ std::vector<std::uint8_t> encode_png(const Image& img) {
 
 void write_png(const std::string& path, const Image& img) {
   const std::vector<std::uint8_t> png = encode_png(img);
-  const std::string tmp = path + ".part";
-  {
-    File file{std::fopen(tmp.c_str(), "wb")};
-    if (!file.f) throw std::runtime_error(tmp + ": cannot write the image");
-    const bool ok = std::fwrite(png.data(), 1, png.size(), file.f) == png.size() && std::fflush(file.f) == 0;
-    if (!ok) {
-      std::fclose(file.f);
-      file.f = nullptr;
-      std::filesystem::remove(tmp);
-      throw std::runtime_error(tmp + ": writing the PNG failed (disk full?)");
-    }
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_whole(path, png.data(), png.size());
 }
 
 }  // namespace swish::render

@@ -11,12 +11,19 @@
 
 namespace swish::render {
 
-// Reads an 8-bit PNG (grey, RGB or RGBA) as RGBA. Throws std::runtime_error
-// naming the file on failure.
-Image read_png(const std::string& path);
+// What an image read may take: checked against the file's header before its
+// pixels are allocated.
+struct PngLimits {
+  int max_side = 16384;      // pixels (the GL's largest texture, for textures)
+  double max_bytes = 4e9;    // as RGBA
+};
 
-// Writes `path` whole: encoded into "<path>.part" then renamed, so a reader
-// never sees half a frame under the final name. Throws naming the file.
+// Reads an 8-bit PNG (grey, RGB or RGBA) as RGBA. Throws std::runtime_error
+// naming the file on failure (libpng's own message in brackets).
+Image read_png(const std::string& path, const PngLimits& limits = {});
+
+// Writes `path` whole (text_io.hpp's WholeFile), so a reader never sees half
+// a frame under the final name. Throws naming the file.
 void write_png(const std::string& path, const Image& image);
 
 // The bytes of that PNG file.

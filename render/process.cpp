@@ -1,6 +1,8 @@
 #include "process.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <csignal>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +12,8 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+
+#include "limits.hpp"
 
 extern char** environ;
 
@@ -66,6 +70,48 @@ int wait_exit(pid_t pid) {
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) return 255;
   return status_code(status);
+}
+
+Finished run_to_end(const std::vector<std::string>& argv, int inherit_fd) {
+  int err_pipe[2];
+  if (::pipe2(err_pipe, O_CLOEXEC) != 0) throw std::runtime_error("cannot start " + argv.at(0) + ": no pipe");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
+  if (inherit_fd >= 0) posix_spawn_file_actions_adddup2(&actions, inherit_fd, 3);
+  std::vector<std::string> own(argv);
+  std::vector<char*> args;
+  for (std::string& a : own) args.push_back(a.data());
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int err = posix_spawn(&pid, argv.at(0).c_str(), &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(err_pipe[1]);
+  if (err != 0) {
+    ::close(err_pipe[0]);
+    throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(err));
+  }
+  Finished f;
+  bool stopped = false;
+  char buf[4096];
+  while (true) {
+    pollfd p{err_pipe[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, 100);
+    if (ready > 0) {
+      const ssize_t n = ::read(err_pipe[0], buf, sizeof buf);
+      if (n == 0) break;
+      if (n > 0 && f.stderr_text.size() < (1u << 20)) f.stderr_text.append(buf, static_cast<std::size_t>(n));
+      if (n < 0 && errno != EINTR) break;
+    }
+    if (!stopped && swish::stop_requested()) {
+      stopped = true;
+      kill(pid, SIGTERM);
+    }
+  }
+  ::close(err_pipe[0]);
+  f.code = wait_exit(pid);
+  return f;
 }
 
 int poll_exit(pid_t pid) {

@@ -18,6 +18,15 @@ std::string find_program(const std::string& name);
 pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file = "",
             const std::string& stderr_file = "", const std::vector<std::string>& env = {});
 
+// Runs argv[0] (a full path) to its end, its stdout discarded and its stderr
+// captured; `inherit_fd`, when >= 0, is handed to the child as its fd 3.
+// A stop request (limits.hpp) ends the child with SIGTERM.
+struct Finished {
+  int code = 0;          // exit code, or 128 + signal
+  std::string stderr_text;
+};
+Finished run_to_end(const std::vector<std::string>& argv, int inherit_fd = -1);
+
 // The child's exit status once it has ended: its exit code, or 128 + the
 // signal that killed it. wait_exit blocks; poll_exit gives -1 while it runs.
 int wait_exit(pid_t pid);

@@ -7,6 +7,8 @@
 namespace swish::render {
 
 // Throws SceneError "scene.toml: render.ball_mesh: path: what went wrong".
-RenderAssets load_scene_assets(const Scene& scene);
+// Textures larger than max_texture_side (the GL's GL_MAX_TEXTURE_SIZE, when
+// known) or an eighth of the memory budget are refused from their header.
+RenderAssets load_scene_assets(const Scene& scene, int max_texture_side = 16384);
 
 }  // namespace swish::render

@@ -19,6 +19,7 @@ add_executable(swish
   swish/progress.cpp
   swish/report.cpp
   swish/stop_signals.cpp
+  swish/outputs.cpp
   swish/cmd_compare.cpp)
 target_include_directories(swish PRIVATE swish)
 target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_accuracy swish_compare CLI11::CLI11

@@ -1,6 +1,7 @@
 #include "overrides.hpp"
 
 #include "scene_error.hpp"
+#include "toml_guard.hpp"
 
 namespace swish {
 
@@ -22,11 +23,13 @@ std::vector<std::string> split_path(const std::string& key, const std::string& w
 // The value as TOML ("0.002", "[1, 2, 3]", "true", "\"rk4\""), else as a bare
 // string ("rk4"); held as key "v" of the returned table.
 toml::table parse_value(const std::string& text) {
-  try {
-    toml::table t = toml::parse("v = " + text);
-    if (t.contains("v") && t.size() == 1) return t;
-  } catch (const toml::parse_error&) {
-  }
+  const std::string doc = "v = " + text;
+  // Text toml++ cannot be trusted with (see toml_guard.hpp) is a bare string.
+  if (!toml_guard(doc)) try {
+      toml::table t = toml::parse(doc);
+      if (t.contains("v") && t.size() == 1) return t;
+    } catch (const toml::parse_error&) {
+    }
   toml::table t;
   t.insert("v", text);
   return t;
@@ -56,6 +59,11 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
       t = n->as_table();
     }
     const toml::table value = parse_value(o.substr(eq + 1));
+    // A table given whole would silently put defaults in place of every key
+    // it leaves out: --set sets keys, one at a time.
+    if (const toml::node* old = t->get(parts.back()); old && old->is_table() && value.get("v")->is_table())
+      throw SceneError(where + ": would replace the whole [" + key + "] table; set its keys one at a time (--set " +
+                       key + ".KEY=VALUE)");
     value.get("v")->visit([&](auto&& v) { t->insert_or_assign(parts.back(), v); });
     origin[key] = where;
   }

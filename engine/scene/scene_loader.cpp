@@ -6,9 +6,11 @@
 
 #include <toml++/toml.h>
 
+#include "limits.hpp"
 #include "overrides.hpp"
 #include "table_reader.hpp"
 #include "thrower.hpp"
+#include "toml_guard.hpp"
 
 namespace swish {
 
@@ -28,6 +30,8 @@ void read_simulation(TableReader& root, Scene& scene) {
   const std::string integ = t->choice("integrator", integrator_name(m.integrator), names);
   m.integrator = static_cast<Integrator>(std::find(names.begin(), names.end(), integ) - names.begin());
   m.dt_s = t->number("dt_s", m.dt_s, Range::positive());
+  for (const char* key : {"dt_s", "duration_s"})
+    if (t->has(key)) scene.located[std::string("simulation.") + key] = t->location(key);
   if (m.dt_s > 1.0) t->fail("dt_s", "a step of more than 1 s is not a time step");
   scene.duration_s = t->number("duration_s", scene.duration_s, Range::non_negative());
   m.cg_tolerance = t->number("cg_tolerance", m.cg_tolerance, Range{0.0, 1.0, true, true});
@@ -145,6 +149,14 @@ void read_net(TableReader& root, Scene& scene) {
     f->finish();
   }
 
+  // The net's size, from its counts, before a byte of it is allocated.
+  const NetCounts counts = count_net(n);
+  const double need = net_memory_bytes(counts);
+  if (need > static_cast<double>(memory_budget_bytes()))
+    t->fail("points", "a net of " + std::to_string(counts.knots) + " knots and up to " + std::to_string(counts.springs) +
+                          " springs needs about " + bytes_text(need) + " of memory, beyond the memory budget of " +
+                          bytes_text(static_cast<double>(memory_budget_bytes())) +
+                          " (set with --memory-budget or SWISH_MEMORY_BUDGET)");
   NetGeometry g;
   try {
     g = build_net(n);
@@ -290,6 +302,8 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
 }
 
 toml::table parse(const std::string& text, const std::string& name) {
+  if (const auto bad = toml_guard(text))
+    throw SceneError(name + ":" + std::to_string(bad->line) + ":" + std::to_string(bad->column) + ": " + bad->message);
   try {
     return toml::parse(text, name);
   } catch (const toml::parse_error& e) {

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct Scene {
   double duration_s = 5.0;   // simulated time a run covers unless told otherwise
   ViewSpec view;
   SceneAssets assets;
+  // Where some keys a command may blame were given: "simulation.dt_s" ->
+  // "file:line:col: " or "--set ...: " (absent: the default).
+  std::map<std::string, std::string> located;
 };
 
 // Loads a scene, applying `overrides` ("key.path=value", as --set gives them)

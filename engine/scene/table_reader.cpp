@@ -57,19 +57,38 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::describe() const {
-  const bool has_lo = lo > -1e300, has_hi = hi < 1e300;
+  const bool has_lo = lo > -kLimit, has_hi = hi < kLimit;
   if (has_lo && has_hi) return "between " + num(lo) + " and " + num(hi);
   if (has_lo) return lo == 0.0 && lo_open ? "positive" : (lo_open ? "above " : "at least ") + num(lo);
   if (has_hi) return (hi_open ? "below " : "at most ") + num(hi);
   return "a finite number";
 }
 
+std::string Range::violated_by(double v) const {
+  // Every range is capped at +-kLimit (so that sums of values stay finite);
+  // a value past the cap is told the cap, not the range's other end.
+  const bool below = lo_open ? !(v > lo) : !(v >= lo);
+  if (!below && hi >= kLimit && v > hi) return "at most " + num(hi);
+  if (below && lo <= -kLimit && v < lo) return "at least " + num(lo);
+  return describe();
+}
+
 TableReader::TableReader(const toml::table& t, std::string path, const ReadContext& ctx)
     : t_(t), path_(std::move(path)), ctx_(ctx) {}
 
+const std::string* ReadContext::override_of(const std::string& key_path) const {
+  // The key itself, or the table above it that a --set gave whole.
+  for (std::string p = key_path;;) {
+    const auto it = overridden.find(p);
+    if (it != overridden.end()) return &it->second;
+    const auto dot = p.find_last_of('.');
+    if (dot == std::string::npos) return nullptr;
+    p.resize(dot);
+  }
+}
+
 std::string TableReader::where(const toml::node* n, const std::string& key) const {
-  const auto it = ctx_.overridden.find(full(key));
-  if (it != ctx_.overridden.end()) return it->second + ": ";
+  if (const std::string* o = ctx_.override_of(full(key))) return *o + ": ";
   if (n && n->source().begin.line > 0)
     return ctx_.file + ":" + std::to_string(n->source().begin.line) + ":" +
            std::to_string(n->source().begin.column) + ": ";
@@ -77,6 +96,7 @@ std::string TableReader::where(const toml::node* n, const std::string& key) cons
 }
 
 std::string TableReader::where_table() const {
+  if (const std::string* o = ctx_.override_of(path_)) return *o + ": ";
   if (t_.source().begin.line > 0)
     return ctx_.file + ":" + std::to_string(t_.source().begin.line) + ":" + std::to_string(t_.source().begin.column) +
            ": ";
@@ -94,12 +114,24 @@ const toml::node* TableReader::get(const std::string& key) {
 
 double TableReader::read_number(const toml::node& n, const std::string& key, Range range) const {
   if (!n.is_number()) throw SceneError(where(&n, key) + full(key) + ": expected a number, found " + type_name(n));
-  const double v = n.value<double>().value_or(0.0);
+  double v = 0.0;
+  if (const auto* i = n.as_integer()) {
+    // A double holds integers exactly up to 2^53; past that, toml++ would
+    // give no value (and a silent 0), so say so.
+    const std::int64_t k = i->get();
+    constexpr std::int64_t kExact = std::int64_t{1} << 53;
+    if (k > kExact || k < -kExact)
+      throw SceneError(where(&n, key) + full(key) + ": the integer " + std::to_string(k) +
+                       " has no exact floating-point value (integers up to 2^53 = 9007199254740992 have); "
+                       "write it with a decimal point or an exponent");
+    v = static_cast<double>(k);
+  } else {
+    v = n.as_floating_point()->get();
+  }
   if (std::isnan(v)) throw SceneError(where(&n, key) + full(key) + ": NaN is not a value");
-  if (!std::isfinite(v) && !(range.hi >= 1e300 && v > 0 && range.contains(1e300)))
-    throw SceneError(where(&n, key) + full(key) + ": must be finite");
+  if (!std::isfinite(v)) throw SceneError(where(&n, key) + full(key) + ": must be finite, got " + num(v));
   if (!range.contains(v))
-    throw SceneError(where(&n, key) + full(key) + ": must be " + range.describe() + ", got " + num(v));
+    throw SceneError(where(&n, key) + full(key) + ": must be " + range.violated_by(v) + ", got " + num(v));
   return v;
 }
 
@@ -213,9 +245,8 @@ void TableReader::finish() const {
     }
     std::string msg = "unknown key \"" + key + "\"" + (path_.empty() ? "" : " in [" + path_ + "]");
     if (!best.empty() && best_d <= std::max<std::size_t>(2, key.size() / 3)) msg += "; did you mean \"" + best + "\"?";
-    const auto it = ctx_.overridden.find(full(key));
     std::string loc;
-    if (it != ctx_.overridden.end()) loc = it->second + ": ";
+    if (const std::string* o = ctx_.override_of(full(key))) loc = *o + ": ";
     else if (k.source().begin.line > 0)
       loc = ctx_.file + ":" + std::to_string(k.source().begin.line) + ":" + std::to_string(k.source().begin.column) + ": ";
     else loc = where(&node, key);

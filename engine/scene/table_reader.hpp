@@ -21,18 +21,24 @@ namespace swish {
 struct ReadContext {
   std::string file;
   std::map<std::string, std::string> overridden;  // key path -> "--set ..."
+  // The "--set ..." that gave this key path (or a table holding it), or null.
+  const std::string* override_of(const std::string& key_path) const;
 };
 
-// Accepted range of a number; NaN is never accepted.
+// Accepted range of a number; NaN and infinities are never accepted, and no
+// number beyond +-kLimit.
 struct Range {
-  double lo = -1e300, hi = 1e300;
+  static constexpr double kLimit = 1e300;
+  double lo = -kLimit, hi = kLimit;
   bool lo_open = false, hi_open = false;  // open bounds exclude the end
-  static Range positive() { return {0.0, 1e300, true, false}; }
-  static Range non_negative() { return {0.0, 1e300, false, false}; }
+  static Range positive() { return {0.0, kLimit, true, false}; }
+  static Range non_negative() { return {0.0, kLimit, false, false}; }
   static Range unit() { return {0.0, 1.0, false, false}; }
   static Range any() { return {}; }
   bool contains(double v) const;
   std::string describe() const;
+  // What `v` (outside the range) breaks: "positive", "at most 1e+300", ...
+  std::string violated_by(double v) const;
 };
 
 class TableReader {
@@ -63,6 +69,8 @@ class TableReader {
   // "file:line:col: " for a node (or "--set k=v: " when --set put it there).
   std::string where(const toml::node* n, const std::string& key) const;
   std::string where_table() const;
+  // "file:line:col: " (or "--set ...: ") of a key present, else "".
+  std::string location(const std::string& key) const { return has(key) ? where(t_.get(key), key) : ""; }
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   const std::string& path() const { return path_; }
 

@@ -9,6 +9,8 @@
 
 #include "accuracy_study.hpp"
 #include "commands.hpp"
+#include "outputs.hpp"
+#include "report.hpp"
 #include "scene_loader.hpp"
 
 namespace swish::cli {
@@ -50,7 +52,7 @@ Runner add_accuracy(CLI::App& app) {
   add_scene_args(*cmd, *a);
   cmd->add_option("--integrators", a->integrators, "Comma-separated integrators (default: all five)");
   cmd->add_option("--dt", a->dts, "Steps: a list 0.01,0.001 or a range 1e-2:1e-5 in half-decades")->default_val("1e-2:1e-5");
-  cmd->add_option("--seconds", a->seconds, "Simulated time of every run, s")->check(CLI::PositiveNumber)->default_val(1.0);
+  cmd->add_option("--seconds", a->seconds, "Simulated time of every run, s")->check(finite_number(1e-9, 1e9))->default_val(1.0);
   cmd->add_option("--repeats", a->repeats, "Timed runs after the warm-up; the minimum counts")->check(CLI::Range(1, 100))
       ->default_val(3);
   cmd->add_option("--samples", a->samples, "Times at which errors are sampled")->check(CLI::Range(1, 1000))->default_val(10);
@@ -69,7 +71,13 @@ Runner add_accuracy(CLI::App& app) {
     spec.seconds = a->seconds;
     spec.repeats = a->repeats;
     spec.samples = a->samples;
-    std::filesystem::create_directories(a->out);
+    // The finest run is the RK4 reference at a quarter of the smallest step.
+    Scene finest = scene;
+    finest.model.integrator = Integrator::kRK4;
+    finest.model.dt_s = *std::min_element(spec.dts_s.begin(), spec.dts_s.end()) / 4;
+    check_run_size(finest, spec.seconds, "--dt " + a->dts + " --seconds " + num(a->seconds));
+    OutputFolder out("-o", a->out, true);
+    out.keep();
     std::cerr << "swish accuracy: " << spec.integrators.size() * spec.dts_s.size() << " runs of " << spec.seconds
               << " s, and two RK4 references\n";
     const accuracy::Study st = accuracy::run_study(scene.model, spec);

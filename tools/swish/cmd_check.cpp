@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "report.hpp"
+#include "scene_assets.hpp"
 #include "scene_loader.hpp"
 #include "stability.hpp"
 
@@ -20,11 +21,18 @@ Runner add_check(CLI::App& app) {
                   "Also estimate the stable step at the states a run reaches: simulate this many seconds "
                   "(at most the scene's duration) under implicit Euler and keep the worst; 0: at rest only")
       ->default_val(3.0)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e9));
   return [args, probe_s]() {
     args->apply();
     const Scene scene = load_scene(args->scene, args->set);
+    check_run_size(scene, scene.duration_s, "");
     const double seconds = std::min(*probe_s, scene.duration_s);
+    Scene probe = scene;
+    probe.model.integrator = Integrator::kImplicitEuler;
+    check_run_size(probe, seconds, "--probe " + num(*probe_s));
+    // The assets are checked as render checks them (without a GL context:
+    // the largest texture is llvmpipe's).
+    render::load_scene_assets(scene);
     const StabilityEstimate est =
         seconds > 0.0 ? probe_stability(scene.model, seconds) : estimate_stability(scene.model);
     print_model(std::cout, scene, est);

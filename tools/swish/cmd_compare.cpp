@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <thread>
+#include <utility>
 
 #include "commands.hpp"
 #include "compare.hpp"
@@ -126,13 +127,12 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int jobs = std::min<int>(a.jobs > 0 ? a.jobs : cores, static_cast<int>(plan.commands.size()));
   const int share = std::max(1, cores / jobs);
-  StopSignals stop;
-
   const std::size_t n = plan.commands.size();
   Progress progress("compare", static_cast<double>(frames_each) * static_cast<double>(n), "frames");
   struct Job {
     std::size_t index;
     pid_t pid;
+    bool stopped = false;  // sent its SIGTERM (once: a second one ends a render at once)
   };
   std::vector<Job> running;
   std::vector<bool> done(n, false);
@@ -140,16 +140,18 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
   std::string failure;
   auto log_of = [&](std::size_t k) { return root + "/" + plan.names[k] + ".log"; };
   // Until every variant ran, or one failed or a signal came and the running ones ended.
-  while ((next < n && failure.empty() && stop.caught() == 0) || !running.empty()) {
-    while (failure.empty() && stop.caught() == 0 && next < n && static_cast<int>(running.size()) < jobs) {
+  while ((next < n && failure.empty() && caught_signal() == 0) || !running.empty()) {
+    while (failure.empty() && caught_signal() == 0 && next < n && static_cast<int>(running.size()) < jobs) {
       std::vector<std::string> c = plan.commands[next];
       c.insert(c.begin() + 3, {"--threads", std::to_string(share)});
-      running.push_back({next, render::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)})});
+      running.push_back(
+          {next, render::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)}), false});
       ++next;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (stop.caught() != 0 || !failure.empty())
-      for (const Job& j : running) kill(j.pid, SIGTERM);
+    if (caught_signal() != 0 || !failure.empty())
+      for (Job& j : running)
+        if (!std::exchange(j.stopped, true)) kill(j.pid, SIGTERM);
     for (auto it = running.begin(); it != running.end();) {
       const int code = render::poll_exit(it->pid);
       if (code < 0) {
@@ -157,7 +159,7 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
         continue;
       }
       done[it->index] = true;
-      if (code != 0 && code != kExitUnstable && failure.empty() && stop.caught() == 0)
+      if (code != 0 && code != kExitUnstable && failure.empty() && caught_signal() == 0)
         failure = "variant " + plan.names[it->index] + " failed (swish render exit " + std::to_string(code) +
                   "): " + render::read_text(log_of(it->index));
       it = running.erase(it);
@@ -168,10 +170,10 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
     if (!a.quiet) progress.update(frames);
   }
   progress.finish();
-  if (stop.caught() != 0) {
-    std::cerr << "swish compare: " << stop.what() << "; no video written"
+  if (caught_signal() != 0) {
+    std::cerr << "swish compare: " << caught_what() << "; no video written"
               << (a.keep.empty() ? "" : ", the finished variants are in " + a.keep) << "\n";
-    return 128 + stop.caught();
+    return 128 + caught_signal();
   }
   if (!failure.empty()) throw std::runtime_error(failure);
   for (std::size_t k = 0; k < n; ++k) fs::remove(log_of(k));
@@ -196,7 +198,7 @@ Runner add_compare(CLI::App& app) {
   cmd->add_option("-o,--output", a->out, "The video (H.264 .mp4); the tables go beside it as .csv and .md")
       ->required();
   cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e9));
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
   cmd->add_option("--size", a->size, "Each tile's size WIDTHxHEIGHT")->default_val("640x360");
   cmd->add_option("--samples", a->samples, "MSAA samples (1: none)")->check(CLI::Range(1, 16))->default_val(4);

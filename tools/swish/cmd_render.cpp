@@ -9,10 +9,13 @@
 #include "commands.hpp"
 #include "frame_loop.hpp"
 #include "frame_writer.hpp"
+#include "limits.hpp"
 #include "progress.hpp"
 #include "renderer.hpp"
 #include "scene_assets.hpp"
 #include "scene_loader.hpp"
+#include "outputs.hpp"
+#include "report.hpp"
 #include "stop_signals.hpp"
 #include "text_io.hpp"
 #include "video.hpp"
@@ -44,6 +47,13 @@ std::pair<int, int> parse_frames(const std::string& s, int total) {
   } catch (const std::out_of_range&) {
   }
   throw SceneError("--frames " + s + ": expected FIRST:LAST, e.g. 0:89");
+}
+
+// "12 whole frames (0 to 11)", "no frame".
+std::string frames_text(int first, int written) {
+  if (written == 0) return "no frame";
+  return std::to_string(written) + " whole frame" + (written == 1 ? "" : "s") + " (" + std::to_string(first) + " to " +
+         std::to_string(first + written - 1) + ")";
 }
 
 // The run in a few numbers, for scripts and comparison videos: what was
@@ -88,7 +98,7 @@ Runner add_render(CLI::App& app) {
   add_scene_args(*cmd, *a);
   cmd->add_option("-o,--output", a->out, "Folder for frame_00000.png, ...")->required();
   cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e9));
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
   cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT")->default_val("1280x720");
   cmd->add_option("--frames", a->frames, "Render only frames FIRST:LAST (inclusive; the simulation still runs from 0)");
@@ -103,22 +113,31 @@ Runner add_render(CLI::App& app) {
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   return [a]() {
     a->apply();
-    // Everything that can be wrong with the input is found before any work.
+    // Everything that can be wrong with the input is found before any work
+    // and before anything is written.
     const Scene scene = load_scene(a->scene, a->set);
     const auto [width, height] = parse_size(a->size);
     const double seconds = a->seconds >= 0 ? a->seconds : scene.duration_s;
-    const int total = static_cast<int>(std::floor(seconds * a->fps + 1e-9)) + 1;
+    const std::string seconds_option = a->seconds >= 0 ? "--seconds " + num(a->seconds) : "";
+    check_run_size(scene, seconds, seconds_option);
+    const int total = frame_count(seconds, a->fps, a->seconds >= 0 ? seconds_option : "simulation.duration_s");
     const auto [first, last] = parse_frames(a->frames, total);
-    if (!a->video.empty() && render::find_ffmpeg().empty())
-      throw SceneError("--video " + a->video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
-    render::RenderAssets assets = render::load_scene_assets(scene);
-    prepare_output_folder("-o", a->out, a->force);
-
+    if (!a->video.empty()) {
+      if (render::find_ffmpeg().empty())
+        throw SceneError("--video " + a->video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+    }
+    check_frame_memory(width, height, a->samples, "--size " + a->size);
     auto ctx = render::make_gl_context(render::parse_gl_backend(a->gl));
+    const GlLimitsSeen gl = check_gl_options(*ctx, width, height, a->samples);
+    render::RenderAssets assets = render::load_scene_assets(scene, gl.max_texture);
+    OutputFolder folder("-o", a->out, a->force);
+    // After the folder, which they may be in (swish compare puts the summary there).
+    if (!a->video.empty()) check_output_file("--video", a->video, {".mp4"});
+    if (!a->summary.empty()) check_output_file("--summary", a->summary);
+    folder.clear_earlier_run({a->summary});
+
     render::Renderer renderer(*ctx, assets, {width, height, a->samples, 2048});
     render::FrameWriter writer(a->out, 2, 4);
-    StopSignals stop;
-
     Progress progress("render", last - first + 1, "frames");
     const auto start = std::chrono::steady_clock::now();
     std::vector<int> frames;
@@ -129,7 +148,17 @@ Runner add_render(CLI::App& app) {
     summary.expected = last - first + 1;
     summary.width = width;
     summary.height = height;
-    auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    // Ends the run: every queued frame on disk, the summary written.
+    auto conclude = [&](const std::string& status, const std::string& message) {
+      progress.finish();
+      writer.finish();
+      summary.status = status;
+      summary.message = message;
+      summary.written = writer.written();
+      summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (summary.written > 0) folder.keep();
+      write_summary(*a, summary);
+    };
     try {
       render::render_frames(
           scene, renderer, a->fps, frames,
@@ -138,38 +167,33 @@ Runner add_render(CLI::App& app) {
             ++rendered;
             if (!a->quiet) progress.update(rendered);
           },
-          [&] { return stop.caught() == 0; }, &summary.stats);
+          [&] { return caught_signal() == 0; }, &summary.stats);
     } catch (const InstabilityError& e) {
-      progress.finish();
-      writer.finish();
-      std::cerr << "swish render: wrote " << writer.written() << " whole frames (" << first << " to "
-                << first + writer.written() - 1 << ") up to the last good state\n";
-      summary.status = "unstable";
-      summary.message = e.what();
-      summary.written = writer.written();
-      summary.wall_s = wall_s();
-      write_summary(*a, summary);
+      conclude("unstable", e.what());
+      std::cerr << "swish render: wrote " << frames_text(first, writer.written()) << " up to the last good state\n";
       throw;
+    } catch (const StopRequested&) {
     }
-    const std::string stopped = stop.caught() == 0 ? "" : stop.what();
-    progress.finish();
-    writer.finish();
-    const double wall = wall_s();
-    summary.written = writer.written();
-    summary.wall_s = wall;
-    if (!stopped.empty()) summary.status = "interrupted";
-    write_summary(*a, summary);
-    if (!stopped.empty()) {
-      std::cerr << "swish render: " << stopped << "; wrote " << writer.written() << " whole frames (" << first
-                << " to " << first + writer.written() - 1 << ") in " << a->out << "\n";
-      return 128 + stop.caught();
+    if (caught_signal() != 0) {
+      conclude("interrupted", "");
+      std::cerr << "swish render: " << caught_what() << "; wrote " << frames_text(first, writer.written()) << " in "
+                << a->out << "\n";
+      return 128 + caught_signal();
     }
+    conclude("ok", "");
+    const double wall = summary.wall_s;
     std::cout << "frames      " << writer.written() << " (" << first << " to " << last << ") of " << width << " x "
               << height << " in " << a->out << "\n";
     std::cout << "wall        " << wall << " s (" << (wall > 0 ? rendered / wall : 0.0) << " frames/s)\n";
     std::cout << "gl          " << renderer.gl_renderer() << ", " << renderer.gl_version() << "\n";
     if (!a->video.empty()) {
-      render::encode_video(a->out, first, a->fps, a->video);
+      try {
+        render::encode_video(a->out, first, writer.written(), a->fps, a->video);
+      } catch (const StopRequested&) {
+        std::cerr << "swish render: " << caught_what() << " while encoding; no video written (the frames are in "
+                  << a->out << ")\n";
+        return 128 + caught_signal();
+      }
       std::cout << "video       " << a->video << " (H.264, " << a->fps << " fps)\n";
     }
     return kExitOk;

@@ -13,7 +13,10 @@
 #include "commands.hpp"
 #include "energy.hpp"
 #include "progress.hpp"
+#include "outputs.hpp"
 #include "report.hpp"
+#include "scene_assets.hpp"
+#include "text_io.hpp"
 #include "scene_loader.hpp"
 #include "simulation.hpp"
 
@@ -62,14 +65,13 @@ std::vector<Traced> parse_traces(const std::vector<std::string>& specs, const Mo
   return out;
 }
 
-// Writes the CSV under a temporary name; commit() renames it into place, so a
-// failed run never leaves a half file or replaces a good one.
+// Writes the CSV whole (render::WholeFile): it gets its name only when the
+// run ends well, so a failed or interrupted run never leaves a half file or
+// replaces a good one.
 class CsvTrajectory {
  public:
-  CsvTrajectory(std::string path, std::vector<Traced> traced, const Model& m)
-      : path_(std::move(path)), tmp_(path_ + ".part"), traced_(std::move(traced)), model_(m) {
-    out_.open(tmp_);
-    if (!out_) throw std::runtime_error(tmp_ + ": cannot write the trajectory file");
+  CsvTrajectory(const std::string& path, std::vector<Traced> traced, const Model& m)
+      : file_(path), traced_(std::move(traced)), model_(m) {
     out_ << "t_s";
     for (const auto& t : traced_)
       if (t.kind == Traced::kEnergy) out_ << ",kinetic_j,gravitational_j,spring_j,total_j";
@@ -89,24 +91,22 @@ class CsvTrajectory {
       out_ << "," << m(0, t.index) << "," << m(1, t.index) << "," << m(2, t.index);
     }
     out_ << "\n";
+    if (out_.tellp() > (1 << 20)) flush();
   }
   void commit() {
-    out_.close();
-    if (!out_) throw std::runtime_error(tmp_ + ": write failed");
-    std::filesystem::rename(tmp_, path_);
-  }
-  ~CsvTrajectory() {
-    if (out_.is_open()) {
-      out_.close();
-      std::filesystem::remove(tmp_);
-    }
+    flush();
+    file_.commit();
   }
 
  private:
-  std::string path_, tmp_;
+  void flush() {
+    file_.write(out_.str());
+    out_.str("");
+  }
+  render::WholeFile file_;
   std::vector<Traced> traced_;
   const Model& model_;
-  std::ofstream out_;
+  std::ostringstream out_;
 };
 
 void print_summary(const Model& m, const State& s, double wall_s, const Simulation& sim) {
@@ -140,7 +140,7 @@ Runner add_simulate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("simulate", "Run a scene headless; print time, steps, state hash and energies");
   add_scene_args(*cmd, *a);
   cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e9));
   cmd->add_option("--csv", a->csv, "Write a CSV trajectory of the --trace'd particles and balls to this file");
   cmd->add_option("--trace", a->trace, "What the CSV follows: particle:N, ball:N or energy (repeatable)")->type_name("WHAT");
   cmd->add_option("--every", a->every, "CSV row every this many steps")->check(CLI::PositiveNumber)->default_val(10);
@@ -150,8 +150,12 @@ Runner add_simulate(CLI::App& app) {
     const Scene scene = load_scene(a->scene, a->set);
     const Model& m = scene.model;
     const double seconds = a->seconds >= 0 ? a->seconds : scene.duration_s;
+    check_run_size(scene, seconds, a->seconds >= 0 ? "--seconds " + num(a->seconds) : "");
+    render::load_scene_assets(scene);
     const std::vector<Traced> traced = parse_traces(a->trace, m);
     if (!a->csv.empty() && traced.empty()) throw SceneError("--csv " + a->csv + ": say what to follow with --trace");
+    if (a->csv.empty() && !traced.empty()) throw SceneError("--trace " + a->trace.front() + ": needs --csv FILE to write to");
+    if (!a->csv.empty()) check_output_file("--csv", a->csv);
     std::unique_ptr<CsvTrajectory> csv;
     if (!a->csv.empty()) csv = std::make_unique<CsvTrajectory>(a->csv, traced, m);
 
@@ -167,7 +171,7 @@ Runner add_simulate(CLI::App& app) {
         if (csv && s.steps % a->every == 0) csv->row(s);
         if (!a->quiet && (s.steps & 255) == 0) progress.update(s.t_s);
       }
-    } catch (const InstabilityError&) {
+    } catch (const std::exception&) {
       progress.finish();
       if (csv) std::cerr << "swish simulate: no trajectory written (" << a->csv << " left as it was)\n";
       throw;

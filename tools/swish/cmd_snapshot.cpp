@@ -13,7 +13,9 @@
 #include "frame_loop.hpp"
 #include "frame_writer.hpp"
 #include "image_compare.hpp"
+#include "outputs.hpp"
 #include "png_io.hpp"
+#include "text_io.hpp"
 #include "renderer.hpp"
 #include "scene_assets.hpp"
 #include "scene_loader.hpp"
@@ -31,12 +33,17 @@ struct SnapshotArgs : SceneArgs {
   double channel = render::Tolerance{}.channel, fraction = render::Tolerance{}.fraction;
 };
 
-// "0,15,40:45" -> {0, 15, 40, 41, ..., 45}, sorted, unique.
-std::vector<int> parse_frame_list(const std::string& s) {
+// "0,15,40:45" -> {0, 15, 40, 41, ..., 45}, sorted, unique, each below
+// `total` (the run's frame count).
+std::vector<int> parse_frame_list(const std::string& s, int total) {
   std::vector<int> out;
   std::stringstream in(s);
   std::string part;
   auto bad = [&] { return SceneError("--frames " + s + ": expected frame numbers and ranges, e.g. 0,15,40:45"); };
+  auto past = [&](int k) {
+    return SceneError("--frames " + s + ": frame " + std::to_string(k) + " is past the run, which has frames 0:" +
+                      std::to_string(total - 1) + " (simulation.duration_s at --fps)");
+  };
   while (std::getline(in, part, ',')) {
     const auto colon = part.find(':');
     try {
@@ -44,11 +51,13 @@ std::vector<int> parse_frame_list(const std::string& s) {
       if (colon == std::string::npos) {
         const int k = std::stoi(part, &used);
         if (used != part.size() || k < 0) throw bad();
+        if (k >= total) throw past(k);
         out.push_back(k);
       } else {
         std::size_t u2 = 0;
         const int a = std::stoi(part.substr(0, colon), &used), b = std::stoi(part.substr(colon + 1), &u2);
         if (used != colon || u2 != part.size() - colon - 1 || a < 0 || b < a) throw bad();
+        if (b >= total) throw past(b);
         for (int k = a; k <= b; ++k) out.push_back(k);
       }
     } catch (const std::logic_error&) {
@@ -101,25 +110,31 @@ Runner add_snapshot(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
   cmd->add_flag("--update", a->update, "Rewrite the baselines (also SWISH_UPDATE_SNAPSHOTS=1)");
   cmd->add_option("--report", a->report, "Where failed frames' expected | actual | difference images go (default: BASELINE.report)");
-  cmd->add_option("--tolerance", a->channel, "Per-channel tolerance, 0..1 of full scale")->check(CLI::Range(0.0, 1.0))
+  cmd->add_option("--tolerance", a->channel, "Per-channel tolerance, 0..1 of full scale")->check(finite_number(0.0, 1.0))
       ->default_val(render::Tolerance{}.channel);
   cmd->add_option("--max-fraction", a->fraction, "Largest fraction of pixels allowed beyond the tolerance")
-      ->check(CLI::Range(0.0, 1.0))->default_val(render::Tolerance{}.fraction);
+      ->check(finite_number(0.0, 1.0))->default_val(render::Tolerance{}.fraction);
   cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
   return [a]() {
     a->apply();
     const Scene scene = load_scene(a->scene, a->set);
     const auto [width, height] = parse_size(a->size);
-    const std::vector<int> frames = parse_frame_list(a->frames);
+    const std::vector<int> frames =
+        parse_frame_list(a->frames, frame_count(scene.duration_s, a->fps, "simulation.duration_s"));
+    check_run_size(scene, static_cast<double>(frames.back()) / a->fps, "");
     const char* env = std::getenv("SWISH_UPDATE_SNAPSHOTS");
     const bool update = a->update || (env && std::string(env) == "1");
     if (!update && !fs::is_directory(a->baseline))
       throw SceneError("--baseline " + a->baseline + ": no such folder (run with --update to make the baselines)");
-    render::RenderAssets assets = render::load_scene_assets(scene);
+    const std::string report = a->report.empty() ? a->baseline + ".report" : a->report;
+    if (update) check_output_folder("--baseline", a->baseline);
+    else check_output_folder("--report", report);
+    check_frame_memory(width, height, 4, "--size " + a->size);
     auto ctx = render::make_gl_context(render::parse_gl_backend(a->gl));
+    const GlLimitsSeen gl = check_gl_options(*ctx, width, height, 4);
+    render::RenderAssets assets = render::load_scene_assets(scene, gl.max_texture);
     render::Renderer renderer(*ctx, assets, {width, height, 4, 2048});
     const render::Tolerance tol{a->channel, a->fraction};
-    const std::string report = a->report.empty() ? a->baseline + ".report" : a->report;
 
     const auto [made_renderer, made_version] = read_renderer_file(a->baseline);
     const std::string now_renderer = renderer.gl_renderer(), now_version = renderer.gl_version();
@@ -129,7 +144,11 @@ Runner add_snapshot(CLI::App& app) {
                 << now_renderer << ", " << now_version << "\n";
 
     int failed = 0;
-    if (update) fs::create_directories(a->baseline);
+    std::unique_ptr<OutputFolder> baseline;
+    if (update) {
+      baseline = std::make_unique<OutputFolder>("--baseline", a->baseline, true);
+      baseline->keep();
+    }
     render::render_frames(scene, renderer, a->fps, frames, [&](int k, render::Image img) {
       const std::string name = "frame " + std::to_string(k);
       if (update) {
@@ -176,8 +195,8 @@ Runner add_snapshot(CLI::App& app) {
                   << " against " << against << "; expected | actual | difference in " << out << "\n";
     });
     if (update) {
-      std::ofstream info(a->baseline + "/renderer.txt");
-      info << "GL_RENDERER: " << now_renderer << "\nGL_VERSION: " << now_version << "\n";
+      render::write_text_whole(a->baseline + "/renderer.txt",
+                               "GL_RENDERER: " + now_renderer + "\nGL_VERSION: " + now_version + "\n");
       return kExitOk;
     }
     std::cout << (failed ? std::to_string(failed) + " of " : "all ") << frames.size() << " frames "

@@ -2,9 +2,13 @@
 // The swish subcommands: each registers its options on the CLI and runs.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "gl_context.hpp"
+#include "scene_loader.hpp"
 
 namespace swish::cli {
 
@@ -20,7 +24,8 @@ struct SceneArgs {
   std::string scene;
   std::vector<std::string> set;
   int threads = 0;  // 0: one per core
-  // Applies the options that are not the scene's (thread count).
+  std::string memory_budget;  // "8G"; "": SWISH_MEMORY_BUDGET or a quarter of the machine's
+  // Applies the options that are not the scene's (thread count, memory budget).
   void apply() const;
 };
 void add_scene_args(CLI::App& cmd, SceneArgs& args);
@@ -33,6 +38,32 @@ Runner add_render(CLI::App& app);
 Runner add_snapshot(CLI::App& app);
 Runner add_accuracy(CLI::App& app);
 Runner add_compare(CLI::App& app);
+
+// A check for a floating-point option: a finite number from lo to hi (NaN,
+// inf and text refused with one short line that states the limits).
+CLI::Validator finite_number(double lo, double hi);
+
+// Refuses a run of `seconds` of the scene that no run could finish (the
+// work estimate of limits.hpp past kMaxWork), blaming `option` when the
+// time came from it ("--seconds 1e7"), else the scene's dt_s.
+void check_run_size(const Scene& scene, double seconds, const std::string& option);
+
+// The frames of a run of `seconds` at `fps`, refusing more than kMaxFrames.
+inline constexpr std::int64_t kMaxFrames = 10'000'000;
+int frame_count(double seconds, int fps, const std::string& option);
+
+// Refuses frames of w x h with `samples` MSAA samples whose buffers (the
+// multisampled framebuffer, the frames queued for encoding) would exceed
+// the memory budget.
+void check_frame_memory(int width, int height, int samples, const std::string& option);
+
+// Checks --size and --samples against what the GL context can do (its
+// largest renderbuffer, viewport and texture; GL_MAX_SAMPLES), before any
+// work. Throws SceneError naming the option and the limit.
+struct GlLimitsSeen {
+  int max_samples, max_side, max_texture;
+};
+GlLimitsSeen check_gl_options(const render::GlContext& ctx, int width, int height, int samples);
 
 // "1280x720" -> {1280, 720}; throws SceneError naming --size.
 std::pair<int, int> parse_size(const std::string& s);

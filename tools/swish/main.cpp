@@ -2,9 +2,19 @@
 
 #include <filesystem>
 #include <iostream>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <map>
+#include <iomanip>
+#include <sstream>
 
 #include "commands.hpp"
+#include "gl_api.hpp"
+#include "limits.hpp"
+#include "stop_signals.hpp"
 #include "parallel.hpp"
 #include "scene_error.hpp"
 #include "stability.hpp"
@@ -17,7 +27,100 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args) {
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
   cmd.add_option("--threads", args.threads, "Threads the engine may use (default: one per core); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 256));
+  cmd.add_option("--memory-budget", args.memory_budget,
+                 "Refuse a scene or an option that would need more memory than this, e.g. 8G or 512M "
+                 "(default: a quarter of the machine's memory, or SWISH_MEMORY_BUDGET)")
+      ->type_name("SIZE");
+}
+
+std::uint64_t parse_memory_size(const std::string& what, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  std::string unit(end ? end : "");
+  if (!unit.empty() && (unit.back() == 'B' || unit.back() == 'b')) unit.pop_back();
+  if (unit.size() == 2 && (unit[1] == 'i' || unit[1] == 'I')) unit.pop_back();
+  const std::string units = "KMGT";
+  double scale = 1.0;
+  if (unit.size() == 1 && units.find(static_cast<char>(std::toupper(unit[0]))) != std::string::npos)
+    scale = std::pow(1024.0, 1.0 + static_cast<double>(units.find(static_cast<char>(std::toupper(unit[0])))));
+  else if (!unit.empty())
+    throw SceneError(what + " " + text + ": expected a size such as 8G, 512M or 1000000 (bytes)");
+  const double bytes = v * scale;
+  if (text.empty() || end == text.c_str() || !std::isfinite(bytes) || bytes < 1e6 || bytes > 1e18)
+    throw SceneError(what + " " + text + ": expected a size from 1M to 1E bytes, such as 8G or 512M");
+  return static_cast<std::uint64_t>(bytes);
+}
+
+CLI::Validator finite_number(double lo, double hi) {
+  auto fmt = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  const std::string range = "from " + fmt(lo) + " to " + fmt(hi);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size()) return "expected a number " + range + ", got \"" + text + "\"";
+        if (!std::isfinite(v) || v < lo || v > hi) return "must be a finite number " + range + ", got " + text;
+        return "";
+      },
+      "NUMBER " + range);
+}
+
+void check_run_size(const Scene& scene, double seconds, const std::string& option) {
+  const double work = swish::run_work(scene.model, seconds);
+  if (work <= swish::kMaxWork) return;
+  const auto dt = scene.located.find("simulation.dt_s");
+  const std::string blame = !option.empty() ? option + ": "
+                            : dt != scene.located.end() ? dt->second + "simulation.dt_s: "
+                                                        : scene.path + ": simulation.dt_s: ";
+  std::ostringstream o;
+  o << blame << swish::describe_run(scene.model, seconds) << " is about " << std::setprecision(2) << work
+    << " element-evaluations, beyond what a run can finish (" << swish::kMaxWork << ", about "
+    << swish::kMaxWork / swish::kWorkPerSecond / 3600.0 << " hours at the basket's pace); "
+    << "use a larger simulation.dt_s or a shorter run";
+  throw SceneError(o.str());
+}
+
+int frame_count(double seconds, int fps, const std::string& option) {
+  const double frames = std::floor(seconds * fps + 1e-9) + 1.0;
+  if (frames > static_cast<double>(kMaxFrames)) {
+    std::ostringstream o;
+    o << option << ": " << std::setprecision(3) << seconds << " s at " << fps << " fps is " << frames
+      << " frames; a run has at most " << kMaxFrames;
+    throw SceneError(o.str());
+  }
+  return static_cast<int>(frames);
+}
+
+void check_frame_memory(int width, int height, int samples, const std::string& option) {
+  // The multisampled colour and depth (8 bytes a sample), the resolved and
+  // cached frames, the frames queued for and inside the PNG encoders (RGBA
+  // and their filtered rows): measured near 125 bytes a pixel at 4 samples.
+  const double pixels = static_cast<double>(width) * height;
+  const double need = pixels * (16.0 * samples + 60.0);
+  const double budget = static_cast<double>(swish::memory_budget_bytes());
+  if (need > budget)
+    throw SceneError(option + ": frames of " + std::to_string(width) + " x " + std::to_string(height) + " with " +
+                     std::to_string(samples) + " samples need about " + swish::bytes_text(need) +
+                     ", beyond the memory budget of " + swish::bytes_text(budget) +
+                     " (set with --memory-budget or SWISH_MEMORY_BUDGET)");
+}
+
+GlLimitsSeen check_gl_options(const render::GlContext& ctx, int width, int height, int samples) {
+  const render::GlLimits l = render::gl_limits(ctx);
+  const GlLimitsSeen seen{l.max_samples, l.max_frame_side(), l.max_texture};
+  if (samples > seen.max_samples)
+    throw SceneError("--samples " + std::to_string(samples) + ": this OpenGL gives at most " +
+                     std::to_string(seen.max_samples) + " samples (GL_MAX_SAMPLES)");
+  if (width > seen.max_side || height > seen.max_side)
+    throw SceneError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+                     ": this OpenGL draws frames of at most " + std::to_string(seen.max_side) +
+                     " pixels a side (its largest renderbuffer and viewport)");
+  return seen;
 }
 
 std::pair<int, int> parse_size(const std::string& s) {
@@ -45,7 +148,66 @@ void prepare_output_folder(const std::string& option, const std::string& dir, bo
 
 void SceneArgs::apply() const {
   if (threads > 0) swish::set_thread_count(threads);
+  if (!memory_budget.empty()) swish::set_memory_budget_bytes(parse_memory_size("--memory-budget", memory_budget));
+  else if (const char* env = std::getenv("SWISH_MEMORY_BUDGET"); env && *env)
+    swish::set_memory_budget_bytes(parse_memory_size("SWISH_MEMORY_BUDGET", env));
 }
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The nearest of `known` to `word`, or "" when none is near.
+std::string nearest(const std::string& word, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const std::string& k : known)
+    if (const std::size_t d = edit_distance(word, k); d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  return best;
+}
+
+// CLI11's complaint as one line, with the nearest option of the subcommand
+// when it names one it does not know.
+std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e) {
+  std::string msg = e.what();
+  for (char& c : msg)
+    if (c == '\n') c = ' ';
+  const CLI::App* sub = nullptr;
+  for (const CLI::App* s : app.get_subcommands()) sub = s;
+  if (sub && dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    std::vector<std::string> names;
+    for (const CLI::Option* o : sub->get_options())
+      for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+    for (const std::string& arg : sub->remaining()) {
+      const std::string word = arg.substr(0, arg.find('='));
+      if (word.rfind("--", 0) != 0) continue;
+      if (const std::string near = nearest(word, names); !near.empty()) {
+        msg = "unknown option " + word + "; did you mean " + near + "?";
+        break;
+      }
+    }
+  }
+  const std::string cmd = sub ? "swish " + sub->get_name() : std::string("swish");
+  return cmd + ": " + msg + " (see " + cmd + " --help)";
+}
+
+}  // namespace
 
 }  // namespace swish::cli
 
@@ -67,6 +229,15 @@ int main(int argc, char** argv) {
   add(add_snapshot);
   add(add_accuracy);
   add(add_compare);
+  // An unknown subcommand is named, with the nearest known one.
+  std::vector<std::string> names;
+  for (const CLI::App* s : app.get_subcommands({})) names.push_back(s->get_name());
+  if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    const std::string near = nearest(argv[1], names);
+    std::cerr << "swish: unknown subcommand \"" << argv[1] << "\""
+              << (near.empty() ? "" : "; did you mean \"" + near + "\"?") << " (see swish --help)\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -76,9 +247,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << parse_error_line(app, e) << "\n";
     return kExitBadInput;
   }
+  // A file-size limit makes a write fail (EFBIG) instead of killing the
+  // process, so that the half-written file is removed like any other.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const StopSignals stop;
   for (auto& [cmd, run] : runners) {
     if (!cmd->parsed()) continue;
     try {
@@ -86,6 +261,9 @@ int main(int argc, char** argv) {
     } catch (const swish::SceneError& e) {
       std::cerr << "swish: " << e.what() << "\n";
       return kExitBadInput;
+    } catch (const swish::StopRequested&) {
+      std::cerr << "swish: " << caught_what() << "\n";
+      return 128 + caught_signal();
     } catch (const swish::InstabilityError& e) {
       std::cerr << "swish: " << e.what() << "\n";
       return kExitUnstable;

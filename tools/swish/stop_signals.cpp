@@ -1,17 +1,25 @@
 #include "stop_signals.hpp"
 
-#include <atomic>
 #include <csignal>
+
+#include "limits.hpp"
 
 namespace swish::cli {
 
 namespace {
-std::atomic<int> g_caught{0};
-extern "C" void on_stop_signal(int sig) { g_caught = sig; }
+extern "C" void on_stop_signal(int sig) {
+  if (swish::stop_requested()) {
+    // Asked twice: whatever is running did not stop in time; end now.
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  swish::request_stop(sig);
+}
 }  // namespace
 
 StopSignals::StopSignals() {
-  g_caught = 0;
+  swish::clear_stop_request();
   old_int_ = std::signal(SIGINT, on_stop_signal);
   old_term_ = std::signal(SIGTERM, on_stop_signal);
 }
@@ -21,8 +29,8 @@ StopSignals::~StopSignals() {
   std::signal(SIGTERM, old_term_);
 }
 
-int StopSignals::caught() const { return g_caught.load(); }
+int caught_signal() { return swish::stop_requested(); }
 
-const char* StopSignals::what() const { return g_caught == SIGINT ? "interrupted" : "terminated"; }
+const char* caught_what() { return swish::stop_requested() == SIGINT ? "interrupted" : "terminated"; }
 
 }  // namespace swish::cli
