@@ -10,6 +10,10 @@ endif()
 
 option(SWISH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWISH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Sanitizers for every swish target: "address,undefined" or "thread".
+set(SWISH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+# libFuzzer harnesses (tests/fuzz/); needs clang.
+option(SWISH_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 
 # Warnings and flags for every swish target, in one place.
 # -ffp-contract=off keeps floating-point results identical whatever the
@@ -19,6 +23,17 @@ target_compile_options(swish_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -ffp-contract=off -fno-math-errno
   $<$<CONFIG:Release>:-O2>)
+
+if(SWISH_SANITIZE)
+  # Every finding stops the program (no recovery), so a test that trips one fails.
+  target_compile_options(swish_flags INTERFACE -fsanitize=${SWISH_SANITIZE} -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer -g)
+  target_link_options(swish_flags INTERFACE -fsanitize=${SWISH_SANITIZE})
+endif()
+if(SWISH_FUZZ)
+  # Coverage for the fuzzer in the code it reaches (the loader and the engine).
+  target_compile_options(swish_flags INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)

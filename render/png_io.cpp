@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -34,11 +35,35 @@ extern "C" void on_png_error(png_structp png, png_const_charp msg) {
   png_longjmp(png, 1);
 }
 extern "C" void on_png_warning(png_structp, png_const_charp) {}
+
+// Refuses an image of w x h beyond the limits, naming the file.
+void check_size(const std::string& path, std::uint64_t w, std::uint64_t h, const PngLimits& limits) {
+  const std::string size = std::to_string(w) + " x " + std::to_string(h) + " pixels";
+  if (w > static_cast<std::uint64_t>(limits.max_side) || h > static_cast<std::uint64_t>(limits.max_side))
+    throw std::runtime_error(path + ": " + size + "; the largest side allowed is " + std::to_string(limits.max_side) +
+                             " (the GL's largest texture)");
+  if (4.0 * static_cast<double>(w) * static_cast<double>(h) > limits.max_bytes)
+    throw std::runtime_error(path + ": " + size + " need " + std::to_string(4 * w * h / 1000000) +
+                             " MB as RGBA, beyond the " + std::to_string(static_cast<long long>(limits.max_bytes / 1e6)) +
+                             " MB allowed for an image (an eighth of the memory budget)");
+}
 }  // namespace
 
 Image read_png(const std::string& path, const PngLimits& limits) {
   File file{std::fopen(path.c_str(), "rb")};
   if (!file.f) throw std::runtime_error(path + ": cannot open the image");
+  // The size from the header (signature, then the IHDR chunk), before
+  // libpng reads anything: a short file may claim any size.
+  unsigned char head[24] = {};
+  if (std::fread(head, 1, sizeof head, file.f) == sizeof head && png_sig_cmp(head, 0, 8) == 0 &&
+      std::memcmp(head + 12, "IHDR", 4) == 0) {
+    auto be32 = [&](int at) {
+      return std::uint64_t{head[at]} << 24 | std::uint64_t{head[at + 1]} << 16 | std::uint64_t{head[at + 2]} << 8 |
+             head[at + 3];
+    };
+    check_size(path, be32(16), be32(20), limits);
+  }
+  std::rewind(file.f);
   PngMessages messages;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -48,21 +73,18 @@ Image read_png(const std::string& path, const PngLimits& limits) {
   std::string refused;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    if (!refused.empty()) throw std::runtime_error(path + ": " + refused);
+    if (!refused.empty()) throw std::runtime_error(refused);
     throw std::runtime_error(path + ": not a readable PNG file" + (messages.error.empty() ? "" : " (" + messages.error + ")"));
   }
   png_init_io(png, file.f);
   png_read_info(png, info);
-  // The header's size is checked before a byte of pixels is allocated.
   const std::uint64_t w = png_get_image_width(png, info), h = png_get_image_height(png, info);
-  if (w > static_cast<std::uint64_t>(limits.max_side) || h > static_cast<std::uint64_t>(limits.max_side))
-    refused = std::to_string(w) + " x " + std::to_string(h) + " pixels; the largest side allowed is " +
-              std::to_string(limits.max_side) + " (the GL's largest texture)";
-  else if (4.0 * static_cast<double>(w) * static_cast<double>(h) > limits.max_bytes)
-    refused = std::to_string(w) + " x " + std::to_string(h) + " pixels need " +
-              std::to_string(static_cast<long long>(4 * w * h / 1000000)) + " MB as RGBA, beyond the " +
-              std::to_string(static_cast<long long>(limits.max_bytes / 1e6)) + " MB allowed for an image";
-  if (!refused.empty()) png_longjmp(png, 1);
+  try {
+    check_size(path, w, h, limits);
+  } catch (const std::runtime_error& e) {
+    refused = e.what();
+    png_longjmp(png, 1);
+  }
   png_set_expand(png);
   png_set_strip_16(png);
   png_set_gray_to_rgb(png);

@@ -128,12 +128,21 @@ std::string read_text(const std::string& path) {
   return text;
 }
 
-std::string last_line(const std::string& text) {
+std::string last_lines(const std::string& text, int n) {
   std::istringstream in(text);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
-  return last;
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    const auto a = line.find_first_not_of(" \t\r"), b = line.find_last_not_of(" \t\r-");
+    if (a == std::string::npos || b < a) continue;
+    line = line.substr(a, b - a + 1);
+    // ffmpeg's "Last message repeated 16 times" says nothing new.
+    if (line.rfind("Last message repeated", 0) == 0 || (!lines.empty() && lines.back() == line)) continue;
+    lines.push_back(line);
+  }
+  std::string out;
+  for (std::size_t k = lines.size() > static_cast<std::size_t>(n) ? lines.size() - n : 0; k < lines.size(); ++k)
+    out += (out.empty() ? "" : "; ") + lines[k];
+  return out;
 }
 
 }  // namespace swish::render

@@ -46,7 +46,7 @@ void write_text_whole(const std::string& path, const std::string& text);
 // A file's text ("" if unreadable), trailing newlines dropped.
 std::string read_text(const std::string& path);
 
-// The last non-empty line of a text ("" if none).
-std::string last_line(const std::string& text);
+// The last n non-empty, distinct lines of a text, joined by "; " ("" if none).
+std::string last_lines(const std::string& text, int n);
 
 }  // namespace swish::render

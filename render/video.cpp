@@ -23,7 +23,7 @@ void encode_video(const std::string& frames_dir, int first, int count, int fps, 
   const Finished f = run_to_end(args, file.fd());
   swish::honour_stop_request();
   if (f.code != 0) {
-    const std::string why = last_line(f.stderr_text);
+    const std::string why = last_lines(f.stderr_text, 2);
     throw std::runtime_error("ffmpeg failed to encode " + out + " (exit " + std::to_string(f.code) + ")" +
                              (why.empty() ? "" : ": " + why));
   }

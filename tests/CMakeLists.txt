@@ -75,3 +75,37 @@ add_test(NAME snapshot.reports_a_moved_camera COMMAND bash -c
 # Snapshot tests run the real binary one after another (they share the report folder).
 set_tests_properties(snapshot.basket snapshot.structural_alone snapshot.shear_alone snapshot.bending_alone
                      snapshot.reports_a_moved_camera PROPERTIES RUN_SERIAL FALSE)
+
+# Fuzz harnesses: every input that ever crashed one (tests/fuzz/regressions/)
+# and the shipped scenes, run as an ordinary test in every build; with
+# SWISH_FUZZ (clang) the harnesses are also built as libFuzzer programs.
+foreach(harness scene set)
+  add_executable(swish_fuzz_${harness}_regressions fuzz/${harness}_fuzz.cpp fuzz/regressions_main.cpp)
+  target_link_libraries(swish_fuzz_${harness}_regressions PRIVATE swish_scene swish_flags)
+  target_compile_definitions(swish_fuzz_${harness}_regressions PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(SWISH_FUZZ)
+    add_executable(swish_fuzz_${harness} fuzz/${harness}_fuzz.cpp)
+    target_link_libraries(swish_fuzz_${harness} PRIVATE swish_scene swish_flags)
+    target_link_options(swish_fuzz_${harness} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(swish_fuzz_${harness} PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+endforeach()
+add_test(NAME fuzz.scene_regressions COMMAND swish_fuzz_scene_regressions
+         ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/scene ${PROJECT_SOURCE_DIR}/scenes)
+add_test(NAME fuzz.set_regressions COMMAND swish_fuzz_set_regressions ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/set)
+
+# The bad-input suite: one test per class of what a hostile or careless user
+# can type (tests/cli/bad_input_test.sh says what each asserts).
+foreach(class sizes work numbers gl_limits assets signals outputs faults loader files cli)
+  add_test(NAME bad_input.${class} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
+           $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR} ${class})
+endforeach()
+# The signal timings need the cores to themselves.
+set_tests_properties(bad_input.signals PROPERTIES RUN_SERIAL TRUE)
+
+# The state-hash table: every shipped scene under every integrator. A
+# refactor leaves it as it is (tests/engine/state_hashes.sh --update after a
+# change of the physics made on purpose). The table is GCC's Release build.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SWISH_SANITIZE)
+  add_test(NAME state_hashes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/state_hashes.sh $<TARGET_FILE:swish>)
+endif()

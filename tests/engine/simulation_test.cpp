@@ -104,7 +104,7 @@ TEST_P(BasketCatches, ABallThrownIn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BasketCatches, ::testing::ValuesIn(test::all_integrators()),
-                         [](const auto& info) { return std::string(integrator_name(info.param)); });
+                         [](const ::testing::TestParamInfo<Integrator>& p) { return std::string(integrator_name(p.param)); });
 
 TEST(Thrower, SameSeedSameThrowsAndTheReferenceRule) {
   ThrowerSpec spec;
@@ -117,7 +117,7 @@ TEST(Thrower, SameSeedSameThrowsAndTheReferenceRule) {
     EXPECT_TRUE(off.x() >= 5 && off.x() <= 9 && off.y() >= 5 && off.y() <= 9 && off.z() >= 0 && off.z() <= 4);
     EXPECT_EQ(off, off.array().round().matrix());
     EXPECT_EQ(a[k].velocity_m_s, (spec.aim_m - 2.0 * a[k].position_m) * 2.0);
-    EXPECT_DOUBLE_EQ(a[k].time_s, k * spec.interval_s);
+    EXPECT_DOUBLE_EQ(a[k].time_s, static_cast<double>(k) * spec.interval_s);
   }
   spec.seed = 2;
   EXPECT_NE(seeded_throws(spec)[0].position_m, a[0].position_m);

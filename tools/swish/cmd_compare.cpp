@@ -201,7 +201,7 @@ Runner add_compare(CLI::App& app) {
       ->check(finite_number(0.0, 1e9));
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
   cmd->add_option("--size", a->size, "Each tile's size WIDTHxHEIGHT")->default_val("640x360");
-  cmd->add_option("--samples", a->samples, "MSAA samples (1: none)")->check(CLI::Range(1, 16))->default_val(4);
+  cmd->add_option("--samples", a->samples, "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")->check(CLI::Range(1, 16))->default_val(4);
   cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
   cmd->add_option("--jobs", a->jobs, "Variants rendered at once (default: one per core)")->check(CLI::PositiveNumber);
   cmd->add_option("--gif", a->gif, "Also write the comparison as a GIF (palettegen/paletteuse)");

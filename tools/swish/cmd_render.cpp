@@ -100,11 +100,11 @@ Runner add_render(CLI::App& app) {
   cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
       ->check(finite_number(0.0, 1e9));
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
-  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT")->default_val("1280x720");
+  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and within the memory budget")->default_val("1280x720");
   cmd->add_option("--frames", a->frames, "Render only frames FIRST:LAST (inclusive; the simulation still runs from 0)");
   cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
   cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
-  cmd->add_option("--samples", a->samples, "MSAA samples (1: none)")->check(CLI::Range(1, 16))->default_val(4);
+  cmd->add_option("--samples", a->samples, "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")->check(CLI::Range(1, 16))->default_val(4);
   cmd->add_option("--label", a->label, "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
   cmd->add_option("--summary", a->summary,
                   "Write a JSON summary of the run to this file: frames written, steps, simulated and wall time, "

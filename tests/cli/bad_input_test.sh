@@ -1,0 +1,405 @@
+#!/usr/bin/env bash
+# The bad-input suite: what a hostile or careless user can type, one class of
+# failure per test (CTest runs each as bad_input.CLASS). Every case asserts
+# the exit code, that the message names the place (the key, file:line:col,
+# the option or the path), and that nothing was written or left behind.
+# Usage: bad_input_test.sh SWISH SOURCE_DIR CLASS
+set -u
+swish=$1
+src=$2
+class=$3
+basket=$src/scenes/basket.toml
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+
+# run CODE DESCRIPTION -- command...: runs it (60 s at most: a hang fails),
+# checks its exit code and that stderr is one line of sensible length.
+run() {
+  local want=$1 what=$2
+  shift 3
+  timeout -s KILL 60 "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: $what: exit $got, expected $want"; head -c 2000 "$tmp/err"; fail=1; return
+  fi
+  if [ "$want" -eq 2 ]; then
+    local lines longest
+    lines=$(grep -c . "$tmp/err")
+    longest=$(awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }' "$tmp/err")
+    if [ "$lines" -ne 1 ] || [ "$longest" -gt 400 ]; then
+      echo "FAIL: $what: the error is $lines lines, the longest $longest characters:"; cat "$tmp/err"; fail=1; return
+    fi
+  fi
+  echo "ok: $what (exit $got): $(head -1 "$tmp/err")"
+}
+says() {  # says TEXT: the last command's stderr holds TEXT
+  grep -qF -- "$1" "$tmp/err" || { echo "FAIL: the message lacks: $1"; cat "$tmp/err"; fail=1; }
+}
+absent() {  # absent PATH...: nothing there
+  for p in "$@"; do
+    [ ! -e "$p" ] || { echo "FAIL: $p was written"; ls -la "$p"; fail=1; }
+  done
+}
+no_part() {  # no_part DIR: no temporary file left in it
+  local left
+  left=$(find "$1" -name '*.part*' 2>/dev/null)
+  [ -z "$left" ] || { echo "FAIL: temporary files left: $left"; fail=1; }
+}
+only_whole_frames() {  # only_whole_frames DIR: every file a readable PNG frame
+  for f in "$1"/*; do
+    [ -e "$f" ] || continue
+    case $(basename "$f") in frame_[0-9][0-9][0-9][0-9][0-9].png) ;; *) echo "FAIL: stray file $f"; fail=1; continue ;; esac
+    ffprobe -v error "$f" >/dev/null 2>&1 || { echo "FAIL: $f is not a whole PNG"; fail=1; }
+  done
+}
+# started COMMAND...: starts it in the background with its output in $tmp,
+# sets $pid once its first frame is on disk (or after 20 s).
+started() {
+  local dir=$1
+  shift
+  "$@" >"$tmp/out" 2>"$tmp/err" &
+  pid=$!
+  for _ in $(seq 200); do
+    ls "$dir"/frame_*.png >/dev/null 2>&1 && break
+    sleep 0.1
+  done
+}
+# stop_within SIGNAL SECONDS WANT: sends SIGNAL to $pid, expects exit WANT
+# within SECONDS.
+stop_within() {
+  local sig=$1 limit=$2 want=$3 t0 t1 rc
+  t0=$(date +%s.%N)
+  kill -"$sig" "$pid"
+  wait "$pid"
+  rc=$?
+  t1=$(date +%s.%N)
+  local took
+  took=$(echo "$t1 - $t0" | bc)
+  if [ "$rc" -ne "$want" ]; then echo "FAIL: SIG$sig: exit $rc, expected $want"; cat "$tmp/err"; fail=1; fi
+  if [ "$(echo "$took > $limit" | bc)" -eq 1 ]; then echo "FAIL: SIG$sig took $took s (limit $limit)"; fail=1; fi
+  echo "ok: SIG$sig stopped it in $took s (exit $rc)"
+}
+
+case $class in
+
+# Nets and options whose size would overflow or exhaust memory: refused
+# from an estimate, before anything is allocated, naming the key.
+sizes)
+  for pts in "[3000,3000,3000]" "[1200,1200,1200]" "[4096,4096,2]" "[2047,2049,2048]"; do
+    run 2 "box net.points=$pts" -- "$swish" check "$basket" --set "net.points=$pts" --probe 0
+    says "net.points"; says "memory budget"
+  done
+  run 2 "flat 4096 x 4096 under a 2G budget" -- "$swish" simulate "$src/scenes/cloth.toml" --set "net.points=[4096,4096]" --memory-budget 2G -q
+  says "net.points"; says "beyond the memory budget of 2.15 GB"
+  run 2 "a 64 x 64 cloth under a 1M budget" -- env SWISH_MEMORY_BUDGET=1M "$swish" check "$src/scenes/cloth.toml" --set "net.points=[64,64]" --probe 0
+  says "memory budget"
+  run 2 "a budget that is not a size" -- "$swish" check "$basket" --memory-budget lots
+  says "--memory-budget lots"
+  run 2 "render a huge net: no folder made" -- "$swish" render "$basket" -o "$tmp/r" --set "net.points=[2500,2500,2500]"
+  absent "$tmp/r"
+  # A surface net is stored as a surface: a tall thin box loads quickly.
+  run 0 "box [2,2000,2] loads" -- "$swish" check "$basket" --set "net.points=[2,2000,2]" --probe 0
+  ;;
+
+# Runs no machine could finish, and frame counts past any use: refused
+# at once, naming dt_s or the option, instead of hanging.
+work)
+  for dt in 1e-9 1e-300 5e-324 2.2250738585072014e-308; do
+    run 2 "dt_s = $dt" -- "$swish" simulate "$basket" --set "simulation.dt_s=$dt" -q
+    says "simulation.dt_s"; says "beyond what a run can finish"
+    run 2 "check with dt_s = $dt" -- "$swish" check "$basket" --set "simulation.dt_s=$dt"
+  done
+  sed 's/^dt_s = [0-9.e-]*/dt_s = 1e-9/' "$basket" >"$tmp/tiny_dt.toml"
+  run 2 "dt_s in a file is blamed at its line" -- "$swish" simulate "$tmp/tiny_dt.toml" -q
+  says "tiny_dt.toml:$(grep -n '^dt_s' "$basket" | cut -d: -f1):8: simulation.dt_s"
+  run 2 "render --seconds 5e6" -- "$swish" render "$basket" -o "$tmp/r" --seconds 5e6
+  says "--seconds 5e+06"; absent "$tmp/r"
+  run 2 "render at 1000 fps for 1e5 s of a 1 s step" -- "$swish" render "$src/scenes/hard/large_step.toml" -o "$tmp/r" --seconds 20000 --fps 1000 --set simulation.dt_s=1
+  says "frames; a run has at most"; absent "$tmp/r"
+  run 2 "snapshot --frames past the run" -- "$swish" snapshot "$basket" --baseline "$tmp/b" --frames 0:2000000000 --update
+  says "--frames 0:2000000000"; absent "$tmp/b"
+  run 2 "accuracy with a step of 1e-12" -- "$swish" accuracy "$basket" --dt 1e-12 -o "$tmp/a"
+  says "--dt 1e-12"; absent "$tmp/a"
+  ;;
+
+# Floating-point options: NaN, inf, out of range, not numbers: one line
+# that states the limits.
+numbers)
+  for v in nan inf -inf -1 1e999 abc 1e10; do
+    run 2 "simulate --seconds $v" -- "$swish" simulate "$basket" --seconds "$v" -q
+    says "--seconds"
+    run 2 "check --probe $v" -- "$swish" check "$basket" --probe "$v"
+    says "--probe"
+    run 2 "render --seconds $v" -- "$swish" render "$basket" -o "$tmp/r" --seconds "$v"
+    absent "$tmp/r"
+  done
+  run 2 "snapshot --tolerance nan" -- "$swish" snapshot "$basket" --baseline "$tmp/b" --tolerance nan
+  run 2 "snapshot --max-fraction 2" -- "$swish" snapshot "$basket" --baseline "$tmp/b" --max-fraction 2
+  says "from 0 to 1"
+  run 2 "accuracy --seconds inf" -- "$swish" accuracy "$basket" --seconds inf -o "$tmp/a"
+  absent "$tmp/a"
+  run 2 "compare --seconds nan" -- "$swish" compare "$basket" --vary thrower.seed=1,2 --seconds nan -o "$tmp/c.mp4"
+  run 2 "--threads 100000" -- "$swish" simulate "$basket" --threads 100000
+  ;;
+
+# --samples and --size against what the GL context reports, before any work.
+gl_limits)
+  for n in 5 8 16; do
+    run 2 "render --samples $n" -- "$swish" render "$basket" -o "$tmp/r" --samples "$n"
+    says "--samples $n: this OpenGL gives at most"; absent "$tmp/r"
+  done
+  run 2 "render --samples 64" -- "$swish" render "$basket" -o "$tmp/r" --samples 64
+  for size in 16385x100 100x20000 8192x8192 12000x12000; do
+    run 2 "render --size $size" -- "$swish" render "$basket" -o "$tmp/r" --size "$size"
+    says "--size"; absent "$tmp/r"
+  done
+  run 2 "snapshot --size 30000x10" -- "$swish" snapshot "$basket" --baseline "$tmp/b" --size 30000x10 --update
+  absent "$tmp/b"
+  "$swish" render --help >"$tmp/out"
+  grep -q "GL_MAX_SAMPLES" "$tmp/out" || { echo "FAIL: render --help does not say what limits --samples"; fail=1; }
+  ;;
+
+# Assets: a PNG whose header claims a huge image is refused from its header,
+# naming the file and the key; broken assets are refused by check and
+# simulate as by render; libpng's own lines never reach stderr.
+assets)
+  python3 - "$tmp" <<'EOF'
+import struct, sys, zlib
+def png(path, w, h, body=b""):
+    def chunk(t, d):
+        return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+    open(path, "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)) + body)
+png(sys.argv[1] + "/huge.png", 20000, 20000)
+png(sys.argv[1] + "/wide.png", 16385, 4)
+png(sys.argv[1] + "/cut.png", 64, 64, b"\x00\x00\x00\x10IDAT" + b"\x78\x9c" + b"\x00" * 4)
+open(sys.argv[1] + "/garbage.png", "wb").write(bytes(range(256)) * 4)
+open(sys.argv[1] + "/garbage.obj", "wb").write(b"v 1 2\nf 1 2 9\n" + bytes(range(256)))
+EOF
+  for cmd in check simulate render; do
+    extra=()
+    [ $cmd = render ] && extra=(-o "$tmp/r")
+    [ $cmd = check ] && extra=(--probe 0)
+    run 2 "$cmd: a texture claiming 20000 x 20000" -- /usr/bin/time -f "%M" -o "$tmp/rss" "$swish" $cmd "$basket" "${extra[@]}" --set "render.ground_texture=$tmp/huge.png"
+    says "render.ground_texture"; says "huge.png"; says "20000 x 20000"
+    [ "$(tail -1 "$tmp/rss")" -lt 400000 ] || { echo "FAIL: refusing the texture took $(tail -1 "$tmp/rss") KB"; fail=1; }
+    run 2 "$cmd: a texture 16385 wide" -- "$swish" $cmd "$basket" "${extra[@]}" --set "render.ball_texture=$tmp/wide.png"
+    says "render.ball_texture"; says "wide.png"
+    for bad in "render.ball_texture=$tmp/cut.png" "render.ground_texture=$tmp/garbage.png" \
+               "render.ball_mesh=$tmp/garbage.obj" "render.frame_mesh=$tmp/none.obj"; do
+      run 2 "$cmd: --set $bad" -- "$swish" $cmd "$basket" "${extra[@]}" --set "$bad"
+      says "${bad%%=*}"
+      grep -q "libpng" "$tmp/err" && { echo "FAIL: libpng's own line on stderr"; fail=1; }
+    done
+    absent "$tmp/r"
+  done
+  ;;
+
+# Signals: Ctrl-C and SIGTERM stop within half a second wherever the run is
+# (inside one frame's simulation, inside check's probe), leaving only whole
+# frames; a kill -9 leaves no temporary file and no stale lock.
+signals)
+  # A slow frame: the peer net under implicit Euler at 4 simulated seconds a frame.
+  slow=("$swish" render "$src/scenes/peer_net.toml" --size 320x180 --fps 1 --seconds 30 -q --set simulation.integrator=implicit_euler)
+  started "$tmp/s1" "${slow[@]}" -o "$tmp/s1"
+  sleep 0.5
+  stop_within TERM 0.5 143
+  says "terminated"; only_whole_frames "$tmp/s1"; no_part "$tmp/s1"
+  started "$tmp/s2" "${slow[@]}" -o "$tmp/s2"
+  sleep 0.5
+  stop_within INT 0.5 130
+  says "interrupted"; only_whole_frames "$tmp/s2"
+  "$swish" check "$src/scenes/peer_net.toml" --probe 60 --set simulation.duration_s=60 >"$tmp/out" 2>"$tmp/err" &
+  pid=$!
+  sleep 2
+  stop_within TERM 0.5 143
+  "$swish" simulate "$src/scenes/peer_net.toml" --seconds 60 -q --csv "$tmp/t.csv" --trace particle:0 \
+    --set simulation.integrator=implicit_euler >"$tmp/out" 2>"$tmp/err" &
+  pid=$!
+  sleep 1.5
+  stop_within INT 0.5 130
+  absent "$tmp/t.csv"; no_part "$tmp"
+  started "$tmp/s3" "$swish" render "$basket" -o "$tmp/s3" --seconds 20 -q
+  sleep 1
+  kill -KILL "$pid"; wait "$pid" 2>/dev/null
+  only_whole_frames "$tmp/s3"; no_part "$tmp/s3"
+  run 0 "after a kill -9 the folder is free (--force)" -- "$swish" render "$basket" -o "$tmp/s3" --seconds 0.1 --size 64x36 -q --force
+  [ "$(ls "$tmp/s3" | wc -l)" -eq 4 ] || { echo "FAIL: --force left earlier frames: $(ls "$tmp/s3" | wc -l) files"; fail=1; }
+  ;;
+
+# An output folder holds one run; every output target is checked before the
+# first step.
+outputs)
+  run 0 "a 1 s render at 10 fps" -- "$swish" render "$basket" -o "$tmp/f" --seconds 1 --fps 10 --size 64x36 -q
+  run 0 "a 0.2 s render over it with --force, and its video" -- "$swish" render "$basket" -o "$tmp/f" --seconds 0.2 --fps 10 --size 64x36 -q --force --video "$tmp/f.mp4"
+  [ "$(ls "$tmp/f" | wc -l)" -eq 3 ] || { echo "FAIL: the folder holds $(ls "$tmp/f" | wc -l) frames, not this run's 3"; fail=1; }
+  n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/f.mp4")
+  [ "$n" = 3 ] || { echo "FAIL: the video has $n frames, not 3"; fail=1; }
+  run 0 "--frames 2:4 with --force: only those" -- "$swish" render "$basket" -o "$tmp/f" --seconds 1 --fps 10 --size 64x36 -q --force --frames 2:4 --video "$tmp/g.mp4"
+  [ "$(ls "$tmp/f" | tr '\n' ' ')" = "frame_00002.png frame_00003.png frame_00004.png " ] || { echo "FAIL: $(ls "$tmp/f")"; fail=1; }
+  n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/g.mp4")
+  [ "$n" = 3 ] || { echo "FAIL: the --frames video has $n frames, not 3"; fail=1; }
+  # Two runs into one folder: the second is refused, whichever comes first.
+  mkdir "$tmp/two"
+  "$swish" render "$basket" -o "$tmp/two" --seconds 3 --size 320x180 -q >/dev/null 2>"$tmp/err1" &
+  p1=$!
+  "$swish" render "$src/scenes/hammock.toml" -o "$tmp/two" --seconds 3 --size 320x180 -q >/dev/null 2>"$tmp/err2" &
+  p2=$!
+  wait $p1; r1=$?; wait $p2; r2=$?
+  if ! { [ $r1 -eq 0 ] && [ $r2 -eq 2 ]; } && ! { [ $r1 -eq 2 ] && [ $r2 -eq 0 ]; }; then
+    echo "FAIL: two runs into one folder exited $r1 and $r2"; cat "$tmp/err1" "$tmp/err2"; fail=1
+  else
+    grep -hq "another swish run is writing into this folder" "$tmp/err1" "$tmp/err2" || { echo "FAIL: no 'in use' message"; fail=1; }
+    echo "ok: two runs into one folder: exits $r1 and $r2"
+  fi
+  run 2 "a non-empty folder without --force" -- "$swish" render "$basket" -o "$tmp/f" --seconds 0.1 -q
+  says "not empty"
+  touch "$tmp/file"
+  for bad in "$tmp/file/sub" "" "/proc/swish-test" "$tmp/file"; do
+    run 2 "-o '$bad'" -- "$swish" render "$basket" -o "$bad" --seconds 0.1 -q
+    says "-o "
+  done
+  for bad in "$tmp/missing/v.mp4" "$tmp" "$tmp/v.avi" "/proc/v.mp4"; do
+    run 2 "--video '$bad'" -- "$swish" render "$basket" -o "$tmp/v" --seconds 0.1 -q --video "$bad"
+    says "--video $bad"; absent "$tmp/v"
+  done
+  for bad in "$tmp" "$tmp/missing/s.json" "$tmp/file/s.json"; do
+    run 2 "--summary '$bad'" -- "$swish" render "$basket" -o "$tmp/v" --seconds 0.1 -q --summary "$bad"
+    says "--summary $bad"; absent "$tmp/v"
+    run 2 "--csv '$bad'" -- "$swish" simulate "$basket" --seconds 0.1 -q --csv "$bad" --trace energy
+    says "--csv $bad"
+  done
+  run 2 "--trace without --csv" -- "$swish" simulate "$basket" --seconds 0.1 -q --trace energy
+  says "--trace energy: needs --csv"
+  run 2 "snapshot --baseline under a file" -- "$swish" snapshot "$basket" --baseline "$tmp/file/b" --update
+  says "--baseline"
+  run 2 "accuracy -o under a file" -- "$swish" accuracy "$basket" -o "$tmp/file/a" --seconds 0.1
+  says "-o "
+  no_part "$tmp"
+  ;;
+
+# Faults of the machine: a full disk, a file-size limit, ffmpeg missing or
+# failing. Exit 3 (2 for what is known before the work), no temporary file
+# left, the reason shown.
+faults)
+  run 2 "--video without ffmpeg on PATH" -- env PATH=/nonexistent "$swish" render "$basket" -o "$tmp/n" --seconds 0.1 --video "$tmp/n.mp4"
+  says "needs the ffmpeg program"; absent "$tmp/n" "$tmp/n.mp4"
+  # A file-size limit of 64 KB: a 1280 x 720 frame does not fit.
+  run 3 "a frame cut by a file-size limit" -- bash -c "ulimit -f 64; exec '$swish' render '$basket' -o '$tmp/l' --seconds 0.1 -q"
+  says "a file-size limit"; no_part "$tmp/l"; only_whole_frames "$tmp/l"
+  run 3 "a CSV cut by a file-size limit" -- bash -c "ulimit -f 16; exec '$swish' simulate '$basket' --seconds 2 -q --csv '$tmp/l.csv' --trace energy --every 1"
+  absent "$tmp/l.csv"; no_part "$tmp"
+  # A full disk: a small tmpfs, when this runs as root and may mount.
+  mkdir "$tmp/disk"
+  if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=600k tmpfs "$tmp/disk" 2>/dev/null; then
+    run 3 "frames onto a full disk" -- "$swish" render "$basket" -o "$tmp/disk/f" --seconds 1 -q
+    says "the disk is full"; no_part "$tmp/disk"; only_whole_frames "$tmp/disk/f"
+    rm -rf "$tmp/disk/f"
+    run 3 "a CSV onto a full disk" -- "$swish" simulate "$basket" --seconds 6 -q --csv "$tmp/disk/t.csv" --trace energy \
+      --trace particle:1 --trace particle:2 --trace particle:3 --every 1
+    says "the disk is full"
+    absent "$tmp/disk/t.csv"; no_part "$tmp/disk"
+    run 0 "small frames onto the small disk" -- "$swish" render "$basket" -o "$tmp/disk/v" --seconds 0.3 --size 64x36 -q
+    head -c 560k /dev/zero >"$tmp/disk/fill" 2>/dev/null
+    run 3 "ffmpeg on a full disk says why" -- "$swish" render "$basket" -o "$tmp/v2" --seconds 3 --size 640x360 -q --video "$tmp/disk/v.mp4"
+    says "ffmpeg failed"; says "No space left on device"; no_part "$tmp/disk"; absent "$tmp/disk/v.mp4"
+    umount "$tmp/disk"
+  else
+    echo "skip: a full disk (needs root and mount)"
+  fi
+  ;;
+
+# The scene loader: numbers, ranges, --set, and the inputs toml++ 3.3.0
+# mishandles. Exit 2 with file:line:col or the --set.
+loader)
+  for kv in "world.ground_y_m=9007199254740993" "net.particle_mass_kg=18014398509481984" "world.gravity_m_s2=[0,-9223372036854775807,0]"; do
+    run 2 "--set $kv" -- "$swish" check "$basket" --set "$kv" --probe 0
+    says "--set $kv"; says "no exact floating-point value"
+  done
+  sed 's/^ground_y_m = -1.0 /ground_y_m = 9007199254740993/' "$basket" >"$tmp/int.toml"
+  run 2 "a large integer in a file" -- "$swish" check "$tmp/int.toml" --probe 0
+  says "int.toml:$(grep -n "^ground_y_m" "$basket" | cut -d: -f1):14: world.ground_y_m"
+  run 0 "2^53 itself is exact" -- "$swish" check "$basket" --set world.ground_y_m=-9007199254740992 --probe 0
+  for kv in "world.epsilon_m=1e301|at most 1e+300" "net.particle_mass_kg=-1|positive" "world.restitution=1.5|between 0 and 1" \
+            "camera.fov_deg=200|between 1 and 170" "world.ground_y_m=-1e302|at least -1e+300"; do
+    run 2 "range: ${kv%%|*}" -- "$swish" check "$basket" --set "${kv%%|*}" --probe 0
+    says "must be ${kv#*|}"
+  done
+  run 2 "--set replacing [simulation]" -- "$swish" check "$basket" --set 'simulation={ dt_s = -1 }' --probe 0
+  says "--set simulation={ dt_s = -1 }: would replace the whole [simulation] table"
+  run 2 "--set net={}" -- "$swish" check "$basket" --set 'net={}' --probe 0
+  says "--set net={}"
+  run 2 "a bad value inside a --set array of tables" -- "$swish" check "$basket" --probe 0 \
+    --set 'throws=[{time_s=-1,position_m=[0,1,0]}]'
+  says "--set throws="; says "throws.0.time_s"
+  # toml++'s two bugs, and others of their kinds, in files and in --set.
+  for text in 'x = 2.\xc3\xa9' 'x = 1\xc2\xa1' 'x = true\xd2\x99' 'a = [1, 2]\xc3\xa9' '[a]\xc3\xa9' 'k\xc3\xa9 = 1'; do
+    printf "$text\n" >"$tmp/u.toml"
+    run 2 "non-ASCII outside a string: $(printf "$text")" -- "$swish" check "$tmp/u.toml"
+    says "u.toml:1:"
+  done
+  { printf '# Ein Korb f\xc3\xbcr B\xc3\xa4lle \xe2\x80\x94 a comment\n'; cat "$basket"; printf '[camera]\nfov_deg = 40 # \xc2\xb0\n'; } >"$tmp/ok.toml"
+  run 0 "non-ASCII in comments is fine" -- "$swish" check "$tmp/ok.toml" --probe 0
+  run 2 "non-ASCII in a string is read as text" -- "$swish" check "$basket" --probe 0 --set 'simulation.integrator="rk\u00e9"'
+  says "is not one of"
+  for text in 'a = 1\n[\nb]\n' 'a = 1\n[[\nb]]\n' '[a.\nb]\n' '[ # c\nb]\n'; do
+    printf "$text" >"$tmp/h.toml"
+    run 2 "a header across lines: $text" -- "$swish" check "$tmp/h.toml"
+    says "h.toml:"
+  done
+  run 2 "--set with a non-ASCII number" -- "$swish" check "$basket" --set "world.ground_y_m=2.$(printf '\xc3\xa9')" --probe 0
+  says "--set world.ground_y_m="
+  ;;
+
+# Broken scene files (these held before): exit 2 with file:line:col,
+# nothing written.
+files)
+  : >"$tmp/empty.toml"
+  run 2 "an empty file" -- "$swish" render "$tmp/empty.toml" -o "$tmp/r"
+  says "empty.toml"; absent "$tmp/r"
+  head -c 3000 /dev/urandom >"$tmp/binary.toml"
+  run 2 "binary" -- "$swish" simulate "$tmp/binary.toml" --csv "$tmp/b.csv" --trace energy
+  says "binary.toml"; absent "$tmp/b.csv"
+  size=$(wc -c <"$basket")
+  for cut in 17 101 555 1234 2000 $((size - 3)); do
+    head -c "$cut" "$basket" >"$tmp/cut.toml"
+    timeout 60 "$swish" check "$tmp/cut.toml" --probe 0 >/dev/null 2>"$tmp/err"
+    rc=$?
+    [ $rc -eq 0 ] || [ $rc -eq 2 ] || { echo "FAIL: basket cut at $cut: exit $rc"; cat "$tmp/err"; fail=1; }
+    [ $rc -eq 0 ] || grep -q "cut.toml" "$tmp/err" || { echo "FAIL: basket cut at $cut: $(cat "$tmp/err")"; fail=1; }
+  done
+  echo "ok: the basket cut at six places"
+  printf '[simulation]\nintegrator = "rk4\n' >"$tmp/unterminated.toml"
+  run 2 "an unterminated string" -- "$swish" check "$tmp/unterminated.toml"
+  says "unterminated.toml:2:"
+  printf '[simulation]\ndt_s = 0.001\ndt_s = 0.002\n' >"$tmp/dup.toml"
+  run 2 "a duplicate key" -- "$swish" check "$tmp/dup.toml"
+  says "dup.toml:3:"
+  printf '[simulation]\ndt_s = "fast"\n' >"$tmp/type.toml"
+  run 2 "a wrong type" -- "$swish" check "$tmp/type.toml"
+  says "type.toml:2:8: simulation.dt_s: expected a number"
+  ;;
+
+# The command line itself.
+cli)
+  for pair in "rendr|render" "simulat|simulate" "chek|check" "snapshots|snapshot"; do
+    run 2 "swish ${pair%%|*}" -- "$swish" "${pair%%|*}" "$basket"
+    says "unknown subcommand \"${pair%%|*}\"; did you mean \"${pair#*|}\"?"
+  done
+  run 2 "swish frobnicate" -- "$swish" frobnicate
+  says "unknown subcommand \"frobnicate\""
+  for pair in "render|--sise|--size" "simulate|--secnds|--seconds" "check|--prob|--probe"; do
+    IFS='|' read -r cmd opt near <<<"$pair"
+    out=()
+    [ "$cmd" = render ] && out=(-o "$tmp/r")
+    run 2 "$cmd $opt" -- "$swish" "$cmd" "$basket" "${out[@]}" "$opt" 1
+    says "did you mean $near?"
+  done
+  run 2 "--fps 0" -- "$swish" render "$basket" -o "$tmp/r" --fps 0
+  absent "$tmp/r"
+  ;;
+
+*)
+  echo "unknown class $class"; exit 2 ;;
+esac
+exit $fail
