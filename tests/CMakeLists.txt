@@ -10,8 +10,9 @@ add_executable(swish_engine_tests
   engine/simulation_test.cpp
   engine/strain_limit_test.cpp
   engine/wind_test.cpp
-  engine/scene/scene_loader_test.cpp)
-target_include_directories(swish_engine_tests PRIVATE engine)
+  engine/scene/scene_loader_test.cpp
+  engine/scene/toml_guard_test.cpp)
+target_include_directories(swish_engine_tests PRIVATE engine ${PROJECT_SOURCE_DIR}/engine/scene)
 target_link_libraries(swish_engine_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_engine_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_engine_tests DISCOVERY_TIMEOUT 60)

@@ -154,6 +154,8 @@ gl_limits)
     run 2 "render --size $size" -- "$swish" render "$basket" -o "$tmp/r" --size "$size"
     says "--size"; absent "$tmp/r"
   done
+  run 2 "compare --samples 8" -- "$swish" compare "$basket" --vary thrower.seed=1,2 --samples 8 -o "$tmp/c.mp4"
+  says "--samples 8"; absent "$tmp/c.mp4"
   run 2 "snapshot --size 30000x10" -- "$swish" snapshot "$basket" --baseline "$tmp/b" --size 30000x10 --update
   absent "$tmp/b"
   "$swish" render --help >"$tmp/out"
@@ -273,6 +275,19 @@ outputs)
   says "--trace energy: needs --csv"
   run 2 "snapshot --baseline under a file" -- "$swish" snapshot "$basket" --baseline "$tmp/file/b" --update
   says "--baseline"
+  run 2 "compare -o with another extension" -- "$swish" compare "$basket" --vary thrower.seed=1,2 -o "$tmp/c.avi"
+  says "-o $tmp/c.avi: the file name must end in .mp4"
+  mkdir -p "$tmp/keep"
+  flock "$tmp/keep" sleep 10 &
+  holder=$!
+  sleep 0.3
+  run 2 "compare into a --keep-frames folder another run holds" -- "$swish" compare "$basket" --vary thrower.seed=1,2 --seconds 0.1 -o "$tmp/c.mp4" --keep-frames "$tmp/keep"
+  says "another swish run is writing into this folder"
+  run 2 "render into a folder another run holds" -- "$swish" render "$basket" -o "$tmp/keep" --seconds 0.1
+  says "-o $tmp/keep: another swish run"
+  kill $holder 2>/dev/null; wait $holder 2>/dev/null
+  run 2 "compare --dt-sized run" -- "$swish" compare "$basket" --vary simulation.dt_s=1e-3,1e-10 -o "$tmp/c.mp4"
+  says "--vary simulation.dt_s=1e-3,1e-10"; absent "$tmp/c.mp4"
   run 2 "accuracy -o under a file" -- "$swish" accuracy "$basket" -o "$tmp/file/a" --seconds 0.1
   says "-o "
   no_part "$tmp"

@@ -106,3 +106,70 @@ TEST(NetBuilder, RejectsEmptyNets) {
 
 }  // namespace
 }  // namespace swish
+
+namespace swish {
+namespace {
+
+// count_net predicts what build_net makes: knots exactly, springs and cells
+// as upper bounds; every face set and spring kind.
+TEST(NetBuilder, CountsPredictTheBuiltNet) {
+  const std::vector<std::vector<std::string>> face_sets = {
+      {"x-", "x+", "z-", "z+", "y-"}, {"x-", "x+", "y-", "y+", "z-", "z+"}, {"y-"}, {"z+"}, {"x-", "z-"}};
+  for (const auto& faces : face_sets)
+    for (const std::array<int, 3>& pts : {std::array<int, 3>{2, 2, 2}, {3, 7, 5}, {10, 15, 10}, {2, 40, 3}}) {
+      NetSpec s;
+      s.faces = faces;
+      s.points = pts;
+      s.springs[2].enabled = pts[0] % 2 == 1;
+      const NetCounts c = count_net(s);
+      const NetGeometry g = build_net(s);
+      EXPECT_EQ(c.knots, g.x.cols()) << pts[0] << "x" << pts[1] << "x" << pts[2];
+      std::int64_t springs = 0;
+      for (const auto& set : g.springs) springs += static_cast<std::int64_t>(set.i.size());
+      EXPECT_GE(c.springs, springs);
+      EXPECT_GE(c.cells, static_cast<std::int64_t>(g.cells.size()));
+    }
+  NetSpec flat;
+  flat.shape = NetShape::kFlat;
+  flat.points = {13, 1, 9};
+  flat.pins = {"corners"};
+  flat.faces.clear();
+  const NetGeometry g = build_net(flat);
+  EXPECT_EQ(count_net(flat).knots, g.x.cols());
+  EXPECT_EQ(count_net(flat).cells, static_cast<std::int64_t>(g.cells.size()));
+}
+
+// The counts of grids far too big to build stay exact in 64 bits (the
+// builder's int arithmetic once wrapped at 2048^3).
+TEST(NetBuilder, CountsOfHugeGridsDoNotOverflow) {
+  NetSpec s;
+  s.points = {2048, 2048, 2048};
+  s.faces = {"x-", "x+", "y-", "y+", "z-", "z+"};
+  const std::int64_t n = 2048;
+  EXPECT_EQ(count_net(s).knots, n * n * n - (n - 2) * (n - 2) * (n - 2));
+  s.points = {4096, 4096, 4096};  // 4096^3 is past 2^31 by 32 times
+  const std::int64_t m = 4096;
+  EXPECT_EQ(count_net(s).knots, m * m * m - (m - 2) * (m - 2) * (m - 2));
+  EXPECT_EQ(count_net(s).index_rows, m * m);
+}
+
+// A box net's knots are its faces' points only, in (i, j, k) order: the
+// knots of a closed 4 x 4 x 4 box are the 56 of its surface, the first
+// ones along x = 0 (i = 0: the whole face).
+TEST(NetBuilder, BoxNetsStoreTheirSurfaceOnly) {
+  NetSpec s;
+  s.points = {4, 4, 4};
+  s.faces = {"x-", "x+", "y-", "y+", "z-", "z+"};
+  s.origin_m = {0, 0, 0};
+  s.size_m = {3, 3, 3};
+  const NetGeometry g = build_net(s);
+  ASSERT_EQ(g.x.cols(), 56);
+  for (int p = 0; p < 16; ++p) EXPECT_NEAR(g.x(0, p), -2.0, 1e-12);  // (idx - N/2) * 1 at i = 0
+  // Row (1, 0) lies on y = 0: whole, ids 16..19. Row (1, 1) has only its
+  // ends on the z faces: ids 20 (k = 0) and 21 (k = 3).
+  EXPECT_EQ(g.x.col(20), Eigen::Vector3d(-1.0, -1.0, -2.0));
+  EXPECT_EQ(g.x.col(21), Eigen::Vector3d(-1.0, -1.0, 1.0));
+}
+
+}  // namespace
+}  // namespace swish

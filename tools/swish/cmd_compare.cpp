@@ -16,7 +16,9 @@
 
 #include "commands.hpp"
 #include "compare.hpp"
+#include "outputs.hpp"
 #include "process.hpp"
+#include "report.hpp"
 #include "progress.hpp"
 #include "scene_error.hpp"
 #include "scene_loader.hpp"
@@ -70,6 +72,7 @@ void make_parent(const std::string& option, const std::string& file) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (!fs::is_directory(parent)) throw SceneError(option + " " + file + ": cannot make the folder " + parent.string());
+  check_output_file(option, file, {option == "--gif" ? ".gif" : ".mp4"});
 }
 
 // The summary tables beside the video: OUT.mp4 -> OUT.csv, OUT.md.
@@ -111,6 +114,9 @@ double check_variants(const CompareArgs& a, const std::vector<compare::Vary>& va
   for (const compare::Variant& v : variants) {
     try {
       const Scene scene = load_scene(a.scene, v.set);
+      const double s = seconds < 0 ? scene.duration_s : seconds;
+      check_run_size(scene, s, a.seconds >= 0 ? "--seconds " + num(a.seconds) : "");
+      frame_count(s, a.fps, a.seconds >= 0 ? "--seconds " + num(a.seconds) : "simulation.duration_s");
       if (seconds < 0) seconds = scene.duration_s;
     } catch (const SceneError& e) {
       rethrow_for_vary(e, varies, a.vary);
@@ -245,7 +251,9 @@ Runner add_compare(CLI::App& app) {
         if (varies[i].key == varies[j].key) throw SceneError("--vary " + a->vary[i] + ": " + varies[i].key + " varies twice");
     const std::vector<compare::Variant> variants = compare::variants(a->set, varies);
     const double seconds = check_variants(*a, varies, variants);
-    parse_size(a->size);
+    const auto [width, height] = parse_size(a->size);
+    check_frame_memory(width, height, a->samples, "--size " + a->size);
+    if (!a->plan) check_gl_options(*render::make_gl_context(render::parse_gl_backend(a->gl)), width, height, a->samples);
     if (a->plan && a->keep.empty())
       throw SceneError("--plan needs --keep-frames DIR: the folder the variants' commands write their frames to");
 
@@ -271,8 +279,10 @@ Runner add_compare(CLI::App& app) {
       make_parent("-o", a->out);
       make_parent("--gif", a->gif);
     }
+    std::unique_ptr<OutputFolder> keep;
     if (!a->keep.empty()) {
-      prepare_output_folder("--keep-frames", a->keep, a->force);
+      keep = std::make_unique<OutputFolder>("--keep-frames", a->keep, a->force);
+      keep->keep();
       root = fs::absolute(a->keep).string();
     } else {
       const fs::path parent = fs::absolute(a->out).parent_path();

@@ -68,8 +68,5 @@ GlLimitsSeen check_gl_options(const render::GlContext& ctx, int width, int heigh
 // "1280x720" -> {1280, 720}; throws SceneError naming --size.
 std::pair<int, int> parse_size(const std::string& s);
 
-// Makes the output folder `dir` (given as `option`), refusing one that is not
-// empty unless `force`; throws SceneError naming the option.
-void prepare_output_folder(const std::string& option, const std::string& dir, bool force);
 
 }  // namespace swish::cli

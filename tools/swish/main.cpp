@@ -135,16 +135,6 @@ std::pair<int, int> parse_size(const std::string& s) {
   throw SceneError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x720");
 }
 
-void prepare_output_folder(const std::string& option, const std::string& dir, bool force) {
-  namespace fs = std::filesystem;
-  if (fs::exists(dir)) {
-    if (!fs::is_directory(dir)) throw SceneError(option + " " + dir + ": exists and is not a folder");
-    if (!fs::is_empty(dir) && !force)
-      throw SceneError(option + " " + dir + ": the folder is not empty (use --force to write into it)");
-  } else {
-    fs::create_directories(dir);
-  }
-}
 
 void SceneArgs::apply() const {
   if (threads > 0) swish::set_thread_count(threads);

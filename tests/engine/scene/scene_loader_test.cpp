@@ -116,5 +116,37 @@ TEST(SceneLoader, SetOverridesAnyValueAndIsValidated) {
   EXPECT_NE(error_of(kMinimal, {"simulation.dt_s.x=1"}).find("is a value, not a table"), std::string::npos);
 }
 
+// A float key holds integers exactly up to 2^53; past that the loader says
+// so instead of reading 0 (toml++ gives no double for them).
+TEST(SceneLoader, IntegersBeyondADoublesPrecisionAreRefused) {
+  EXPECT_NE(error_of(kMinimal, {"world.ground_y_m=9007199254740993"}).find("no exact floating-point value"),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"world.gravity_m_s2=[0, -9007199254740995, 0]"}).find("world.gravity_m_s2"),
+            std::string::npos);
+  EXPECT_EQ(load_scene_text(kMinimal, "scene.toml", {"world.ground_y_m=-9007199254740992"}).model.ground_y_m,
+            -9007199254740992.0);
+}
+
+// The message states the bound the value broke, including the cap on every
+// number.
+TEST(SceneLoader, RangeMessagesStateTheRealLimit) {
+  EXPECT_NE(error_of(kMinimal, {"world.epsilon_m=1e301"}).find("must be at most 1e+300, got 1e+301"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"world.ground_y_m=-1e305"}).find("must be at least -1e+300"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"world.epsilon_m=-1"}).find("must be at least 0, got -1"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"net.particle_mass_kg=0"}).find("must be positive, got 0"), std::string::npos);
+}
+
+// An error in a value a --set gave names that --set, also when the --set
+// gave a table or an array of tables holding it; a --set of a whole table
+// that the file has is refused.
+TEST(SceneLoader, SetErrorsNameTheSet) {
+  const std::string e = error_of(kMinimal, {"throws=[{time_s=-1, position_m=[0, 1, 0]}]"});
+  EXPECT_EQ(e.rfind("--set throws=[{time_s=-1, position_m=[0, 1, 0]}]: throws.0.time_s", 0), 0u) << e;
+  EXPECT_NE(error_of(kMinimal, {"simulation={ dt_s = -1 }"}).find("would replace the whole [simulation] table"),
+            std::string::npos);
+  const std::string c = error_of(kMinimal, {"camera={ fov_deg = 500 }"});
+  EXPECT_EQ(c.rfind("--set camera={ fov_deg = 500 }: camera.fov_deg", 0), 0u) << c;
+}
+
 }  // namespace
 }  // namespace swish
