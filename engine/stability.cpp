@@ -1,5 +1,7 @@
 #include "stability.hpp"
 
+#include "limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -60,6 +62,7 @@ double top_eigen(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, Eigen::M
   Eigen::Matrix3Xd y;
   double lambda = 0.0;
   for (int it = 0; it < 300; ++it) {
+    honour_stop_request();  // 300 passes over a big net take a while
     apply_scaled(m, coef, at, at != nullptr, x, y);
     lambda = x.cwiseProduct(y).sum();
     const double norm = y.norm();
