@@ -31,7 +31,7 @@ add_test(NAME hard_cases.readme_table
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/hard_cases_table.sh ${HARD_CASES_DIR} ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_cases)
 
-add_executable(swish_render_tests render/renderer_test.cpp render/view_test.cpp)
+add_executable(swish_render_tests render/renderer_test.cpp render/view_test.cpp render/text_io_test.cpp)
 target_link_libraries(swish_render_tests PRIVATE swish_render GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)

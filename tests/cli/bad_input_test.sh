@@ -139,6 +139,10 @@ numbers)
   says "from 0 to 1"
   run 2 "accuracy --seconds inf" -- "$swish" accuracy "$basket" --seconds inf -o "$tmp/a"
   absent "$tmp/a"
+  for dt in nan inf:1e-3 1e-3:nan 2 "1e-3,inf" 1e-1:1e-200; do
+    run 2 "accuracy --dt $dt" -- "$swish" accuracy "$basket" --dt "$dt" -o "$tmp/a"
+    says "--dt $dt"; absent "$tmp/a"
+  done
   run 2 "compare --seconds nan" -- "$swish" compare "$basket" --vary thrower.seed=1,2 --seconds nan -o "$tmp/c.mp4"
   run 2 "--threads 100000" -- "$swish" simulate "$basket" --threads 100000
   ;;

@@ -147,8 +147,9 @@ std::vector<double> parse_dts(const std::string& text) {
     const auto colon = text.find(':');
     if (colon != std::string::npos) {
       const double hi = std::stod(text.substr(0, colon)), lo = std::stod(text.substr(colon + 1));
-      if (!(hi > 0 && lo > 0 && lo <= hi)) throw std::invalid_argument("range");
-      for (int k = 0;; ++k) {
+      // Finite steps of at most 1 s (as simulation.dt_s), at most 100 of them.
+      if (!(hi > 0 && lo > 0 && lo <= hi && hi <= 1.0 && std::isfinite(lo))) throw std::invalid_argument("range");
+      for (int k = 0; k <= 100; ++k) {
         const double dt = hi * std::pow(10.0, -0.5 * k);
         if (dt < lo * (1 - 1e-9)) break;
         out.push_back(dt);
@@ -159,14 +160,16 @@ std::vector<double> parse_dts(const std::string& text) {
       while (std::getline(in, part, ',')) {
         std::size_t used = 0;
         const double dt = std::stod(part, &used);
-        if (used != part.size() || !(dt > 0)) throw std::invalid_argument("value");
+        if (used != part.size() || !(dt > 0 && dt <= 1.0)) throw std::invalid_argument("value");
         out.push_back(dt);
       }
     }
   } catch (const std::logic_error&) {
-    throw std::invalid_argument("--dt " + text + ": expected steps like 0.01,0.001 or a range 1e-2:1e-5 (half-decades)");
+    throw std::invalid_argument("--dt " + text +
+                                ": expected steps from 1 s down, like 0.01,0.001 or a range 1e-2:1e-5 (half-decades)");
   }
   if (out.empty()) throw std::invalid_argument("--dt " + text + ": no steps");
+  if (out.size() > 100) throw std::invalid_argument("--dt " + text + ": more than 100 steps");
   return out;
 }
 

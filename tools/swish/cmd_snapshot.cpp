@@ -106,7 +106,7 @@ Runner add_snapshot(CLI::App& app) {
   cmd->add_option("--baseline", a->baseline, "Folder of baseline frames (frame_00015.png, alternatives frame_00015_1.png, ...)")
       ->required();
   cmd->add_option("--frames", a->frames, "Frames to check, e.g. 0,15,40:45")->default_val("0");
-  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT")->default_val("320x180");
+  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and within the memory budget")->default_val("320x180");
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
   cmd->add_flag("--update", a->update, "Rewrite the baselines (also SWISH_UPDATE_SNAPSHOTS=1)");
   cmd->add_option("--report", a->report, "Where failed frames' expected | actual | difference images go (default: BASELINE.report)");

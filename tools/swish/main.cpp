@@ -207,7 +207,9 @@ int main(int argc, char** argv) {
   app.name("swish");
   app.require_subcommand(1);
   app.set_version_flag("--version", "swish 0.1.0");
-  app.footer("Exit status: 0 ok, 1 stopped by the stability monitor, 2 bad input, 3 other failure, 4 snapshots differ, 130 interrupted.");
+  app.footer(
+      "Exit status: 0 ok, 1 stopped by the stability monitor, 2 bad input (nothing written), 3 other failure, "
+      "4 snapshots differ, 130 interrupted, 143 terminated.");
   std::map<CLI::App*, Runner> runners;
   auto add = [&](Runner (*f)(CLI::App&)) {
     Runner r = f(app);
