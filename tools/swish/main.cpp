@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "gl_api.hpp"
 #include "limits.hpp"
+#include "nearest.hpp"
 #include "stop_signals.hpp"
 #include "parallel.hpp"
 #include "scene_error.hpp"
@@ -145,33 +146,6 @@ void SceneArgs::apply() const {
 
 namespace {
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// The nearest of `known` to `word`, or "" when none is near.
-std::string nearest(const std::string& word, const std::vector<std::string>& known) {
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const std::string& k : known)
-    if (const std::size_t d = edit_distance(word, k); d < best_d) {
-      best_d = d;
-      best = k;
-    }
-  return best;
-}
-
 // CLI11's complaint as one line, with the nearest option of the subcommand
 // when it names one it does not know.
 std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e) {
@@ -225,7 +199,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (const CLI::App* s : app.get_subcommands({})) names.push_back(s->get_name());
   if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-    const std::string near = nearest(argv[1], names);
+    const std::string near = swish::nearest(argv[1], names);
     std::cerr << "swish: unknown subcommand \"" << argv[1] << "\""
               << (near.empty() ? "" : "; did you mean \"" + near + "\"?") << " (see swish --help)\n";
     return kExitBadInput;
