@@ -99,8 +99,6 @@ void read_net(TableReader& root, Scene& scene) {
     else n.points = {int(pts[0]), 1, int(pts[1])};
   } else if (dims == 2) {
     t->fail("points", "a flat net needs points = [nx, nz]");
-  } else {
-    t->numbers("points", {}, 3, 3, Range{2.0, 4096.0});
   }
   if (n.shape == NetShape::kBox) {
     n.faces = t->strings("faces", n.faces, face_names());

@@ -165,6 +165,9 @@ std::string TableReader::text(const std::string& key, const std::string& def) {
 std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
                                          std::size_t max_n, Range range) {
   const toml::node* n = get(key);
+  const std::string count_needed = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
+  // A default of the wrong length means the key has none: it is required.
+  if (!n && def.size() < min_n) fail(key, "is needed: an array of " + count_needed + " numbers");
   if (!n) return def;
   const toml::array* a = n->as_array();
   const std::string count = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);

@@ -148,5 +148,12 @@ TEST(SceneLoader, SetErrorsNameTheSet) {
   EXPECT_EQ(c.rfind("--set camera={ fov_deg = 500 }: camera.fov_deg", 0), 0u) << c;
 }
 
+// A key with no default is required: a tie without its knots is an error at
+// the tie (the fuzzer found it read an empty array).
+TEST(SceneLoader, RequiredArraysAreNamed) {
+  const std::string e = error_of(std::string(kMinimal) + "[[net.ties]]\nkind = \"shear\"\n");
+  EXPECT_NE(e.find("net.ties.0.knots: is needed"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace swish
