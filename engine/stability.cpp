@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
 #include <limits>
 #include <sstream>
 
@@ -45,17 +48,66 @@ void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool ta
   }
 }
 
-// Largest eigenvalue of M^-1/2 S M^-1/2 by power iteration from a fixed
-// pseudo-random start (rich in the high, alternating modes), and its vector.
+// The largest eigenvalue of one knot's own 3 x 3 diagonal block of
+// M^-1/2 S M^-1/2 (the same blocks apply_scaled sums), over all free knots,
+// and its vector (unit, at that knot). A Rayleigh quotient, so a lower bound
+// on the top eigenvalue that no start vector can miss: a net whose only
+// mode is one knot on one spring is found here exactly.
 template <typename Coef>
-double top_eigen(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, Eigen::Matrix3Xd& x) {
+double top_local_block(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, Eigen::Matrix3Xd& x) {
   const Eigen::Index n = static_cast<Eigen::Index>(m.n_particles());
-  x.resize(3, n);
+  std::vector<Eigen::Matrix3d> block(static_cast<std::size_t>(n), Eigen::Matrix3d::Zero());
+  const Eigen::Matrix3Xd& pos = at != nullptr ? *at : m.rest_position_m;
+  for (int k = 0; k < kSpringKinds; ++k) {
+    const SpringSet& set = m.springs[k];
+    const double c = coef(set);
+    if (c == 0.0) continue;
+    for (std::size_t s = 0; s < set.size(); ++s) {
+      const Eigen::Index i = set.i[s], j = set.j[s];
+      Eigen::Vector3d u = pos.col(i) - pos.col(j);
+      const double l = u.norm();
+      if (l == 0.0) continue;
+      u /= l;
+      const double t = tangent ? std::max(0.0, 1.0 - set.rest_m[s] / l) : 0.0;
+      const Eigen::Matrix3d b = c * ((1.0 - t) * u * u.transpose() + t * Eigen::Matrix3d::Identity());
+      block[static_cast<std::size_t>(i)] += m.inv_mass[i] * b;
+      block[static_cast<std::size_t>(j)] += m.inv_mass[j] * b;
+    }
+  }
+  double best = 0.0;
+  Eigen::Index at_knot = -1;
+  Eigen::Vector3d dir = Eigen::Vector3d::Zero();
+  for (Eigen::Index p = 0; p < n; ++p) {
+    if (m.inv_mass[p] == 0.0) continue;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(block[static_cast<std::size_t>(p)]);
+    if (eig.eigenvalues()(2) > best) {
+      best = eig.eigenvalues()(2);
+      at_knot = p;
+      dir = eig.eigenvectors().col(2);
+    }
+  }
+  x.setZero(3, n);
+  if (at_knot >= 0) x.col(at_knot) = dir;
+  return best;
+}
+
+// Largest eigenvalue of M^-1/2 S M^-1/2 and its vector: power iteration from
+// the stiffest knot's own mode plus seeded noise of unequal magnitudes on
+// every free knot (so that no mode is left out by symmetry, as a start of
+// +-1 entries left out a spring at 45 degrees), never below the top local
+// block's eigenvalue.
+template <typename Coef>
+double top_eigen(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, Eigen::Matrix3Xd& x) {
+  const Eigen::Index n = static_cast<Eigen::Index>(m.n_particles());
+  Eigen::Matrix3Xd local;
+  const double local_top = top_local_block(m, coef, at, tangent, local);
+  x = local;
   std::uint32_t h = 12345u;
   for (Eigen::Index p = 0; p < n; ++p)
     for (int a = 0; a < 3; ++a) {
       h = h * 1664525u + 1013904223u;
-      x(a, p) = m.inv_mass[p] == 0.0 ? 0.0 : ((h >> 16) & 1 ? 1.0 : -1.0);
+      const double u = static_cast<double>(h >> 8) / static_cast<double>(1u << 24);  // [0, 1)
+      if (m.inv_mass[p] != 0.0) x(a, p) += (h & 1 ? 1.0 : -1.0) * (0.25 + u) / std::sqrt(static_cast<double>(n));
     }
   if (x.squaredNorm() == 0.0) return 0.0;
   x.normalize();
@@ -63,18 +115,22 @@ double top_eigen(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, Eigen::M
   double lambda = 0.0;
   for (int it = 0; it < 300; ++it) {
     honour_stop_request();  // 300 passes over a big net take a while
-    apply_scaled(m, coef, at, at != nullptr, x, y);
+    apply_scaled(m, coef, at, tangent, x, y);
     lambda = x.cwiseProduct(y).sum();
     const double norm = y.norm();
-    if (norm == 0.0) return 0.0;
+    if (norm == 0.0) break;
     x = y / norm;
+  }
+  if (local_top > lambda) {
+    x = local;
+    return local_top;
   }
   return lambda;
 }
 
-double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd* at, const Eigen::Matrix3Xd& x) {
+double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd* at, const Eigen::Matrix3Xd& x, bool tangent = false) {
   Eigen::Matrix3Xd y;
-  apply_scaled(m, coef, at, false, x, y);
+  apply_scaled(m, coef, at, tangent, x, y);
   return x.cwiseProduct(y).sum();
 }
 
@@ -107,7 +163,7 @@ double max_stable_dt(Integrator integ, const StabilityEstimate& e, double drag_r
       const double w2 = e.omega2_max * std::pow(10.0, -k / 20.0);
       if (!mode_stable(integ, h, w2, e.gamma_max * w2 / e.omega2_max + drag_rate)) return false;
     }
-    return true;
+    return e.gamma_top == 0.0 || mode_stable(integ, h, e.omega2_at_gamma_top, e.gamma_top + drag_rate);
   };
   if (e.omega2_max == 0.0 && e.gamma_max + drag_rate == 0.0) return std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = 0.0;
@@ -149,10 +205,15 @@ StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
     }
   Eigen::Matrix3Xd mode;
   if (e.max_stiffness_n_m > 0.0) {
-    e.omega2_max = top_eigen(m, ks, at, mode);
+    e.omega2_max = top_eigen(m, ks, at, at != nullptr, mode);
     e.gamma_max = rayleigh(m, kd, at, mode);
+    if (e.max_damper_n_s_m > 0.0) {
+      Eigen::Matrix3Xd damping_mode;
+      e.gamma_top = top_eigen(m, kd, at, false, damping_mode);
+      e.omega2_at_gamma_top = rayleigh(m, ks, at, damping_mode, at != nullptr);
+    }
   } else if (e.max_damper_n_s_m > 0.0) {
-    e.gamma_max = top_eigen(m, kd, at, mode);
+    e.gamma_max = top_eigen(m, kd, at, false, mode);
   }
   const double drag = (m.has(Effect::kAirDrag) ? m.air_drag_n_s_m : 0.0) + (m.has(Effect::kWind) ? m.wind_drag_n_s_m : 0.0);
   const double drag_rate = max_mass > 0.0 ? drag / max_mass : 0.0;
@@ -176,6 +237,10 @@ StabilityEstimate probe_stability(const Model& model, double seconds, double eve
     if (e.omega2_max > worst.omega2_max) {
       worst.omega2_max = e.omega2_max;
       worst.gamma_max = e.gamma_max;
+    }
+    if (e.gamma_top > worst.gamma_top) {
+      worst.gamma_top = e.gamma_top;
+      worst.omega2_at_gamma_top = e.omega2_at_gamma_top;
     }
     for (int i = 0; i < kIntegratorCount; ++i) worst.max_dt_s[i] = std::min(worst.max_dt_s[i], e.max_dt_s[i]);
   };

@@ -52,7 +52,11 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
                     << num(scene.duration_s) << " s by default\n";
   row("stable dt") << "from the stiffest mode (at rest, and over the probe run unless --probe 0): omega " << num(std::sqrt(est.omega2_max)) << " rad/s, damping "
                    << num(est.gamma_max) << " 1/s (ks " << num(est.max_stiffness_n_m) << " N/m, kd "
-                   << num(est.max_damper_n_s_m) << " N s/m, lightest particle " << num(est.min_mass_kg) << " kg)\n";
+                   << num(est.max_damper_n_s_m) << " N s/m, lightest particle " << num(est.min_mass_kg) << " kg)"
+                   << (est.gamma_top > 0.0 ? "; the dampers' fastest mode " + num(est.gamma_top) + " 1/s at omega " +
+                                                 num(std::sqrt(std::max(0.0, est.omega2_at_gamma_top))) + " rad/s"
+                                           : std::string())
+                   << "\n";
   for (int i = 0; i < kIntegratorCount; ++i) {
     const double d = est.max_dt_s[i];
     row("") << "  " << std::setw(18) << integrator_name(static_cast<Integrator>(i))
