@@ -109,7 +109,9 @@ Runner add_render(CLI::App& app) {
   cmd->add_option("--summary", a->summary,
                   "Write a JSON summary of the run to this file: frames written, steps, simulated and wall time, "
                   "how it ended (ok, unstable with the monitor's message, interrupted), final energy");
-  cmd->add_flag("--force", a->force, "Write into a folder that is not empty");
+  cmd->add_flag("--force", a->force,
+                "Replace the earlier run in a folder that is not empty (its frames are removed once every input is "
+                "checked, so the folder holds this run alone)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   return [a]() {
     a->apply();
