@@ -1,32 +1,29 @@
 #include "stability.hpp"
 
-#include "limits.hpp"
-
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <vector>
-
-#include <Eigen/Eigenvalues>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "energy.hpp"
+#include "limits.hpp"
 #include "simulation.hpp"
 
 namespace swish {
 
 namespace {
 
-// y = M^-1/2 S M^-1/2 x for S = sum over springs of coef(kind) times the
-// spring's block in the Laplacian pattern; pinned particles left out. At rest
-// (at == nullptr) the block is u u^T along the rest direction. At a state,
-// stiffness blocks are the tangent u u^T + t (I - u u^T), t = max(0, 1 - L0/l),
-// so a taut net's sideways stiffness counts; damper blocks stay u u^T.
-template <typename Coef>
-void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, const Eigen::Matrix3Xd& x,
-                  Eigen::Matrix3Xd& y) {
-  y.setZero(3, x.cols());
+// Calls visit(i, j, c, u, t) for every spring whose kind has coef c != 0:
+// its ends, its unit direction u and its tangent factor t. At rest
+// (at == nullptr) u is the rest direction and t = 0. At a state, with
+// `tangent`, t = max(0, 1 - L0/l), so that a stiffness block is
+// u u^T + t (I - u u^T) and a taut net's sideways stiffness counts; damper
+// blocks stay u u^T (tangent false).
+template <typename Coef, typename Visit>
+void for_each_spring_block(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, Visit visit) {
   const Eigen::Matrix3Xd& pos = at != nullptr ? *at : m.rest_position_m;
   for (int k = 0; k < kSpringKinds; ++k) {
     const SpringSet& set = m.springs[k];
@@ -39,13 +36,25 @@ void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool ta
       if (l == 0.0) continue;
       u /= l;
       const double t = tangent ? std::max(0.0, 1.0 - set.rest_m[n] / l) : 0.0;
-      const double si = std::sqrt(m.inv_mass[i]), sj = std::sqrt(m.inv_mass[j]);
-      const Eigen::Vector3d d = si * x.col(i) - sj * x.col(j);
-      const Eigen::Vector3d f = c * ((1.0 - t) * u.dot(d) * u + t * d);
-      y.col(i) += si * f;
-      y.col(j) -= sj * f;
+      visit(i, j, c, u, t);
     }
   }
+}
+
+// y = M^-1/2 S M^-1/2 x for S = sum over springs of coef(kind) times the
+// spring's block in the Laplacian pattern; pinned particles left out.
+template <typename Coef>
+void apply_scaled(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, const Eigen::Matrix3Xd& x,
+                  Eigen::Matrix3Xd& y) {
+  y.setZero(3, x.cols());
+  for_each_spring_block(m, coef, at, tangent,
+                        [&](Eigen::Index i, Eigen::Index j, double c, const Eigen::Vector3d& u, double t) {
+                          const double si = std::sqrt(m.inv_mass[i]), sj = std::sqrt(m.inv_mass[j]);
+                          const Eigen::Vector3d d = si * x.col(i) - sj * x.col(j);
+                          const Eigen::Vector3d f = c * ((1.0 - t) * u.dot(d) * u + t * d);
+                          y.col(i) += si * f;
+                          y.col(j) -= sj * f;
+                        });
 }
 
 // The largest eigenvalue of one knot's own 3 x 3 diagonal block of
@@ -57,23 +66,13 @@ template <typename Coef>
 double top_local_block(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, Eigen::Matrix3Xd& x) {
   const Eigen::Index n = static_cast<Eigen::Index>(m.n_particles());
   std::vector<Eigen::Matrix3d> block(static_cast<std::size_t>(n), Eigen::Matrix3d::Zero());
-  const Eigen::Matrix3Xd& pos = at != nullptr ? *at : m.rest_position_m;
-  for (int k = 0; k < kSpringKinds; ++k) {
-    const SpringSet& set = m.springs[k];
-    const double c = coef(set);
-    if (c == 0.0) continue;
-    for (std::size_t s = 0; s < set.size(); ++s) {
-      const Eigen::Index i = set.i[s], j = set.j[s];
-      Eigen::Vector3d u = pos.col(i) - pos.col(j);
-      const double l = u.norm();
-      if (l == 0.0) continue;
-      u /= l;
-      const double t = tangent ? std::max(0.0, 1.0 - set.rest_m[s] / l) : 0.0;
-      const Eigen::Matrix3d b = c * ((1.0 - t) * u * u.transpose() + t * Eigen::Matrix3d::Identity());
-      block[static_cast<std::size_t>(i)] += m.inv_mass[i] * b;
-      block[static_cast<std::size_t>(j)] += m.inv_mass[j] * b;
-    }
-  }
+  for_each_spring_block(m, coef, at, tangent,
+                        [&](Eigen::Index i, Eigen::Index j, double c, const Eigen::Vector3d& u, double t) {
+                          const Eigen::Matrix3d b =
+                              c * ((1.0 - t) * u * u.transpose() + t * Eigen::Matrix3d::Identity());
+                          block[static_cast<std::size_t>(i)] += m.inv_mass[i] * b;
+                          block[static_cast<std::size_t>(j)] += m.inv_mass[j] * b;
+                        });
   double best = 0.0;
   Eigen::Index at_knot = -1;
   Eigen::Vector3d dir = Eigen::Vector3d::Zero();

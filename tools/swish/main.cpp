@@ -1,22 +1,21 @@
 // swish: an off-screen animation generator for mass-spring nets and balls.
 
-#include <filesystem>
-#include <iostream>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
-#include <map>
 #include <iomanip>
+#include <iostream>
+#include <map>
 #include <sstream>
 
 #include "commands.hpp"
 #include "gl_api.hpp"
 #include "limits.hpp"
 #include "nearest.hpp"
-#include "stop_signals.hpp"
 #include "parallel.hpp"
+#include "stop_signals.hpp"
 #include "scene_error.hpp"
 #include "stability.hpp"
 
