@@ -5,6 +5,7 @@ add_library(swish_engine STATIC
   net_builder.cpp
   derivative.cpp
   collisions.cpp
+  contact_response.cpp
   integrators.cpp
   implicit_euler.cpp
   energy.cpp
@@ -13,7 +14,8 @@ add_library(swish_engine STATIC
   stability.cpp
   simulation.cpp
   strain_limit.cpp
-  limits.cpp)
+  limits.cpp
+  net_passage.cpp)
 target_include_directories(swish_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags)
 

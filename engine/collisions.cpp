@@ -3,76 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact_response.hpp"
 #include "derivative.hpp"
 #include "energy.hpp"
+#include "geometry.hpp"
 
 namespace swish {
 
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-
 // Fraction of a ball's sinking into the net undone per step.
 constexpr double kSinkRecovery = 0.2;
-
-// The ball side of a contact: its index, and what it needs for impulses.
-struct BallBody {
-  Eigen::Index b;
-  double w;       // inverse mass, 1/kg
-  double radius;  // m
-  double inertia; // kg m^2
-};
 
 // Gravitational energy a body of `mass` gains when moved by `move`, J.
 double lift_energy(const Model& m, double mass, const Vec3& move) {
   return m.has(Effect::kGravity) ? -mass * m.gravity_m_s2.dot(move) : 0.0;
-}
-
-BallBody ball_body(const Model& m, Eigen::Index b) {
-  const Throw& t = m.throws[static_cast<std::size_t>(b)];
-  return {b, 1.0 / t.mass_kg, t.radius_m, ball_inertia(t.mass_kg, t.radius_m)};
-}
-
-// Normal impulse magnitude for a closing speed vn < 0 between bodies of total
-// inverse mass w_sum; speeds below the rest speed do not bounce.
-double normal_impulse(double vn, double w_sum, double restitution, double rest_speed) {
-  const double e = -vn < rest_speed ? 0.0 : restitution;
-  return -(1.0 + e) * vn / w_sum;
-}
-
-// Coulomb friction impulse at a ball's contact point, for ball_spin: it
-// removes as much of the sliding velocity `slide` (contact point relative to
-// the other body, tangential) as the normal impulse jn allows. `w_other` is the
-// other body's inverse mass at the contact. Returns the impulse on the ball.
-Vec3 friction_impulse(const BallBody& ball, const Vec3& slide, double w_other, double jn, double mu) {
-  const double speed = slide.norm();
-  if (speed <= 0.0) return Vec3::Zero();
-  // A tangential impulse J at the contact changes the slide by J (w + r^2/I + w_other).
-  const double k = ball.w + ball.radius * ball.radius / ball.inertia + w_other;
-  const double j = std::min(speed / k, mu * jn);
-  return (-j / speed) * slide;
-}
-
-void apply_ball_impulse(State& s, const BallBody& ball, const Vec3& n, const Vec3& impulse) {
-  s.bv.col(ball.b) += ball.w * impulse;
-  s.bw.col(ball.b) += ((-ball.radius * n).cross(impulse)) / ball.inertia;
-}
-
-// Rolling resistance: an angular impulse of up to `angular_impulse` (N m s)
-// against the ball's rolling spin (the part of w along the surface), never
-// reversing it. A net gives under a rolling ball; this is what that costs.
-void roll_against(State& s, const BallBody& ball, const Vec3& n, double angular_impulse) {
-  const Vec3 w = s.bw.col(ball.b);
-  const Vec3 rolling = w - w.dot(n) * n;
-  const double spin = rolling.norm();
-  if (spin <= 0.0) return;
-  const double dw = std::min(spin, angular_impulse / ball.inertia);
-  s.bw.col(ball.b) -= (dw / spin) * rolling;
-}
-
-Vec3 contact_slide(const State& s, const BallBody& ball, const Vec3& n, const Vec3& v_other) {
-  const Vec3 vc = s.bv.col(ball.b) + s.bw.col(ball.b).cross(-ball.radius * n) - v_other;
-  return vc - vc.dot(n) * n;
 }
 
 // Particles and the ground plane: reflect the approaching normal velocity with
@@ -162,13 +107,6 @@ void ball_ball(const Model& m, State& s, Profile& profile) {
   profile.count(Effect::kBallBall, nb * (nb - 1) / 2);
 }
 
-// Closest point on segment a-b to p, as the parameter s in [0, 1].
-double closest_on_segment(const Vec3& a, const Vec3& b, const Vec3& p) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  if (len2 <= 0.0) return 0.0;
-  return std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
-}
 
 void ball_frame(const Model& m, State& s, Profile& profile) {
   const bool spin = m.has(Effect::kBallSpin);
@@ -199,37 +137,6 @@ void ball_frame(const Model& m, State& s, Profile& profile) {
   profile.count(Effect::kBallFrame, s.bx.cols() * static_cast<Eigen::Index>(m.capsules.size()));
 }
 
-// Closest point of triangle abc to p, as barycentric weights (Ericson,
-// Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d closest_on_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    return {1 - v, v, 0};
-  }
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 / (d2 - d6);
-    return {1 - w, 0, w};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0, 1 - w, w};
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  const double v = vb * denom, w = vc * denom;
-  return {1 - v - w, v, w};
-}
 
 // One contact of a ball with the net point p = sum_k b_k x_k over n = 1 (a
 // knot), 2 (a string) or 3 (a cell) particles with weights b_k. The impulse on
@@ -340,10 +247,6 @@ double longest_string(const Model& m, CollisionBuffers& buf) {
   return buf.max_string_m;
 }
 
-// Distance from c to segment a-b.
-double segment_distance(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return (a + closest_on_segment(a, b, c) * (b - a) - c).norm();
-}
 
 // Continuous detection for each ball that moved far in the step: the first
 // sub-position of its path (knots interpolated alike) where it touches a

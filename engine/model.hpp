@@ -96,6 +96,9 @@ struct Model {
   // The net's cells as triangles (three particle indices each), for balls
   // that are smaller than the mesh: with cells on, the net is a surface.
   std::vector<std::array<std::int32_t, 3>> cells;
+  // The same triangles whether cells collide or not: the net's surface, for
+  // telling which side of it a ball is on (net_passage.hpp).
+  std::vector<std::array<std::int32_t, 3>> surface;
 
   // Static colliders.
   double ground_y_m = -1.0;        // ground plane y = ground_y_m, normal +y

@@ -39,3 +39,13 @@ add_executable(swish_render_bench bench/render_bench.cpp)
 target_link_libraries(swish_render_bench PRIVATE swish_render swish_flags)
 target_compile_definitions(swish_render_bench PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(swish_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The through-the-net sweep (issue 12): a library for CTest's sample and the
+# full grid's tool.
+add_library(swish_through_grid STATIC through/through_grid.cpp)
+target_include_directories(swish_through_grid PUBLIC through)
+target_link_libraries(swish_through_grid PUBLIC swish_engine PRIVATE swish_scene swish_flags)
+add_executable(swish_through through/main.cpp)
+target_link_libraries(swish_through PRIVATE swish_through_grid swish_flags)
+target_compile_definitions(swish_through PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(swish_through PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

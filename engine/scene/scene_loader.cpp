@@ -178,7 +178,8 @@ void read_net(TableReader& root, Scene& scene) {
   m.pinned = std::move(g.pinned);
   m.springs = std::move(g.springs);
   m.capsules = std::move(g.capsules);
-  if (cells) m.cells = std::move(g.cells);
+  m.surface = std::move(g.cells);
+  if (cells) m.cells = m.surface;
   m.finalize();
 }
 

@@ -1,0 +1,58 @@
+#include "contact_response.hpp"
+
+#include <algorithm>
+
+#include "derivative.hpp"
+
+namespace swish {
+
+using Vec3 = Eigen::Vector3d;
+
+BallBody ball_body(const Model& m, Eigen::Index b) {
+  const Throw& t = m.throws[static_cast<std::size_t>(b)];
+  return {b, 1.0 / t.mass_kg, t.radius_m, ball_inertia(t.mass_kg, t.radius_m)};
+}
+
+// Normal impulse magnitude for a closing speed vn < 0 between bodies of total
+// inverse mass w_sum; speeds below the rest speed do not bounce.
+double normal_impulse(double vn, double w_sum, double restitution, double rest_speed) {
+  const double e = -vn < rest_speed ? 0.0 : restitution;
+  return -(1.0 + e) * vn / w_sum;
+}
+
+// Coulomb friction impulse at a ball's contact point, for ball_spin: it
+// removes as much of the sliding velocity `slide` (contact point relative to
+// the other body, tangential) as the normal impulse jn allows. `w_other` is the
+// other body's inverse mass at the contact. Returns the impulse on the ball.
+Eigen::Vector3d friction_impulse(const BallBody& ball, const Vec3& slide, double w_other, double jn, double mu) {
+  const double speed = slide.norm();
+  if (speed <= 0.0) return Vec3::Zero();
+  // A tangential impulse J at the contact changes the slide by J (w + r^2/I + w_other).
+  const double k = ball.w + ball.radius * ball.radius / ball.inertia + w_other;
+  const double j = std::min(speed / k, mu * jn);
+  return (-j / speed) * slide;
+}
+
+void apply_ball_impulse(State& s, const BallBody& ball, const Vec3& n, const Vec3& impulse) {
+  s.bv.col(ball.b) += ball.w * impulse;
+  s.bw.col(ball.b) += ((-ball.radius * n).cross(impulse)) / ball.inertia;
+}
+
+// Rolling resistance: an angular impulse of up to `angular_impulse` (N m s)
+// against the ball's rolling spin (the part of w along the surface), never
+// reversing it. A net gives under a rolling ball; this is what that costs.
+void roll_against(State& s, const BallBody& ball, const Vec3& n, double angular_impulse) {
+  const Vec3 w = s.bw.col(ball.b);
+  const Vec3 rolling = w - w.dot(n) * n;
+  const double spin = rolling.norm();
+  if (spin <= 0.0) return;
+  const double dw = std::min(spin, angular_impulse / ball.inertia);
+  s.bw.col(ball.b) -= (dw / spin) * rolling;
+}
+
+Eigen::Vector3d contact_slide(const State& s, const BallBody& ball, const Vec3& n, const Vec3& v_other) {
+  const Vec3 vc = s.bv.col(ball.b) + s.bw.col(ball.b).cross(-ball.radius * n) - v_other;
+  return vc - vc.dot(n) * n;
+}
+
+}  // namespace swish

@@ -1,0 +1,39 @@
+#pragma once
+// Watches for balls passing through the net: the ball's centre crossing the
+// net's local surface (one of its cell triangles, knots as they move) between
+// two steps. A ball in contact keeps its centre a radius away from the
+// surface, so a crossing is never a legal outcome, whatever the net's shape
+// (a ball leaving a basket over its rim goes round the surface's border, not
+// through a cell).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model.hpp"
+#include "state.hpp"
+
+namespace swish {
+
+struct Passage {
+  Eigen::Index ball;
+  double t_s;          // the end of the step it happened in
+  std::int32_t cell;   // index into Model::surface
+};
+
+class PassageWatch {
+ public:
+  explicit PassageWatch(const Model& model) : model_(model) {}
+  // Call after every step (and once at the start); returns the passages
+  // found since the previous call.
+  const std::vector<Passage>& look(const State& s);
+  // Every passage seen so far.
+  const std::vector<Passage>& all() const { return all_; }
+
+ private:
+  const Model& model_;
+  Eigen::Matrix3Xd x0_, bx0_;
+  bool have_ = false;
+  std::vector<Passage> found_, all_;
+};
+
+}  // namespace swish

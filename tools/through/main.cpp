@@ -1,0 +1,60 @@
+// swish_through: the full through-the-net grid (tools/through/through_grid.hpp),
+// printed as a table of balls through per integrator and step. Exit status 1
+// when any ball went through.
+//
+//   swish_through [FLATNET.toml] [--every N] [--list]
+//
+// --every N runs one throw in N (the moving-net cases always); --list also
+// prints every case that let a ball through.
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+
+#include "through_grid.hpp"
+
+int main(int argc, char** argv) {
+  using namespace swish;
+  std::string path = SWISH_SOURCE_DIR "/tests/engine/data/flatnet.toml";
+  int every = 1;
+  bool list = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--every" && i + 1 < argc) every = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--list") list = true;
+    else if (a == "--help" || a == "-h") {
+      std::puts("usage: swish_through [FLATNET.toml] [--every N] [--list]");
+      return 0;
+    } else path = a;
+  }
+  struct Row {
+    int runs = 0, through = 0, diagnosed = 0, skipped = 0;
+    double seconds = 0.0;
+  };
+  std::map<std::pair<int, double>, Row> rows;
+  const auto cases = through::grid(every);
+  int done = 0;
+  for (const through::Case& c : cases) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const through::Result r = through::run(path, c);
+    Row& row = rows[{static_cast<int>(c.integrator), c.dt_s}];
+    row.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++row.runs;
+    row.through += r.through;
+    row.diagnosed += r.diagnosed;
+    row.skipped += r.skipped;
+    if (r.through && list) std::printf("THROUGH at t = %.3f s: %s\n", r.through_t_s, through::describe(c).c_str());
+    if (++done % 100 == 0) std::fprintf(stderr, "\r%d / %zu", done, cases.size());
+  }
+  std::fprintf(stderr, "\n");
+  std::printf("%-18s %8s %6s %8s %10s %10s %8s\n", "integrator", "dt_s", "runs", "through", "diagnosed", "unstable", "wall_s");
+  int through = 0;
+  for (const auto& [key, row] : rows) {
+    std::printf("%-18s %8.5f %6d %8d %10d %10d %8.1f\n", integrator_name(static_cast<Integrator>(key.first)), key.second,
+                row.runs, row.through, row.diagnosed, row.skipped, row.seconds);
+    through += row.through;
+  }
+  return through == 0 ? 0 : 1;
+}
