@@ -15,6 +15,7 @@ add_library(swish_engine STATIC
   simulation.cpp
   strain_limit.cpp
   limits.cpp
+  net_contacts.cpp
   net_passage.cpp)
 target_include_directories(swish_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags)

@@ -7,6 +7,7 @@
 #include "derivative.hpp"
 #include "energy.hpp"
 #include "geometry.hpp"
+#include "net_passage.hpp"
 
 namespace swish {
 
@@ -335,15 +336,74 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
   profile.count(Effect::kBallNet, tests);
 }
 
+// The last line of defence: a ball whose centre crossed one of the net's
+// cells in the step (contact failed to hold it: a step too large for the
+// net's motion, a pocket folding round the ball) is put back a radius off the
+// cell, on the side it came from, and its approach there taken out by a
+// momentum-conserving impulse with the cell's knots. Its lift counts as
+// energy put in; the rescue is counted in the profile.
+void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profile) {
+  if (!buf.have_start || !m.has(Effect::kBallNet) || m.cells.empty() || buf.bx0.cols() != s.bx.cols()) return;
+  for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
+    const BallBody ball = ball_body(m, b);
+    const Vec3 c0 = buf.bx0.col(b);
+    // Put back, then looked at again: in a pocket narrower than the ball the
+    // way back can cross another cell, so from the second round it goes
+    // only just off the cell it crossed (the contacts then push it out).
+    for (int round = 0; round < 8; ++round) {
+      const Vec3 c1 = s.bx.col(b);
+      double first = 2.0, side = 0.0;
+      Vec3 weights;
+      std::size_t cell = 0;
+      for (std::size_t q = 0; q < m.cells.size(); ++q) {
+        const auto& t = m.cells[q];
+        double u, sd;
+        Vec3 w;
+        if (centre_crossing(buf.x0.col(t[0]), buf.x0.col(t[1]), buf.x0.col(t[2]), s.x.col(t[0]), s.x.col(t[1]),
+                            s.x.col(t[2]), c0, c1, &u, &sd, &w) &&
+            u < first) {
+          first = u;
+          side = sd;
+          weights = w;
+          cell = q;
+        }
+      }
+      profile.count(Effect::kBallNet, static_cast<std::int64_t>(m.cells.size()));
+      if (first > 1.0) break;
+      const auto& t = m.cells[cell];
+      const Vec3 a = s.x.col(t[0]), bb = s.x.col(t[1]), e = s.x.col(t[2]);
+      const Vec3 area = (bb - a).cross(e - a);
+      const double len = area.norm();
+      if (!(len > 0.0)) break;
+      const Vec3 n = side * area / len;
+      const Vec3 p = weights[0] * a + weights[1] * bb + weights[2] * e;
+      const Vec3 to = p + (round == 0 ? ball.radius : 1e-3 * ball.radius) * n;
+      profile.projected_j += lift_energy(m, 1.0 / ball.w, to - c1);
+      s.bx.col(b) = to;
+      Vec3 vp = Vec3::Zero();
+      double w_point = 0.0, wk[3];
+      for (int k = 0; k < 3; ++k) {
+        vp += weights[k] * s.v.col(t[k]);
+        wk[k] = weights[k] * m.inv_mass[t[k]];
+        w_point += weights[k] * wk[k];
+      }
+      const double vn = (s.bv.col(b) - vp).dot(n);
+      if (vn < 0.0) {
+        const double j = -vn / (ball.w + w_point);
+        s.bv.col(b) += ball.w * j * n;
+        for (int k = 0; k < 3; ++k) s.v.col(t[k]) -= wk[k] * j * n;
+      }
+      ++profile.rescues;
+    }
+  }
+}
+
 }  // namespace
 
 void CollisionBuffers::remember(const Model& m, const State& s) {
-  // Only a ball fast enough to cover a quarter of its radius in the step
-  // (half of what the sweep needs) makes the copy worth it.
-  have_start = false;
-  if (!m.has(Effect::kBallNet) && !m.has(Effect::kBallFrame)) return;
-  for (Eigen::Index b = 0; b < s.bx.cols(); ++b)
-    have_start = have_start || s.bv.col(b).norm() * m.dt_s > 0.25 * m.throws[static_cast<std::size_t>(b)].radius_m;
+  // The sweep and the side check need where the step began: copied when a
+  // ball can meet the net or the frame.
+  have_start = s.bx.cols() > 0 && (m.has(Effect::kBallNet) || m.has(Effect::kBallFrame));
   if (!have_start) return;
   x0 = s.x;
   bx0 = s.bx;
@@ -357,7 +417,10 @@ void respond_to_collisions(const Model& m, State& s, CollisionBuffers& buf, Prof
   if (m.has(Effect::kBallGround)) ball_ground(m, s, profile);
   if (m.has(Effect::kBallBall)) ball_ball(m, s, profile);
   if (m.has(Effect::kBallFrame)) ball_frame(m, s, profile);
-  if (m.has(Effect::kBallNet)) ball_net(m, s, buf, profile);
+  if (m.has(Effect::kBallNet)) {
+    ball_net(m, s, buf, profile);
+    keep_sides(m, s, buf, profile);
+  }
 }
 
 }  // namespace swish

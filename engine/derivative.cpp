@@ -170,7 +170,8 @@ void ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& pro
 }  // namespace
 
 void gather_spring_values(const Model& m, const Eigen::Matrix3Xd& per_spring, Eigen::Matrix3Xd& per_particle) {
-  parallel_for(static_cast<std::size_t>(per_particle.cols()),
+  // Only the particles' columns: implicit Euler's vectors carry the balls after them.
+  parallel_for(m.n_particles(),
                [&](std::size_t b, std::size_t e) { gather_range(m, per_spring, per_particle, b, e); }, 1024);
 }
 

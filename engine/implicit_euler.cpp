@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "contact_response.hpp"
 #include "integrators.hpp"
 #include "parallel.hpp"
 
@@ -83,23 +84,79 @@ inline void apply_row(const Model& m, const IntegratorBuffers& b, double diag, s
   }
 }
 
-// y = A x for A = M + h c_drag I + sum_s A_s over (i,i), (j,j), -(i,j), -(j,i).
+// Fraction of a contact's sinking undone per step.
+constexpr double kSinkRecovery = 0.2;
+// A contact's row is kappa times its effective mass: stiff enough that the
+// ball's approach left after the solve is about a hundredth of what it was
+// (what is left the collision stage takes out), soft enough that the CG
+// needs tens of iterations more, not hundreds (kappa 1000: 3 times the
+// iterations of 100 on the long rest).
+constexpr double kContactStiffness = 100.0;
+// Solves per step at most, while the set of contacts that push changes.
+constexpr int kContactPasses = 3;
+// A contact let go is taken back when the new velocities close it faster
+// than its target by more than this.
+constexpr double kBreakTolerance_m_s = 1e-4;
+
+// J_c x = n . (x_ball - sum_k w_k x_k) for contact c, column o of x read by read(o, out).
+template <typename Read>
+inline double contact_j(const IntegratorBuffers& b, std::size_t c, std::size_t np, Read read) {
+  const NetContact& ct = b.contacts[c];
+  const double n0 = ct.normal.x(), n1 = ct.normal.y(), n2 = ct.normal.z();
+  double x[3];
+  read(np + static_cast<std::size_t>(ct.ball), x);
+  double s = n0 * x[0] + n1 * x[1] + n2 * x[2];
+  for (int k = 0; k < ct.n; ++k) {
+    read(static_cast<std::size_t>(ct.knot[static_cast<std::size_t>(k)]), x);
+    s -= ct.w[static_cast<std::size_t>(k)] * (n0 * x[0] + n1 * x[1] + n2 * x[2]);
+  }
+  return s;
+}
+
+// Adds row p's share of sum_c C_c J_c^T s_c (s_c = J_c x, given per contact).
+inline void add_contact_rows(const IntegratorBuffers& b, std::size_t p, const double* s_of, double* y) {
+  for (auto e = static_cast<std::size_t>(b.contact_start[p]); e < static_cast<std::size_t>(b.contact_start[p + 1]); ++e) {
+    const auto [c, k] = b.contact_entry[e];
+    if (!b.contact_on[static_cast<std::size_t>(c)]) continue;
+    const NetContact& ct = b.contacts[static_cast<std::size_t>(c)];
+    const double coef = b.contact_c[static_cast<std::size_t>(c)] * s_of[c] *
+                        (k < 0 ? 1.0 : -ct.w[static_cast<std::size_t>(k)]);
+    y[0] += coef * ct.normal.x();
+    y[1] += coef * ct.normal.y();
+    y[2] += coef * ct.normal.z();
+  }
+}
+
+inline auto column_reader(const double* X) {
+  return [X](std::size_t o, double* xo) {
+    xo[0] = X[3 * o];
+    xo[1] = X[3 * o + 1];
+    xo[2] = X[3 * o + 2];
+  };
+}
+
+double ball_diag(const Model& m, std::size_t ball, double drag) { return m.throws[ball].mass_kg + drag; }
+
+// y = A x for A = M + h c_drag I + sum_s A_s over (i,i), (j,j), -(i,j), -(j,i)
+// on the knots, (m_b + h c_drag) I on the balls, plus the contacts' rows.
 // Pinned rows are left to the filter.
-void apply_system(const Model& m, const IntegratorBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
+void apply_system(const Model& m, IntegratorBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
                   Eigen::Matrix3Xd& y) {
   y.resize(3, x.cols());
   const double* X = x.data();
   double* out = y.data();
-  parallel_for(static_cast<std::size_t>(x.cols()), [&](std::size_t begin, std::size_t end) {
+  const auto np = static_cast<std::size_t>(m.n_particles());
+  parallel_for(np, [&](std::size_t begin, std::size_t end) {
     for (std::size_t p = begin; p < end; ++p)
-      apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + diag_drag, p, X + 3 * p,
-                [X](std::size_t o, double* xo) {
-                  xo[0] = X[3 * o];
-                  xo[1] = X[3 * o + 1];
-                  xo[2] = X[3 * o + 2];
-                },
-                out + 3 * p);
+      apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + diag_drag, p, X + 3 * p, column_reader(X), out + 3 * p);
   }, 1024);
+  for (auto p = np; p < static_cast<std::size_t>(x.cols()); ++p)
+    for (int c = 0; c < 3; ++c) out[3 * p + c] = ball_diag(m, p - np, diag_drag) * X[3 * p + c];
+  if (b.contacts.empty()) return;
+  std::vector<double>& sv = b.contact_s;
+  sv.resize(b.contacts.size());
+  for (std::size_t c = 0; c < b.contacts.size(); ++c) sv[c] = contact_j(b, c, np, column_reader(X));
+  for (std::size_t p = 0; p < static_cast<std::size_t>(x.cols()); ++p) add_contact_rows(b, p, sv.data(), out + 3 * p);
 }
 
 // z = P r for one particle's symmetric 3 x 3 block (xx, yy, zz, xy, xz, yz).
@@ -115,11 +172,36 @@ void precondition(const IntegratorBuffers& b, const Eigen::Matrix3Xd& r, Eigen::
   }, 2048);
 }
 
-// Block-Jacobi: per particle the inverse of its 3 x 3 diagonal block of A,
-// gathered over its springs (symmetric, so six numbers each way).
-void build_preconditioner(const Model& m, IntegratorBuffers& b, double diag_drag) {
+// The inverse of a symmetric positive definite 3 x 3 block, by cofactors.
+std::array<double, 6> invert_block(double xx, double yy, double zz, double xy, double xz, double yz) {
+  const double c00 = yy * zz - yz * yz, c01 = xz * yz - xy * zz, c02 = xy * yz - xz * yy;
+  const double inv_det = 1.0 / (xx * c00 + xy * c01 + xz * c02);
+  return {c00 * inv_det, (xx * zz - xz * xz) * inv_det, (xx * yy - xy * xy) * inv_det,
+          c01 * inv_det, c02 * inv_det, (xy * xz - xx * yz) * inv_det};
+}
+
+// Block-Jacobi: per particle (and ball) the inverse of its 3 x 3 diagonal
+// block of A, gathered over its springs and contacts (symmetric, so six
+// numbers each way).
+void build_preconditioner(const Model& m, IntegratorBuffers& b, double diag_drag, std::size_t n_all) {
   const auto np = static_cast<std::size_t>(m.n_particles());
-  b.precond.resize(np);
+  b.precond.resize(n_all);
+  auto add_contacts = [&](std::size_t p, double* a) {
+    for (auto e = static_cast<std::size_t>(b.contact_start[p]); e < static_cast<std::size_t>(b.contact_start[p + 1]); ++e) {
+      const auto [c, k] = b.contact_entry[e];
+      if (!b.contact_on[static_cast<std::size_t>(c)]) continue;
+      const NetContact& ct = b.contacts[static_cast<std::size_t>(c)];
+      const double w = k < 0 ? 1.0 : ct.w[static_cast<std::size_t>(k)];
+      const double g = b.contact_c[static_cast<std::size_t>(c)] * w * w;
+      const Eigen::Vector3d& n = ct.normal;
+      a[0] += g * n.x() * n.x();
+      a[1] += g * n.y() * n.y();
+      a[2] += g * n.z() * n.z();
+      a[3] += g * n.x() * n.y();
+      a[4] += g * n.x() * n.z();
+      a[5] += g * n.y() * n.z();
+    }
+  };
   parallel_for(np, [&](std::size_t begin, std::size_t end) {
     for (std::size_t p = begin; p < end; ++p) {
       const auto pi = static_cast<Eigen::Index>(p);
@@ -128,167 +210,148 @@ void build_preconditioner(const Model& m, IntegratorBuffers& b, double diag_drag
         continue;
       }
       const double d = m.mass_kg[pi] + diag_drag;
-      double xx = d, yy = d, zz = d, xy = 0.0, xz = 0.0, yz = 0.0;
+      double a[6] = {d, d, d, 0.0, 0.0, 0.0};
       for (auto e = static_cast<std::size_t>(m.adjacency_start[p]); e < static_cast<std::size_t>(m.adjacency_start[p + 1]); ++e) {
-        const SpringBlock& a = b.adj_block[e];
-        const double u0 = a.u[0], u1 = a.u[1], u2 = a.u[2], al = a.alpha, be = a.beta;
-        xx += al * u0 * u0 + be;
-        yy += al * u1 * u1 + be;
-        zz += al * u2 * u2 + be;
-        xy += al * u0 * u1;
-        xz += al * u0 * u2;
-        yz += al * u1 * u2;
+        const SpringBlock& s = b.adj_block[e];
+        const double u0 = s.u[0], u1 = s.u[1], u2 = s.u[2], al = s.alpha, be = s.beta;
+        a[0] += al * u0 * u0 + be;
+        a[1] += al * u1 * u1 + be;
+        a[2] += al * u2 * u2 + be;
+        a[3] += al * u0 * u1;
+        a[4] += al * u0 * u2;
+        a[5] += al * u1 * u2;
       }
-      // The inverse by cofactors; the block is positive definite (mass on the diagonal).
-      const double c00 = yy * zz - yz * yz, c01 = xz * yz - xy * zz, c02 = xy * yz - xz * yy;
-      const double inv_det = 1.0 / (xx * c00 + xy * c01 + xz * c02);
-      b.precond[p] = {c00 * inv_det, (xx * zz - xz * xz) * inv_det, (xx * yy - xy * xy) * inv_det,
-                      c01 * inv_det, c02 * inv_det, (xy * xz - xx * yz) * inv_det};
+      add_contacts(p, a);
+      b.precond[p] = invert_block(a[0], a[1], a[2], a[3], a[4], a[5]);
     }
   }, 1024);
+  for (std::size_t p = np; p < n_all; ++p) {
+    const double d = ball_diag(m, p - np, diag_drag);
+    double a[6] = {d, d, d, 0.0, 0.0, 0.0};
+    add_contacts(p, a);
+    b.precond[p] = invert_block(a[0], a[1], a[2], a[3], a[4], a[5]);
+  }
 }
 
-// Baraff & Witkin's filter: pinned particles lose all three components,
-// particles held against a ball lose the component along its normal.
-void filter(const Model& m, const IntegratorBuffers& b, Eigen::Matrix3Xd& v) {
-  for (Eigen::Index p = 0; p < v.cols(); ++p) {
+// Baraff & Witkin's filter: pinned particles lose all three components.
+// Balls (columns from n_particles on) are never filtered.
+void filter(const Model& m, Eigen::Matrix3Xd& v) {
+  for (Eigen::Index p = 0; p < m.mass_kg.size(); ++p)
     if (m.inv_mass[p] == 0.0) v.col(p).setZero();
-    else if (b.contact_ball[static_cast<std::size_t>(p)] >= 0) {
-      const Eigen::Vector3d n = b.contact_n.col(p);
-      v.col(p) -= n.dot(v.col(p)) * n;
-    }
-  }
 }
 
-// Knots within a ball's reach are held, along the ball's normal, to the speed
-// of the ball's surface in free flight, plus a fraction of their depth per
-// step to undo sinking. Sets dv_target (z in Baraff & Witkin) for them.
-// Whether a hold is real (the ball pushes, not pulls) is known only after the
-// solve, which lets go of the others. Returns how many.
-int hold_contact_knots(const Model& m, const State& s, double h, IntegratorBuffers& b) {
-  const Eigen::Index np = s.x.cols();
-  b.contact_ball.assign(static_cast<std::size_t>(np), -1);
-  b.contact_n.setZero(3, np);
-  b.dv_target.setZero(3, np);
-  if (!m.has(Effect::kBallNet) || s.bx.cols() == 0) return 0;
-  int held = 0;
-  for (Eigen::Index ball = 0; ball < s.bx.cols(); ++ball) {
-    const Throw& t = m.throws[static_cast<std::size_t>(ball)];
-    const Eigen::Vector3d c = s.bx.col(ball);
-    const Eigen::Vector3d vb = s.bv.col(ball) + h * b.forces.bf.col(ball) / t.mass_kg;
-    const double reach = t.radius_m + m.epsilon_m;
-    for (Eigen::Index p = 0; p < np; ++p) {
-      if (m.inv_mass[p] == 0.0 || b.contact_ball[static_cast<std::size_t>(p)] >= 0) continue;
-      const Eigen::Vector3d d = c - s.x.col(p);
-      const double d2 = d.squaredNorm();
-      if (d2 >= reach * reach || d2 == 0.0) continue;
-      const double dist = std::sqrt(d2);
-      const Eigen::Vector3d n = d / dist;
-      const double depth = t.radius_m - dist;
-      // The knot moves on with the ball's surface (n points from knot to ball).
-      const double target = vb.dot(n) - (depth > 0.0 ? 0.2 * depth / h : 0.0);
-      b.contact_ball[static_cast<std::size_t>(p)] = static_cast<std::int32_t>(ball);
-      b.contact_n.col(p) = n;
-      b.dv_target.col(p) = (target - s.v.col(p).dot(n)) * n;
-      ++held;
-    }
+inline void filter_one(const Model& m, std::size_t p, double* v) {
+  if (m.inv_mass[static_cast<Eigen::Index>(p)] == 0.0) v[0] = v[1] = v[2] = 0.0;
+}
+
+// This step's ball-net contacts (net_contacts.hpp), each with its row's
+// weight C_c (kappa times the contact's effective mass) and its target:
+// close a gap at most to touching, or undo a fraction of a sinking. Adds
+// their share C_c J_c^T (target_c - J_c v0) to the right-hand side.
+void gather_contacts(const Model& m, const State& s, double h, IntegratorBuffers& b, std::size_t n_all) {
+  if (b.longest_edge_m < 0.0) b.longest_edge_m = longest_net_edge(m);
+  // The speeds the step would reach under its forces alone (explicitly): an
+  // upper bound on how fast the net can close on a ball in the step.
+  const Eigen::Matrix3Xd v_pred = s.v + h * b.forces.f * m.inv_mass.asDiagonal();
+  Eigen::Matrix3Xd bv_pred = s.bv;
+  for (Eigen::Index i = 0; i < s.bx.cols(); ++i) bv_pred.col(i) += h * b.forces.bf.col(i) / m.throws[static_cast<std::size_t>(i)].mass_kg;
+  find_net_contacts(m, s, v_pred, bv_pred, h, b.longest_edge_m, b.contacts);
+  const std::size_t nc = b.contacts.size();
+  b.contact_c.resize(nc);
+  b.contact_target.resize(nc);
+  b.contact_on.assign(nc, 0);
+  b.contact_start.assign(n_all + 1, 0);
+  const auto np = static_cast<std::size_t>(m.n_particles());
+  for (const NetContact& ct : b.contacts) {
+    ++b.contact_start[np + static_cast<std::size_t>(ct.ball) + 1];
+    for (int k = 0; k < ct.n; ++k) ++b.contact_start[static_cast<std::size_t>(ct.knot[static_cast<std::size_t>(k)]) + 1];
   }
-  return held;
+  for (std::size_t p = 0; p < n_all; ++p) b.contact_start[p + 1] += b.contact_start[p];
+  b.contact_entry.resize(static_cast<std::size_t>(b.contact_start[n_all]));
+  std::vector<std::int32_t> fill(b.contact_start.begin(), b.contact_start.end() - 1);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const NetContact& ct = b.contacts[c];
+    const auto ci = static_cast<std::int32_t>(c);
+    b.contact_entry[static_cast<std::size_t>(fill[np + static_cast<std::size_t>(ct.ball)]++)] = {ci, -1};
+    double w_point = 0.0;
+    for (int k = 0; k < ct.n; ++k) {
+      const auto p = static_cast<std::size_t>(ct.knot[static_cast<std::size_t>(k)]);
+      b.contact_entry[static_cast<std::size_t>(fill[p]++)] = {ci, k};
+      const double w = ct.w[static_cast<std::size_t>(k)];
+      w_point += w * w * m.inv_mass[static_cast<Eigen::Index>(p)];
+    }
+    b.contact_c[c] = kContactStiffness / (1.0 / m.throws[static_cast<std::size_t>(ct.ball)].mass_kg + w_point);
+    b.contact_target[c] = ct.gap_m >= 0.0 ? -ct.gap_m / h : -kSinkRecovery * ct.gap_m / h;
+    if (!ct.active) continue;
+    b.contact_on[c] = 1;
+    // J v0 is minus the approach speed.
+    const double push = b.contact_c[c] * (b.contact_target[c] + ct.approach_m_s);
+    b.rhs.col(static_cast<Eigen::Index>(np) + ct.ball) += push * ct.normal;
+    for (int k = 0; k < ct.n; ++k)
+      b.rhs.col(ct.knot[static_cast<std::size_t>(k)]) -= push * ct.w[static_cast<std::size_t>(k)] * ct.normal;
+  }
 }
 
 // Reductions (dot products) are summed over fixed blocks of particles, then
-// over the blocks in order: the same sums whatever the thread count.
+// over the blocks in order (the balls last, as one more block): the same
+// sums whatever the thread count.
 constexpr std::size_t kBlock = 512;
 
-inline void filter_one(const Model& m, const IntegratorBuffers& b, std::size_t p, double* v) {
-  if (m.inv_mass[static_cast<Eigen::Index>(p)] == 0.0) {
-    v[0] = v[1] = v[2] = 0.0;
-  } else if (b.contact_ball[p] >= 0) {
-    const double* n = b.contact_n.data() + 3 * p;
-    const double d = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
-    v[0] -= d * n[0];
-    v[1] -= d * n[1];
-    v[2] -= d * n[2];
-  }
-}
-
-// r -= A dv_target, where dv_target is zero but at the held knots: only
-// their rows and their spring neighbours' change.
-void subtract_held_rows(const Model& m, IntegratorBuffers& b, double drag) {
-  double* R = b.r.data();
-  const double* T = b.dv_target.data();
-  for (std::size_t p = 0; p < b.contact_ball.size(); ++p) {
-    if (b.contact_ball[p] < 0) continue;
-    const double* t = T + 3 * p;
-    const double d = m.mass_kg[static_cast<Eigen::Index>(p)] + drag;
-    for (int c = 0; c < 3; ++c) R[3 * p + c] -= d * t[c];
-    for (auto e = static_cast<std::size_t>(m.adjacency_start[p]); e < static_cast<std::size_t>(m.adjacency_start[p + 1]); ++e) {
-      // A_s t: into p's row with a minus, into the other end's with a plus.
-      const SpringBlock& a = b.adj_block[e];
-      const double u0 = a.u[0], u1 = a.u[1], u2 = a.u[2], be = a.beta;
-      const double au = static_cast<double>(a.alpha) * (u0 * t[0] + u1 * t[1] + u2 * t[2]);
-      const double y[3] = {au * u0 + be * t[0], au * u1 + be * t[1], au * u2 + be * t[2]};
-      const auto o = 3 * static_cast<std::size_t>(m.adjacency_other[e]);
-      for (int c = 0; c < 3; ++c) {
-        R[3 * p + c] -= y[c];
-        R[o + c] += y[c];
-      }
-    }
-  }
-}
-
-// Baraff & Witkin's modified PCG: dv = dv_target on the held components, the
-// system solved on the rest, started from the last solution scaled (below).
-// The iterations run as one team of threads, each owning a fixed range of
-// particle blocks, in two passes between barriers: the new direction
-// p = z + beta p' (formed where it is read, for the particle and its spring
+// Baraff & Witkin's modified PCG with pinned knots filtered out, started
+// from the last solution scaled (below). The iterations run as one team of
+// threads, each owning a fixed range of particle blocks (the first also the
+// balls), in two passes between barriers: the new direction p = z + beta p'
+// (formed where it is read, for the particle and its spring and contact
 // neighbours, so it needs no pass of its own) with q = A p and p.q; then the
 // updates of dv, r and z = S P r with r.z and r.r. Every thread sums the
 // blocks' partial dot products in block order, so all take the same decisions
 // and the result does not depend on the thread count.
-void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, int held, Profile& prof) {
-  const Eigen::Index np = b.rhs.cols();
-  const auto n = static_cast<std::size_t>(np);
-  b.r.resize(3, np);
-  b.q.resize(3, np);
-  b.z.resize(3, np);
-  if (b.dv.cols() != np) b.dv.setZero(3, np);
+void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, Profile& prof) {
+  const Eigen::Index n_all = b.rhs.cols();
+  const auto np = static_cast<std::size_t>(m.n_particles());
+  const auto n_cols = static_cast<std::size_t>(n_all);
+  b.r.resize(3, n_all);
+  b.q.resize(3, n_all);
+  b.z.resize(3, n_all);
+  if (b.dv.cols() != n_all) b.dv.setZero(3, n_all);
   b.z = b.rhs;
-  filter(m, b, b.z);
+  filter(m, b.z);
   const double norm_b = b.z.squaredNorm();
-  // The start: dv_target plus the last solution y (filtered) scaled by the s
-  // that minimises the solve's energy 1/2 x.Ax - b.x along it, and never
-  // below zero. A plain warm start lets a truncated solve (a few iterations)
-  // feed energy into the net step after step; the scaled one starts no
-  // worse than zero, and as close as the plain one when the answer changes
-  // slowly. r_t = S (b - A dv_target) is the residual at s = 0.
-  filter(m, b, b.dv);
+  // The start: the last solution y (filtered) scaled by the s that
+  // minimises the solve's energy 1/2 x.Ax - b.x along it, and never below
+  // zero. A plain warm start lets a truncated solve (a few iterations) feed
+  // energy into the net step after step; the scaled one starts no worse than
+  // zero, and as close as the plain one when the answer changes slowly.
+  filter(m, b.dv);
   b.r = b.rhs;
-  if (held > 0) subtract_held_rows(m, b, drag);
-  filter(m, b, b.r);
+  filter(m, b.r);
   apply_system(m, b, drag, b.dv, b.q);
-  filter(m, b, b.q);
+  filter(m, b.q);
   const double yay = (b.dv.array() * b.q.array()).sum(), yr = (b.dv.array() * b.r.array()).sum();
   const double scale = (yay > 0.0 && yr > 0.0) ? yr / yay : 0.0;
-  b.dv = b.dv_target + scale * b.dv;
+  b.dv *= scale;
   b.r -= scale * b.q;
   precondition(b, b.r, b.z);
-  filter(m, b, b.z);
+  filter(m, b.z);
   const double rz0 = (b.r.array() * b.z.array()).sum();
   const double rr0 = b.r.squaredNorm();
   const double target = m.cg_tolerance * m.cg_tolerance * std::max(norm_b, 1e-300);
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  b.p.setZero(3, np);
-  b.p_next.resize(3, np);
-  b.partial_pq.assign(blocks, 0.0);
-  b.partial.assign(blocks, {0.0, 0.0});
+  const std::size_t blocks = (np + kBlock - 1) / kBlock;
+  const std::size_t nc = b.contacts.size();
+  b.p.setZero(3, n_all);
+  b.p_next.resize(3, n_all);
+  b.partial_pq.assign(blocks + 1, 0.0);
+  b.partial.assign(blocks + 1, {0.0, 0.0});
+  b.contact_s.assign(nc * static_cast<std::size_t>(std::max(1, thread_count())), 0.0);
   int iterations = 0;
-  parallel_team(n >= 2048, [&](Team& team) {
+  parallel_team(np >= 2048, [&](Team& team) {
     const std::size_t b0 = team.begin(blocks), b1 = team.end(blocks);
+    const bool first = team.part() == 0;
     double* Q = b.q.data();
     double* R = b.r.data();
     double* Z = b.z.data();
     double* DV = b.dv.data();
+    double* sv = b.contact_s.data() + nc * static_cast<std::size_t>(team.part());
     double rz = rz0, rr = rr0, beta = 0.0;
     int it = 0;
     for (; it < m.cg_max_iterations && rr > target; ++it) {
@@ -300,42 +363,60 @@ void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, int held,
         d[1] = Z[3 * o + 1] + beta * last[3 * o + 1];
         d[2] = Z[3 * o + 2] + beta * last[3 * o + 2];
       };
+      // Every thread forms J_c p for every contact (a few), from z and p'.
+      for (std::size_t c = 0; c < nc; ++c) sv[c] = b.contact_on[c] ? contact_j(b, c, np, direction) : 0.0;
+      auto row_pq = [&](std::size_t p, double diag, bool knot) {
+        double* d = next + 3 * p;
+        direction(p, d);
+        double* q = Q + 3 * p;
+        if (knot) apply_row(m, b, diag, p, d, direction, q);
+        else
+          for (int c = 0; c < 3; ++c) q[c] = diag * d[c];
+        if (nc > 0) add_contact_rows(b, p, sv, q);
+        if (knot) filter_one(m, p, q);
+        return d[0] * q[0] + d[1] * q[1] + d[2] * q[2];
+      };
       for (std::size_t blk = b0; blk < b1; ++blk) {
         double acc = 0.0;
-        for (std::size_t p = blk * kBlock, pe = std::min(n, p + kBlock); p < pe; ++p) {
-          double* d = next + 3 * p;
-          direction(p, d);
-          double* q = Q + 3 * p;
-          apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + drag, p, d, direction, q);
-          filter_one(m, b, p, q);
-          acc += d[0] * q[0] + d[1] * q[1] + d[2] * q[2];
-        }
+        for (std::size_t p = blk * kBlock, pe = std::min(np, p + kBlock); p < pe; ++p)
+          acc += row_pq(p, m.mass_kg[static_cast<Eigen::Index>(p)] + drag, true);
         b.partial_pq[blk] = acc;
+      }
+      if (first) {
+        double acc = 0.0;
+        for (std::size_t p = np; p < n_cols; ++p) acc += row_pq(p, ball_diag(m, p - np, drag), false);
+        b.partial_pq[blocks] = acc;
       }
       team.barrier();
       double pq = 0.0;
       for (const double part : b.partial_pq) pq += part;
       if (!(pq > 0.0)) break;
       const double alpha = rz / pq;
+      auto row_update = [&](std::size_t p, bool knot, double& acc_rz, double& acc_rr) {
+        double* r = R + 3 * p;
+        const double* q = Q + 3 * p;
+        const double* d = next + 3 * p;
+        for (int c = 0; c < 3; ++c) {
+          DV[3 * p + c] += alpha * d[c];
+          r[c] -= alpha * q[c];
+        }
+        double* z = Z + 3 * p;
+        apply_block(b.precond[p], r, z);
+        if (knot) filter_one(m, p, z);
+        for (int c = 0; c < 3; ++c) {
+          acc_rz += r[c] * z[c];
+          acc_rr += r[c] * r[c];
+        }
+      };
       for (std::size_t blk = b0; blk < b1; ++blk) {
         double acc_rz = 0.0, acc_rr = 0.0;
-        for (std::size_t p = blk * kBlock, pe = std::min(n, p + kBlock); p < pe; ++p) {
-          double* r = R + 3 * p;
-          const double* q = Q + 3 * p;
-          const double* d = next + 3 * p;
-          for (int c = 0; c < 3; ++c) {
-            DV[3 * p + c] += alpha * d[c];
-            r[c] -= alpha * q[c];
-          }
-          double* z = Z + 3 * p;
-          apply_block(b.precond[p], r, z);
-          filter_one(m, b, p, z);
-          for (int c = 0; c < 3; ++c) {
-            acc_rz += r[c] * z[c];
-            acc_rr += r[c] * r[c];
-          }
-        }
+        for (std::size_t p = blk * kBlock, pe = std::min(np, p + kBlock); p < pe; ++p) row_update(p, true, acc_rz, acc_rr);
         b.partial[blk] = {acc_rz, acc_rr};
+      }
+      if (first) {
+        double acc_rz = 0.0, acc_rr = 0.0;
+        for (std::size_t p = np; p < n_cols; ++p) row_update(p, false, acc_rz, acc_rr);
+        b.partial[blocks] = {acc_rz, acc_rr};
       }
       team.barrier();
       double sum_rz = 0.0, sum_rr = 0.0;
@@ -347,26 +428,45 @@ void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, int held,
       rz = sum_rz;
       rr = sum_rr;
     }
-    if (team.part() == 0) iterations = it;
+    if (first) iterations = it;
   });
   prof.cg_iterations += iterations;
 }
 
-// reaction = A dv - b in the held knots' rows (the rest is not read).
-void held_reactions(const Model& m, const IntegratorBuffers& b, double drag, Eigen::Matrix3Xd& reaction) {
-  reaction.resize(3, b.dv.cols());
-  const double* X = b.dv.data();
-  for (std::size_t p = 0; p < b.contact_ball.size(); ++p) {
-    if (b.contact_ball[p] < 0) continue;
-    double* y = reaction.data() + 3 * p;
-    apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + drag, p, X + 3 * p,
-              [X](std::size_t o, double* xo) {
-                xo[0] = X[3 * o];
-                xo[1] = X[3 * o + 1];
-                xo[2] = X[3 * o + 2];
-              },
-              y);
-    for (int c = 0; c < 3; ++c) y[c] -= b.rhs(c, static_cast<Eigen::Index>(p));
+// The impulse contact c gave over the step, C_c (target_c - J_c v1), N s
+// (positive: it pushed the ball off the net).
+double contact_impulse(const IntegratorBuffers& b, std::size_t c, const State& s) {
+  const NetContact& ct = b.contacts[c];
+  const auto np = static_cast<std::size_t>(s.x.cols());
+  const double* DV = b.dv.data();
+  auto v1 = [&](std::size_t o, double* out) {
+    for (int k = 0; k < 3; ++k)
+      out[k] = DV[3 * o + k] + (o < np ? s.v(k, static_cast<Eigen::Index>(o)) : s.bv(k, static_cast<Eigen::Index>(o - np)));
+  };
+  return b.contact_c[c] * (b.contact_target[c] - contact_j(b, c, np, v1));
+}
+
+// Friction and rolling resistance at each contact that pushed, from its
+// impulse (the collision stage's rules), on the new velocities.
+void contact_friction(const Model& m, State& s, const IntegratorBuffers& b, const std::vector<double>& impulse) {
+  if (!m.has(Effect::kBallSpin)) return;
+  for (std::size_t c = 0; c < b.contacts.size(); ++c) {
+    if (!b.contact_on[c] || !(impulse[c] > 0.0)) continue;
+    const NetContact& ct = b.contacts[c];
+    const BallBody ball = ball_body(m, ct.ball);
+    Eigen::Vector3d vp = Eigen::Vector3d::Zero();
+    double w_point = 0.0, wk[3];
+    for (int k = 0; k < ct.n; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      vp += ct.w[i] * s.v.col(ct.knot[i]);
+      wk[k] = ct.w[i] * m.inv_mass[ct.knot[i]];
+      w_point += ct.w[i] * wk[k];
+    }
+    const Eigen::Vector3d j =
+        friction_impulse(ball, contact_slide(s, ball, ct.normal, vp), w_point, impulse[c], m.ball_friction);
+    roll_against(s, ball, ct.normal, m.net_rolling_resistance * ball.radius * impulse[c]);
+    apply_ball_impulse(s, ball, ct.normal, j);
+    for (int k = 0; k < ct.n; ++k) s.v.col(ct.knot[static_cast<std::size_t>(k)]) -= wk[k] * j;
   }
 }
 
@@ -375,56 +475,62 @@ void held_reactions(const Model& m, const IntegratorBuffers& b, double drag, Eig
 void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof) {
   ++prof.derivative_evaluations;
   accumulate_forces(m, s, b.forces, prof);
-  const Eigen::Index np = s.x.cols();
+  const Eigen::Index np = s.x.cols(), nb = s.bx.cols();
+  const auto n_all = static_cast<std::size_t>(np + nb);
   // Air drag and wind are -c v in the velocity: one diagonal term of the solve.
   const double drag = h * ((m.has(Effect::kAirDrag) ? m.air_drag_n_s_m : 0.0) +
                            (m.has(Effect::kWind) ? m.wind_drag_n_s_m : 0.0));
 
-  // Right-hand side h f0 + h^2 K v0.
-  b.rhs = h * b.forces.f;
+  // Right-hand side h f0 + h^2 K v0 for the knots, h f0 for the balls, and the contacts' share.
+  b.rhs.resize(3, np + nb);
+  b.rhs.leftCols(np) = h * b.forces.f;
+  b.rhs.rightCols(nb) = h * b.forces.bf;
   spring_blocks(m, s, h, b);
   spread_blocks(m, b);
-  build_preconditioner(m, b, drag);
-  int held = hold_contact_knots(m, s, h, b);
+  gather_contacts(m, s, h, b, n_all);
 
-  // Contact is one-sided: a hold that ends up pulling its knot towards the
-  // ball (the knot was leaving) is let go, and the system solved again.
-  Eigen::Matrix3Xd& reaction = b.q;
-  for (int pass = 0; pass < 2; ++pass) {
-    solve_filtered(m, b, drag, held, prof);
-    if (held == 0) break;
-    // What the holds did to each held knot, A dv - b along its normal.
-    held_reactions(m, b, drag, reaction);
-    int released = 0;
-    for (Eigen::Index p = 0; p < np; ++p) {
-      auto& ball = b.contact_ball[static_cast<std::size_t>(p)];
-      if (ball >= 0 && reaction.col(p).dot(b.contact_n.col(p)) > 0.0) {
-        ball = -1;
-        b.dv_target.col(p).setZero();
-        ++released;
+  // Contact is one-sided, solved by active sets: a contact that ends up
+  // pulling the ball to the net (they were parting) is let go, one let go
+  // (or not yet taken) that the new velocities would break is taken back,
+  // each with its share of the right-hand side, and the system solved again.
+  const std::size_t nc = b.contacts.size();
+  std::vector<double> impulse(nc, 0.0);
+  auto toggle = [&](std::size_t c, bool on) {
+    b.contact_on[c] = on ? 1 : 0;
+    const NetContact& ct = b.contacts[c];
+    const double push = (on ? 1.0 : -1.0) * b.contact_c[c] * (b.contact_target[c] + ct.approach_m_s);
+    b.rhs.col(np + ct.ball) += push * ct.normal;
+    for (int k = 0; k < ct.n; ++k)
+      b.rhs.col(ct.knot[static_cast<std::size_t>(k)]) -= push * ct.w[static_cast<std::size_t>(k)] * ct.normal;
+  };
+  for (int pass = 0; pass < kContactPasses; ++pass) {
+    // The contacts' rows change the diagonal blocks: rebuilt for each set.
+    build_preconditioner(m, b, drag, n_all);
+    solve_filtered(m, b, drag, prof);
+    int changed = 0;
+    for (std::size_t c = 0; c < nc; ++c) {
+      // The impulse the contact gives (on), or would need to give (off).
+      impulse[c] = contact_impulse(b, c, s);
+      const bool pushes = impulse[c] > 0.0;
+      if (b.contact_on[c] && !pushes) {
+        toggle(c, false);
+        ++changed;
+      } else if (!b.contact_on[c] && impulse[c] > kBreakTolerance_m_s * b.contact_c[c]) {
+        toggle(c, true);
+        ++changed;
       }
     }
-    if (released == 0) break;
-    held -= released;
+    if (changed == 0) break;
   }
-  s.v += b.dv;
+  s.v += b.dv.leftCols(np);
+  s.bv += b.dv.rightCols(nb);
+  contact_friction(m, s, b, impulse);
   s.x += h * s.v;
-
-  // Balls: backward Euler with their (linear) drag, the knots' reactions, then positions.
-  for (Eigen::Index i = 0; i < s.bx.cols(); ++i) {
+  for (Eigen::Index i = 0; i < nb; ++i) {
     const Throw& t = m.throws[static_cast<std::size_t>(i)];
-    // bf holds -c v0; backward drag is -c v1: m v1 = m v0 + h (bf + c v0) - h c v1.
-    Eigen::Vector3d momentum = (t.mass_kg + drag) * s.bv.col(i) + h * b.forces.bf.col(i);
-    if (held > 0)
-      for (Eigen::Index p = 0; p < np; ++p) {
-        if (b.contact_ball[static_cast<std::size_t>(p)] != i) continue;
-        // The hold pushed the knot away from the ball (along -n); the ball gets the opposite.
-        momentum -= reaction.col(p).dot(b.contact_n.col(p)) * b.contact_n.col(p);
-      }
-    s.bv.col(i) = momentum / (t.mass_kg + drag);
     s.bw.col(i) += h * b.forces.btau.col(i) / ball_inertia(t.mass_kg, t.radius_m);
-    s.bx.col(i) += h * s.bv.col(i);
   }
+  s.bx += h * s.bv;
   rotate_orientations(s, h);
 }
 

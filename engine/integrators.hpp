@@ -10,6 +10,7 @@
 
 #include "derivative.hpp"
 #include "model.hpp"
+#include "net_contacts.hpp"
 #include "profile.hpp"
 #include "state.hpp"
 
@@ -38,10 +39,21 @@ struct IntegratorBuffers {
   std::vector<std::array<double, 6>> precond;  // block-Jacobi inverse per particle (xx yy zz xy xz yz)
   std::vector<double> partial_pq;               // CG: per block partial p.q
   std::vector<std::array<double, 2>> partial;  // CG: per block partial r.z and r.r
-  // Knots held against a ball in the solve: the ball's index (-1: free), its
-  // normal, and the velocity change the hold prescribes (3 x n_particles).
-  std::vector<std::int32_t> contact_ball;
-  Eigen::Matrix3Xd contact_n, dv_target;
+  // Ball-net contacts of the step (net_contacts.hpp), solved with it. The
+  // solve's unknowns are the knots' velocity changes, then the balls'
+  // (3 x (n_particles + n_balls)). Contact c adds C_c J_c^T J_c to the
+  // system, J_c v = n . (v_ball - sum_k w_k v_k), and C_c J_c^T (target_c -
+  // J_c v0) to the right-hand side: a stiff, one-sided row that the solve
+  // meets together with the springs.
+  std::vector<NetContact> contacts;
+  std::vector<double> contact_c, contact_target;
+  std::vector<std::uint8_t> contact_on;
+  std::vector<double> contact_s;  // per team part, per contact: J_c of the CG direction
+  // Per particle (n_particles + n_balls), its contacts: entries (contact, slot
+  // k, or -1 for the ball) at contact_entry[contact_start[p] .. contact_start[p + 1]).
+  std::vector<std::int32_t> contact_start;
+  std::vector<std::array<std::int32_t, 2>> contact_entry;
+  double longest_edge_m = -1.0;
 };
 
 // Advances s by h with the given integrator (time and counters untouched).
@@ -53,7 +65,10 @@ void integrate(Integrator integrator, const Model& model, State& s, double h, In
 // K = df/dx and D = df/dv of springs, dampers and drag; one preconditioned
 // conjugate-gradient solve; pinned particles are left out of the system, so
 // they hold exactly. Balls (whose forces do not depend on position) take the
-// same backward step with their drag.
+// same backward step with their drag, in the same solve as the knots: the
+// ball-net contacts are rows of the system (a velocity-level contact made
+// stiff rather than exact: C_c = kappa times the contact's effective mass),
+// held one-sided by letting go of any that pulls and solving again.
 void implicit_euler(const Model& model, State& s, double h, IntegratorBuffers& buf, Profile& profile);
 
 }  // namespace swish

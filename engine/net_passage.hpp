@@ -14,6 +14,16 @@
 
 namespace swish {
 
+// Whether a point moving from c0 to c1 crosses triangle (a, b, e) moving
+// from (a0, b0, e0) to (a1, b1, e1), everything linearly over the step.
+// Where it does: *u, the fraction of the step, *side, +1 or -1 for the side
+// of the triangle's normal (b - a) x (e - a) it started on, and *weights,
+// the crossing point's barycentric weights.
+bool centre_crossing(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const Eigen::Vector3d& e0,
+                     const Eigen::Vector3d& a1, const Eigen::Vector3d& b1, const Eigen::Vector3d& e1,
+                     const Eigen::Vector3d& c0, const Eigen::Vector3d& c1, double* u, double* side,
+                     Eigen::Vector3d* weights);
+
 struct Passage {
   Eigen::Index ball;
   double t_s;          // the end of the step it happened in

@@ -14,6 +14,9 @@ struct Profile {
   std::int64_t derivative_evaluations = 0;         // calls of the derivative function
   std::int64_t cg_iterations = 0;                  // implicit Euler: CG iterations in all
   std::int64_t contacts = 0;                       // collision responses applied
+  // Balls put back on their side of the net after their centre crossed a
+  // cell in a step (collisions.hpp): contact that failed, made good.
+  std::int64_t rescues = 0;
   // Gravitational energy put in by pushing bodies out of what they sank into
   // (the ground, the frame, each other), J. Part of what the effects inject.
   double projected_j = 0.0;

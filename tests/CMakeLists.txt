@@ -31,6 +31,10 @@ add_test(NAME hard_cases.readme_table
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/hard_cases_table.sh ${HARD_CASES_DIR} ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_cases)
 
+# The through-the-net sweep (tools/through): a sample of its grid, every
+# integrator and step; `swish_through` runs the whole grid and prints its table.
+add_test(NAME through_net.sample COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DIR}/engine/data/flatnet.toml --every 24 --list)
+
 add_executable(swish_render_tests render/renderer_test.cpp render/view_test.cpp render/text_io_test.cpp)
 target_link_libraries(swish_render_tests PRIVATE swish_render GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "energy.hpp"
+#include "net_passage.hpp"
 #include "scene_loader.hpp"
 #include "simulation.hpp"
 #include "stability.hpp"
@@ -64,46 +65,14 @@ struct CaseRun {
   }
 };
 
-// Where the net lets a ball through: for a box net, a ball inside it found
-// beyond one of its walls or its bottom (the current knots' extent, less the
-// ball's radius) while below the rim; for a flat net, a ball over the net's
-// area found below its lowest knot.
-class NetPassage {
- public:
-  explicit NetPassage(const Scene& sc) : box_(sc.net.shape == NetShape::kBox) {}
-  void check(const Model& m, const State& s, CaseRun& run) {
-    if (s.x.cols() == 0) return;
-    const Eigen::Vector3d lo = s.x.rowwise().minCoeff(), hi = s.x.rowwise().maxCoeff();
-    inside_.resize(static_cast<std::size_t>(s.bx.cols()), 0);
-    for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
-      const Eigen::Vector3d c = s.bx.col(b);
-      const double r = m.throws[static_cast<std::size_t>(b)].radius_m;
-      const bool over = c.x() > lo.x() && c.x() < hi.x() && c.z() > lo.z() && c.z() < hi.z();
-      if (box_) {
-        const bool in = over && c.y() > lo.y() && c.y() < hi.y();
-        auto& was_in = inside_[static_cast<std::size_t>(b)];
-        if (in) was_in = 1;
-        const bool below_rim = c.y() < hi.y();
-        const bool out = c.x() < lo.x() - r || c.x() > hi.x() + r || c.z() < lo.z() - r || c.z() > hi.z() + r ||
-                         c.y() < lo.y() - r;
-        if (was_in && below_rim && out) run.fail("ball " + std::to_string(b) + " passed through the net");
-      } else if (over && c.y() < lo.y()) {
-        run.fail("ball " + std::to_string(b) + " passed through the net");
-      }
-    }
-  }
-
- private:
-  bool box_;
-  std::vector<std::uint8_t> inside_;
-};
-
 CaseRun run_case(const Scene& sc) {
   const Model& m = sc.model;
   CaseRun run;
   State s = initial_state(m);
   Simulation sim(m, s);
-  NetPassage passage(sc);
+  // Through the net: a ball's centre crossing a cell of its surface (net_passage.hpp).
+  PassageWatch passage(m);
+  passage.look(s);
   try {
     while (s.t_s < sc.duration_s - 0.5 * m.dt_s) {
       sim.step(s);
@@ -113,7 +82,7 @@ CaseRun run_case(const Scene& sc) {
       }
       for (Eigen::Index p = 0; p < s.x.cols(); ++p)
         if (m.inv_mass[p] != 0.0) run.deepest_below_ground_m = std::max(run.deepest_below_ground_m, m.ground_y_m - s.x(1, p));
-      passage.check(m, s, run);
+      for (const Passage& p : passage.look(s)) run.fail("ball " + std::to_string(p.ball) + " passed through the net");
       if (m.has(Effect::kStrainLimit) && max_string_stretch(m, s) > (1.0 + m.max_stretch) * 1.001)
         run.fail("a string stretched past " + std::to_string(1.0 + m.max_stretch) + " times its rest length");
       if (s.steps % 10 == 0) {

@@ -2,10 +2,11 @@
 // printed as a table of balls through per integrator and step. Exit status 1
 // when any ball went through.
 //
-//   swish_through [FLATNET.toml] [--every N] [--list]
+//   swish_through [FLATNET.toml] [--every N] [--only TEXT] [--list]
 //
-// --every N runs one throw in N (the moving-net cases always); --list also
-// prints every case that let a ball through.
+// --every N runs one throw in N (the moving-net cases always); --only runs
+// the cases whose description contains TEXT; --list also prints every case
+// that let a ball through.
 
 #include <chrono>
 #include <cstdio>
@@ -20,12 +21,14 @@ int main(int argc, char** argv) {
   std::string path = SWISH_SOURCE_DIR "/tests/engine/data/flatnet.toml";
   int every = 1;
   bool list = false;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--every" && i + 1 < argc) every = std::max(1, std::atoi(argv[++i]));
     else if (a == "--list") list = true;
+    else if (a == "--only" && i + 1 < argc) only = argv[++i];
     else if (a == "--help" || a == "-h") {
-      std::puts("usage: swish_through [FLATNET.toml] [--every N] [--list]");
+      std::puts("usage: swish_through [FLATNET.toml] [--every N] [--only TEXT] [--list]");
       return 0;
     } else path = a;
   }
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   const auto cases = through::grid(every);
   int done = 0;
   for (const through::Case& c : cases) {
+    if (!only.empty() && through::describe(c).find(only) == std::string::npos) continue;
     const auto t0 = std::chrono::steady_clock::now();
     const through::Result r = through::run(path, c);
     Row& row = rows[{static_cast<int>(c.integrator), c.dt_s}];
@@ -45,7 +49,12 @@ int main(int argc, char** argv) {
     row.through += r.through;
     row.diagnosed += r.diagnosed;
     row.skipped += r.skipped;
-    if (r.through && list) std::printf("THROUGH at t = %.3f s: %s\n", r.through_t_s, through::describe(c).c_str());
+    if (r.diagnosed && list) std::printf("DIAGNOSED: %s\n  %s\n", through::describe(c).c_str(), r.message.c_str());
+    if (r.through && list) {
+      std::printf("THROUGH at t = %.3f s: %s\n ", r.through_t_s, through::describe(c).c_str());
+      for (const std::string& o : through::overrides(c)) std::printf(" --set '%s'", o.c_str());
+      std::printf("\n");
+    }
     if (++done % 100 == 0) std::fprintf(stderr, "\r%d / %zu", done, cases.size());
   }
   std::fprintf(stderr, "\n");
