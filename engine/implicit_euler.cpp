@@ -436,7 +436,6 @@ void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, Profile& 
 // The impulse contact c gave over the step, C_c (target_c - J_c v1), N s
 // (positive: it pushed the ball off the net).
 double contact_impulse(const IntegratorBuffers& b, std::size_t c, const State& s) {
-  const NetContact& ct = b.contacts[c];
   const auto np = static_cast<std::size_t>(s.x.cols());
   const double* DV = b.dv.data();
   auto v1 = [&](std::size_t o, double* out) {
