@@ -47,6 +47,22 @@ void net_ground(const Model& m, State& s, Profile& profile) {
   profile.count(Effect::kNetGround, s.x.cols());
 }
 
+// The force pressing a ball on the ground, which the derivative cancels
+// while it rests there (gravity, drag and wind, vertical), N.
+double ground_load(const Model& m, const State& s, Eigen::Index b) {
+  const double mass = m.throws[static_cast<std::size_t>(b)].mass_kg;
+  double fy = m.has(Effect::kGravity) ? mass * m.gravity_m_s2.y() : 0.0;
+  if (m.has(Effect::kAirDrag)) fy -= m.air_drag_n_s_m * s.bv(1, b);
+  if (m.has(Effect::kWind)) fy += m.wind_drag_n_s_m * (m.wind_m_s.y() - s.bv(1, b));
+  return std::max(0.0, -fy);
+}
+
+// A ball within epsilon of the ground: a bounce (or a stop, below the rest
+// speed) when it approaches, pushed out when below; then Coulomb friction
+// and rolling resistance as impulses bounded by what the ground bore over
+// the step (the bounce's impulse and the load for dt): an impulse can take
+// out the whole slip in one step, so a ball comes to rest at any step
+// instead of creeping below a regularisation speed.
 void ball_ground(const Model& m, State& s, Profile& profile) {
   const bool spin = m.has(Effect::kBallSpin);
   const Vec3 n(0.0, 1.0, 0.0);
@@ -55,12 +71,26 @@ void ball_ground(const Model& m, State& s, Profile& profile) {
     const double gap = s.bx(1, b) - ball.radius - m.ground_y_m;
     if (gap >= m.epsilon_m) continue;
     const double vn = s.bv(1, b);
+    double support = vn <= 0.0 ? m.dt_s * ground_load(m, s, b) : 0.0;
     if (vn < 0.0) {
       const double jn = normal_impulse(vn, ball.w, m.ball_restitution, m.rest_speed_m_s);
-      Vec3 impulse = jn * n;
-      if (spin) impulse += friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, jn, m.ball_friction);
-      apply_ball_impulse(s, ball, n, impulse);
+      apply_ball_impulse(s, ball, n, jn * n);
+      support += jn;
       ++profile.contacts;
+    }
+    if (support > 0.0) {
+      Vec3 stop;
+      if (spin && stop_if_it_can(s, ball, n, Vec3::Zero(), 0.0, support, m.ball_friction, m.ground_rolling_resistance, &stop)) {
+        // at rest
+      } else if (spin) {
+        if (m.ground_rolling_resistance > 0.0) roll_against(s, ball, n, m.ground_rolling_resistance * ball.radius * support);
+        apply_ball_impulse(s, ball, n, friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, support,
+                                                        m.ball_friction));
+      } else {
+        const Vec3 slide(s.bv(0, b), 0.0, s.bv(2, b));
+        const double speed = slide.norm();
+        if (speed > 0.0) s.bv.col(b) -= (std::min(speed, ball.w * m.ball_friction * support) / speed) * slide;
+      }
     }
     if (gap < 0.0) {
       profile.projected_j += lift_energy(m, 1.0 / ball.w, Vec3(0.0, -gap, 0.0));
@@ -144,7 +174,7 @@ void ball_frame(const Model& m, State& s, Profile& profile) {
 // p goes to the particles by their weights, so p's inverse mass is
 // sum_k b_k^2 w_k; a pinned particle (w = 0) takes none.
 void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std::int32_t* idx, const double* b, int n,
-                      Profile& profile) {
+                      NetSupport& support, Profile& profile) {
   Vec3 p = Vec3::Zero(), vp = Vec3::Zero();
   double wk[3], w_point = 0.0;
   for (int k = 0; k < n; ++k) {
@@ -164,18 +194,29 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
   // moving the knots out directly would stretch the net for nothing, and a
   // light net would gain many times the ball's energy.
   const double depth = ball.radius - dist;
-  const double bias = depth > 0.0 ? kSinkRecovery * depth / m.dt_s : 0.0;
+  if (depth > 0.0) {
+    const Vec3 push = kSinkRecovery * depth * nrm;
+    profile.projected_j += lift_energy(m, 1.0 / ball.w, push);
+    s.bx.col(ball.b) += push;
+  }
+  const double bias = 0.0;
   if (vn < bias) {
     double target = bias;
     if (vn < 0.0 && -vn >= m.rest_speed_m_s) target = std::max(target, -m.ball_restitution * vn);
     const double jn = (target - vn) / w_sum;
     Vec3 impulse = jn * nrm;
+    Vec3 stop;
     if (m.has(Effect::kBallSpin)) {
-      impulse += friction_impulse(ball, contact_slide(s, ball, nrm, vp), w_point, jn, m.ball_friction);
-      roll_against(s, ball, nrm, m.net_rolling_resistance * ball.radius * jn);
+      if (stop_if_it_can(s, ball, nrm, vp, w_point, jn, m.ball_friction, m.net_rolling_resistance, &stop)) {
+        for (int k = 0; k < n; ++k) s.v.col(idx[k]) -= wk[k] * stop;
+      } else {
+        impulse += friction_impulse(ball, contact_slide(s, ball, nrm, vp), w_point, jn, m.ball_friction);
+        roll_against(s, ball, nrm, m.net_rolling_resistance * ball.radius * jn);
+      }
     }
     apply_ball_impulse(s, ball, nrm, impulse);
     for (int k = 0; k < n; ++k) s.v.col(idx[k]) -= wk[k] * impulse;
+    support.add(idx, wk, n, jn, vp, nrm);
     ++profile.contacts;
   }
 }
@@ -189,6 +230,7 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
   buf.is_near.assign(static_cast<std::size_t>(np), 0);
   auto near = [&](std::int32_t p) { return buf.is_near[static_cast<std::size_t>(p)] != 0; };
   std::int64_t tests = 0;
+  buf.clearance.assign(static_cast<std::size_t>(s.bx.cols()), -1.0);
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
     // Broad phase: knots within reach of the ball, allowing for stretched strings.
@@ -201,7 +243,14 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
         buf.is_near[static_cast<std::size_t>(p)] = 1;
       }
     tests += np;
-    if (buf.near.empty()) continue;
+    // How far the centre is from the nearest cell (the cells of far knots count as far).
+    const double far = reach - buf.max_string_m;
+    double clearance2 = far * far;
+    if (buf.near.empty()) {
+      buf.clearance[static_cast<std::size_t>(b)] = far;
+      continue;
+    }
+    buf.support.clear();
     // Knots, then strings, then cells: a hit has already turned the ball, so
     // the approaching test keeps a knot's strings and cells from answering
     // twice. Impulses applied one after another favour whichever comes first,
@@ -211,7 +260,7 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
     auto order = [reverse](std::size_t q, std::size_t n) { return reverse ? n - 1 - q : q; };
     const double one = 1.0;
     const std::size_t nk = buf.near.size(), ns = strings.size(), nc = m.cells.size();
-    for (std::size_t q = 0; q < nk; ++q) ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, profile);
+    for (std::size_t q = 0; q < nk; ++q) ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, buf.support, profile);
     for (std::size_t q = 0; q < ns; ++q) {
       const std::size_t k = order(q, ns);
       const std::int32_t ij[2] = {strings.i[k], strings.j[k]};
@@ -219,17 +268,28 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
       ++tests;
       const double t = closest_on_segment(s.x.col(ij[0]), s.x.col(ij[1]), c);
       const double w[2] = {1.0 - t, t};
-      if (t > 0.0 && t < 1.0) ball_net_contact(m, s, ball, ij, w, 2, profile);
+      if (t > 0.0 && t < 1.0) ball_net_contact(m, s, ball, ij, w, 2, buf.support, profile);
     }
     for (std::size_t q = 0; q < nc; ++q) {
       const auto& tri = m.cells[order(q, nc)];
       if (!near(tri[0]) && !near(tri[1]) && !near(tri[2])) continue;
       ++tests;
       const Vec3 w = closest_on_triangle(s.x.col(tri[0]), s.x.col(tri[1]), s.x.col(tri[2]), s.bx.col(b));
+      clearance2 = std::min(clearance2, (w[0] * s.x.col(tri[0]) + w[1] * s.x.col(tri[1]) + w[2] * s.x.col(tri[2]) - c).squaredNorm());
       // A corner is a knot, answered above; edges and the diagonal are not
       // all strings, so they count here (a string hit there already separated).
-      if (w.maxCoeff() < 1.0) ball_net_contact(m, s, ball, tri.data(), w.data(), 3, profile);
+      if (w.maxCoeff() < 1.0) ball_net_contact(m, s, ball, tri.data(), w.data(), 3, buf.support, profile);
     }
+    // Held where it lies: the step moved it before the contacts answered, by
+    // dt times the slide they have now taken out (on a sloping net, gravity's
+    // share along the slope), and a ball held by friction must not creep by
+    // that every step.
+    const Vec3 held = stop_on_net(m, s, ball, buf.support);
+    if (held.squaredNorm() > 0.0) {
+      profile.projected_j += lift_energy(m, 1.0 / ball.w, m.dt_s * held);
+      s.bx.col(b) += m.dt_s * held;
+    }
+    buf.clearance[static_cast<std::size_t>(b)] = std::sqrt(clearance2);
     for (std::int32_t p : buf.near) buf.is_near[static_cast<std::size_t>(p)] = 0;
     tests += static_cast<std::int64_t>(buf.near.size());
   }
@@ -344,9 +404,41 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
 // energy put in; the rescue is counted in the profile.
 void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profile) {
   if (!buf.have_start || !m.has(Effect::kBallNet) || m.cells.empty() || buf.bx0.cols() != s.bx.cols()) return;
+  // A ball that moved less than half its radius (so the sweep did not move
+  // it) and ends farther from every cell than it and the knots moved cannot
+  // have crossed one (ball_net measured the clearance): the common case, a
+  // ball resting on the net or flying far from it, costs nothing more.
+  double knot_travel2 = 0.0;
+  for (Eigen::Index p = 0; p < s.x.cols(); ++p) knot_travel2 = std::max(knot_travel2, (s.x.col(p) - buf.x0.col(p)).squaredNorm());
+  const double knot_travel = std::sqrt(knot_travel2);
+  double edge = -1.0;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
     const Vec3 c0 = buf.bx0.col(b);
+    const double travel = (s.bx.col(b) - c0).norm();
+    const double clearance = b < static_cast<Eigen::Index>(buf.clearance.size()) ? buf.clearance[static_cast<std::size_t>(b)] : -1.0;
+    if (travel < 0.5 * ball.radius && clearance > travel + knot_travel) continue;
+    // Broad phase: a centre inside a cell at some time of the step is within
+    // the cell's longest edge of each corner then, so at the step's end within
+    // that edge plus the ball's and the knots' travel of all three corners.
+    if (edge < 0.0) {
+      double edge2 = 0.0;
+      for (const auto& t : m.cells)
+        for (int k = 0; k < 3; ++k) edge2 = std::max(edge2, (s.x.col(t[k]) - s.x.col(t[(k + 1) % 3])).squaredNorm());
+      edge = std::sqrt(edge2);
+      profile.count(Effect::kBallNet, static_cast<std::int64_t>(m.cells.size()));
+      buf.is_near.assign(static_cast<std::size_t>(s.x.cols()), 0);
+    }
+    std::vector<std::uint8_t>& near = buf.is_near;
+    const double reach = edge + knot_travel + travel;
+    bool any = false;
+    for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
+      const bool in = (s.x.col(p) - s.bx.col(b)).squaredNorm() <= reach * reach;
+      near[static_cast<std::size_t>(p)] = in ? 1 : 0;
+      any = any || in;
+    }
+    profile.count(Effect::kBallNet, s.x.cols());
+    if (!any) continue;
     // Put back, then looked at again: in a pocket narrower than the ball the
     // way back can cross another cell, so from the second round it goes
     // only just off the cell it crossed (the contacts then push it out).
@@ -357,6 +449,9 @@ void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profil
       std::size_t cell = 0;
       for (std::size_t q = 0; q < m.cells.size(); ++q) {
         const auto& t = m.cells[q];
+        if (!near[static_cast<std::size_t>(t[0])] || !near[static_cast<std::size_t>(t[1])] ||
+            !near[static_cast<std::size_t>(t[2])])
+          continue;
         double u, sd;
         Vec3 w;
         if (centre_crossing(buf.x0.col(t[0]), buf.x0.col(t[1]), buf.x0.col(t[2]), s.x.col(t[0]), s.x.col(t[1]),
@@ -368,7 +463,6 @@ void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profil
           cell = q;
         }
       }
-      profile.count(Effect::kBallNet, static_cast<std::int64_t>(m.cells.size()));
       if (first > 1.0) break;
       const auto& t = m.cells[cell];
       const Vec3 a = s.x.col(t[0]), bb = s.x.col(t[1]), e = s.x.col(t[2]);

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "contact_response.hpp"
 #include "model.hpp"
 #include "profile.hpp"
 #include "state.hpp"
@@ -21,6 +22,9 @@ struct CollisionBuffers {
   // swept tests of fast balls.
   Eigen::Matrix3Xd x0, bx0;
   bool have_start = false;
+  NetSupport support;                  // the current ball's net contacts this step
+  std::vector<double> clearance;       // per ball, its distance from the nearest cell after ball_net (-1: unknown)
+
   // Keeps s's positions as the step's start, when a swept test may need them.
   void remember(const Model& model, const State& s);
 };

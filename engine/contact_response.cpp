@@ -55,4 +55,53 @@ Eigen::Vector3d contact_slide(const State& s, const BallBody& ball, const Vec3& 
   return vc - vc.dot(n) * n;
 }
 
+bool stop_if_it_can(State& s, const BallBody& ball, const Vec3& n, const Vec3& v_other, double w_other, double support,
+                    double mu, double rolling_resistance, Vec3* impulse) {
+  if (!(rolling_resistance > 0.0) || !(support > 0.0)) return false;
+  const Vec3 rel = s.bv.col(ball.b) - v_other, w = s.bw.col(ball.b);
+  // All of the spin: rolling, and drilling about the normal (a contact's
+  // patch resists that too, and left alone it turns into a wander through
+  // the friction of contacts whose normals lean).
+  const Vec3 vt = rel - rel.dot(n) * n;
+  const Vec3 j = -vt / (ball.w + w_other);
+  if (j.norm() > mu * support) return false;
+  if (ball.inertia * w.norm() + ball.radius * j.norm() > rolling_resistance * ball.radius * support) return false;
+  s.bv.col(ball.b) += ball.w * j;
+  s.bw.col(ball.b).setZero();
+  *impulse = j;
+  return true;
+}
+
+void NetSupport::clear() {
+  entries.clear();
+  total = 0.0;
+  v_sum.setZero();
+  n_sum.setZero();
+}
+
+void NetSupport::add(const std::int32_t* knot, const double* share, int n, double jn, const Vec3& vp, const Vec3& normal) {
+  if (!(jn > 0.0)) return;
+  Entry e{{0, 0, 0}, {0.0, 0.0, 0.0}, n, jn};
+  for (int k = 0; k < n; ++k) {
+    e.knot[static_cast<std::size_t>(k)] = knot[k];
+    e.share[static_cast<std::size_t>(k)] = share[k];
+  }
+  entries.push_back(e);
+  total += jn;
+  v_sum += jn * vp;
+  n_sum += jn * normal;
+}
+
+Vec3 stop_on_net(const Model& m, State& s, const BallBody& ball, const NetSupport& support) {
+  if (!m.has(Effect::kBallSpin) || !(support.total > 0.0) || !(support.n_sum.norm() > 0.0)) return Vec3::Zero();
+  Vec3 j;
+  if (!stop_if_it_can(s, ball, support.n_sum.normalized(), support.v_sum / support.total, 0.0, support.total,
+                      m.ball_friction, m.net_rolling_resistance, &j))
+    return Vec3::Zero();
+  for (const NetSupport::Entry& e : support.entries)
+    for (int k = 0; k < e.n; ++k)
+      s.v.col(e.knot[static_cast<std::size_t>(k)]) -= (e.share[static_cast<std::size_t>(k)] * e.jn / support.total) * j;
+  return ball.w * j;
+}
+
 }  // namespace swish

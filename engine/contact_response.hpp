@@ -4,6 +4,8 @@
 // by the collision stage and implicit Euler's contacts.
 
 #include <Eigen/Core>
+#include <array>
+#include <vector>
 
 #include "model.hpp"
 #include "state.hpp"
@@ -38,6 +40,43 @@ void apply_ball_impulse(State& s, const BallBody& ball, const Eigen::Vector3d& n
 // against the ball's rolling spin (the part of w along the surface), never
 // reversing it.
 void roll_against(State& s, const BallBody& ball, const Eigen::Vector3d& n, double angular_impulse);
+
+// A ball whose sliding and rolling against a surface (moving at v_other,
+// inverse mass w_other at the contact) one step's friction (mu S) and rolling
+// resistance (c r S, S the normal impulse the contact bore) can take out
+// together is stopped against it at once: its tangential velocity made the
+// surface's, its spin zero (rolling and drilling). Returns whether it was; *impulse is the
+// tangential impulse the ball got (the surface takes the opposite).
+// Rolling resistance and friction applied one after the other would leave
+// 5/7 of a slow roll each step, a creep that never ends.
+bool stop_if_it_can(State& s, const BallBody& ball, const Eigen::Vector3d& n, const Eigen::Vector3d& v_other,
+                    double w_other, double support, double mu, double rolling_resistance, Eigen::Vector3d* impulse);
+
+// What one ball's contacts with the net bore in a step: each contact's knots,
+// their share of an impulse (weight over mass) and its normal impulse, for
+// stopping the ball against the net as a whole (stop_on_net).
+struct NetSupport {
+  struct Entry {
+    std::array<std::int32_t, 3> knot;
+    std::array<double, 3> share;
+    int n;
+    double jn;
+  };
+  std::vector<Entry> entries;
+  double total = 0.0;
+  Eigen::Vector3d v_sum = Eigen::Vector3d::Zero(), n_sum = Eigen::Vector3d::Zero();
+  void clear();
+  void add(const std::int32_t* knot, const double* share, int n, double jn, const Eigen::Vector3d& vp,
+           const Eigen::Vector3d& normal);
+};
+
+// stop_if_it_can against the net, with all the step's contacts of the ball
+// as one support (their normal impulses summed, their normals and speeds
+// averaged by them); the tangential impulse goes to their knots by each
+// contact's share. A ball lying on several knots, strings and cells would
+// otherwise keep creeping, each contact's own budget too small to stop it.
+// Returns the ball's change of velocity (zero when it was not stopped).
+Eigen::Vector3d stop_on_net(const Model& m, State& s, const BallBody& ball, const NetSupport& support);
 
 // The contact point's tangential velocity relative to a surface moving at v_other.
 Eigen::Vector3d contact_slide(const State& s, const BallBody& ball, const Eigen::Vector3d& n,

@@ -141,27 +141,13 @@ void ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& pro
     if (m.has(Effect::kWind)) buf.bf.col(b) += m.wind_drag_n_s_m * (m.wind_m_s - s.bv.col(b));
   }
   if (m.has(Effect::kBallGround)) {
-    const bool spin = m.has(Effect::kBallSpin);
+    // The ground bears what pushes a ball into it (the reference's force
+    // cancellation); friction and rolling resistance are impulses of the
+    // collision stage, bounded by what the ground bore over the step.
     for (Eigen::Index b = 0; b < nb; ++b) {
       const double r = m.throws[static_cast<std::size_t>(b)].radius_m;
       if (s.bx(1, b) - r >= m.ground_y_m + m.epsilon_m || s.bv(1, b) > 0.0) continue;
-      // The contact point slides at v + w x (-r N); friction there also turns the ball.
-      const Eigen::Vector3d arm(0.0, -r, 0.0);
-      const Eigen::Vector3d slide = spin ? Eigen::Vector3d(s.bv.col(b) + s.bw.col(b).cross(arm))
-                                         : Eigen::Vector3d(s.bv.col(b));
-      const double load = std::max(0.0, -buf.bf(1, b));  // the normal force, before contact cancels it
-      const Eigen::Vector3d ff = ground_contact(m.ball_friction, slide, buf.bf.col(b));
-      if (!spin) continue;
-      buf.btau.col(b) += arm.cross(ff);
-      // Rolling resistance: the ground gives under a rolling ball; a torque
-      // c r N against the rolling spin (the part of w along the ground),
-      // fading to zero below the regularisation speed. A ball rolling on
-      // its own then slows at 5/7 c g.
-      if (m.ground_rolling_resistance > 0.0) {
-        const Eigen::Vector3d rolling(s.bw(0, b), 0.0, s.bw(2, b));
-        const double rate = rolling.norm();
-        buf.btau.col(b) -= (m.ground_rolling_resistance * r * load / std::max(rate, kFrictionRegularization_m_s / r)) * rolling;
-      }
+      buf.bf(1, b) = std::max(0.0, buf.bf(1, b));
     }
     profile.count(Effect::kBallGround, nb);
   }

@@ -18,8 +18,10 @@ struct ForceBuffers {
   Eigen::Matrix3Xd btau; // ball torques (3 x n_balls), N m
 };
 
-// Speeds below this are where ground friction stops being Coulomb's constant
-// force and fades linearly to zero, so that resting contact does not chatter.
+// Speeds below this are where the knots' ground friction stops being
+// Coulomb's constant force and fades linearly to zero, so that resting
+// contact does not chatter. (A ball's ground friction is an impulse of the
+// collision stage, with no such speed.)
 inline constexpr double kFrictionRegularization_m_s = 0.01;
 
 // Sums the force effects on particles and balls into buf (forces, N; torques, N m).

@@ -84,8 +84,6 @@ inline void apply_row(const Model& m, const IntegratorBuffers& b, double diag, s
   }
 }
 
-// Fraction of a contact's sinking undone per step.
-constexpr double kSinkRecovery = 0.2;
 // A contact's row is kappa times its effective mass: stiff enough that the
 // ball's approach left after the solve is about a hundredth of what it was
 // (what is left the collision stage takes out), soft enough that the CG
@@ -246,7 +244,7 @@ inline void filter_one(const Model& m, std::size_t p, double* v) {
 
 // This step's ball-net contacts (net_contacts.hpp), each with its row's
 // weight C_c (kappa times the contact's effective mass) and its target:
-// close a gap at most to touching, or undo a fraction of a sinking. Adds
+// close a gap at most to touching, or sink no deeper. Adds
 // their share C_c J_c^T (target_c - J_c v0) to the right-hand side.
 void gather_contacts(const Model& m, const State& s, double h, IntegratorBuffers& b, std::size_t n_all) {
   if (b.longest_edge_m < 0.0) b.longest_edge_m = longest_net_edge(m);
@@ -281,7 +279,10 @@ void gather_contacts(const Model& m, const State& s, double h, IntegratorBuffers
       w_point += w * w * m.inv_mass[static_cast<Eigen::Index>(p)];
     }
     b.contact_c[c] = kContactStiffness / (1.0 / m.throws[static_cast<std::size_t>(ct.ball)].mass_kg + w_point);
-    b.contact_target[c] = ct.gap_m >= 0.0 ? -ct.gap_m / h : -kSinkRecovery * ct.gap_m / h;
+    // Sunk in: no deeper (the collision stage's impulses take the depth out;
+    // a separating target on several rows of differing normals pushed the
+    // ball sideways, off a symmetric net).
+    b.contact_target[c] = ct.gap_m >= 0.0 ? -ct.gap_m / h : 0.0;
     if (!ct.active) continue;
     b.contact_on[c] = 1;
     // J v0 is minus the approach speed.
@@ -447,25 +448,32 @@ double contact_impulse(const IntegratorBuffers& b, std::size_t c, const State& s
 
 // Friction and rolling resistance at each contact that pushed, from its
 // impulse (the collision stage's rules), on the new velocities.
-void contact_friction(const Model& m, State& s, const IntegratorBuffers& b, const std::vector<double>& impulse) {
+void contact_friction(const Model& m, State& s, IntegratorBuffers& b, const std::vector<double>& impulse) {
   if (!m.has(Effect::kBallSpin)) return;
-  for (std::size_t c = 0; c < b.contacts.size(); ++c) {
-    if (!b.contact_on[c] || !(impulse[c] > 0.0)) continue;
-    const NetContact& ct = b.contacts[c];
-    const BallBody ball = ball_body(m, ct.ball);
-    Eigen::Vector3d vp = Eigen::Vector3d::Zero();
-    double w_point = 0.0, wk[3];
-    for (int k = 0; k < ct.n; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      vp += ct.w[i] * s.v.col(ct.knot[i]);
-      wk[k] = ct.w[i] * m.inv_mass[ct.knot[i]];
-      w_point += ct.w[i] * wk[k];
+  for (Eigen::Index ball_index = 0; ball_index < s.bx.cols(); ++ball_index) {
+    const BallBody ball = ball_body(m, ball_index);
+    b.support.clear();
+    for (std::size_t c = 0; c < b.contacts.size(); ++c) {
+      const NetContact& ct = b.contacts[c];
+      if (ct.ball != ball_index || !b.contact_on[c] || !(impulse[c] > 0.0)) continue;
+      Eigen::Vector3d vp = Eigen::Vector3d::Zero();
+      double w_point = 0.0, wk[3];
+      for (int k = 0; k < ct.n; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        vp += ct.w[i] * s.v.col(ct.knot[i]);
+        wk[k] = ct.w[i] * m.inv_mass[ct.knot[i]];
+        w_point += ct.w[i] * wk[k];
+      }
+      Eigen::Vector3d j;
+      if (!stop_if_it_can(s, ball, ct.normal, vp, w_point, impulse[c], m.ball_friction, m.net_rolling_resistance, &j)) {
+        j = friction_impulse(ball, contact_slide(s, ball, ct.normal, vp), w_point, impulse[c], m.ball_friction);
+        roll_against(s, ball, ct.normal, m.net_rolling_resistance * ball.radius * impulse[c]);
+        apply_ball_impulse(s, ball, ct.normal, j);
+      }
+      for (int k = 0; k < ct.n; ++k) s.v.col(ct.knot[static_cast<std::size_t>(k)]) -= wk[k] * j;
+      b.support.add(ct.knot.data(), wk, ct.n, impulse[c], vp, ct.normal);
     }
-    const Eigen::Vector3d j =
-        friction_impulse(ball, contact_slide(s, ball, ct.normal, vp), w_point, impulse[c], m.ball_friction);
-    roll_against(s, ball, ct.normal, m.net_rolling_resistance * ball.radius * impulse[c]);
-    apply_ball_impulse(s, ball, ct.normal, j);
-    for (int k = 0; k < ct.n; ++k) s.v.col(ct.knot[static_cast<std::size_t>(k)]) -= wk[k] * j;
+    stop_on_net(m, s, ball, b.support);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "derivative.hpp"
+#include "contact_response.hpp"
 #include "model.hpp"
 #include "net_contacts.hpp"
 #include "profile.hpp"
@@ -54,6 +55,7 @@ struct IntegratorBuffers {
   std::vector<std::int32_t> contact_start;
   std::vector<std::array<std::int32_t, 2>> contact_entry;
   double longest_edge_m = -1.0;
+  NetSupport support;  // one ball's contacts, for stopping it against the net
 };
 
 // Advances s by h with the given integrator (time and counters untouched).

@@ -28,11 +28,20 @@ class SpringCollector {
     out_[k].j.push_back(b);
     out_[k].rest_m.push_back((x_.col(a) - x_.col(b)).norm());
   }
-  // Two triangles for the grid cell a-b-c-d (in order round it), if all exist.
-  void cell(int a, int b, int c, int d) {
+  // Two triangles for the grid cell a-b-c-d (in order round it), if all
+  // exist, split along a-c, or along b-d when `flip`. Flipped in a
+  // checkerboard, every knot's fan of triangles is symmetric about the grid's
+  // axes (4 or 8 of them): split all one way, a ball pressed on a knot felt
+  // the cells lean along the diagonal and rolled off along it.
+  void cell(int a, int b, int c, int d, bool flip) {
     if (a < 0 || b < 0 || c < 0 || d < 0) return;
-    cells_.push_back({a, b, c});
-    cells_.push_back({a, c, d});
+    if (flip) {
+      cells_.push_back({a, b, d});
+      cells_.push_back({b, c, d});
+    } else {
+      cells_.push_back({a, b, c});
+      cells_.push_back({a, c, d});
+    }
   }
   std::array<SpringSet, kSpringKinds> take() { return std::move(out_); }
   std::vector<std::array<std::int32_t, 3>> take_cells() { return std::move(cells_); }
@@ -56,7 +65,7 @@ void weave(SpringCollector& c, int nu, int nv, Id id) {
       if (v + 1 < nv) c.add(SpringKind::kStructural, p, id(u, v + 1));
       if (u + 1 < nu && v + 1 < nv) {
         c.add(SpringKind::kShear, p, id(u + 1, v + 1));
-        c.cell(p, id(u + 1, v), id(u + 1, v + 1), id(u, v + 1));
+        c.cell(p, id(u + 1, v), id(u + 1, v + 1), id(u, v + 1), (u + v) % 2 != 0);
       }
       if (u + 1 < nu && v >= 1) c.add(SpringKind::kShear, p, id(u + 1, v - 1));
       if (u + 2 < nu) c.add(SpringKind::kBending, p, id(u + 2, v));

@@ -309,6 +309,14 @@ void StabilityMonitor::fail(const Model& m, const State& s, const std::string& s
     for (Integrator i : {Integrator::kSymplecticEuler, Integrator::kRK4})
       if (e.max_dt_s[static_cast<int>(i)] >= 1.25 * dt) { holds = integrator_name(i); break; }
     remedy += "set simulation.integrator = \"" + holds + "\", which holds at dt " + fmt(dt) + " s";
+  } else if (m.integrator == Integrator::kImplicitEuler) {
+    // Backward Euler is linearised once per step: stable for any step on the
+    // springs as they are, but not energy-safe when a step stretches the net
+    // far from where it was linearised (a heavy ball dragging it metres down).
+    cause = "implicit_euler is stable at any dt, but it linearises the springs once per step, and at dt " + fmt(dt) +
+            " s the net moved too far in a step for that (a heavy or fast ball dragging it), or an extreme input (a "
+            "spring of zero length) is likely";
+    remedy = "lower simulation.dt_s (a step should move the net less than its mesh spacing), or lighten the throws";
   } else {
     cause = "dt " + fmt(dt) + " s is within " + name + "'s estimated stable step " +
             (std::isinf(limit) ? std::string("(any)") : fmt(limit) + " s") +

@@ -1,8 +1,31 @@
 #include "thrower.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace swish {
+
+Eigen::Vector3d aimed_velocity(const ThrowerSpec& spec, const Eigen::Vector3d& start) {
+  const Eigen::Vector3d& g = spec.gravity_m_s2;
+  const double down = -g.y();  // gravity's pull, m/s^2 (the scenes' +y is up)
+  double t = spec.flight_s;
+  if (!(t > 0.0)) {
+    if (down > 0.0) {
+      // Up from the start to the apex, then down to the target (drag aside).
+      const double apex = std::max(start.y(), spec.target_m.y() + spec.apex_above_target_m);
+      t = std::sqrt(2.0 * (apex - start.y()) / down) + std::sqrt(2.0 * (apex - spec.target_m.y()) / down);
+    }
+    if (!(t > 0.0)) t = 1.0;  // no gravity: a straight line in a second
+  }
+  const Eigen::Vector3d d = spec.target_m - start;
+  const double k = spec.drag_n_s_m / spec.mass_kg;
+  if (!(k * t > 1e-9)) return d / t - 0.5 * g * t;  // x(t) = x0 + v0 t + g t^2 / 2
+  // m dv/dt = m g + F_w - c v: v(t) = u + (v0 - u) e^{-kt} with u = (m g + F_w) / c, so
+  // x(t) = x0 + u t + (v0 - u) (1 - e^{-kt}) / k, linear in v0.
+  const Eigen::Vector3d u = (spec.mass_kg * g + spec.drag_force_n) / spec.drag_n_s_m;
+  return u + k * (d - u * t) / (1.0 - std::exp(-k * t));
+}
 
 std::vector<Throw> seeded_throws(const ThrowerSpec& spec) {
   std::mt19937 rng(spec.seed);
@@ -15,7 +38,8 @@ std::vector<Throw> seeded_throws(const ThrowerSpec& spec) {
     t.time_s = spec.first_s + n * spec.interval_s;
     const int a = pick(5, 9), b = pick(5, 9), c = pick(0, 4);
     t.position_m = spec.aim_m + Eigen::Vector3d(a, b, c);
-    t.velocity_m_s = (spec.aim_m - 2.0 * t.position_m) * 2.0;
+    t.velocity_m_s = spec.rule == ThrowRule::kReference ? Eigen::Vector3d((spec.aim_m - 2.0 * t.position_m) * 2.0)
+                                                        : aimed_velocity(spec, t.position_m);
     t.radius_m = spec.radius_m;
     t.mass_kg = spec.mass_kg;
     out.push_back(t);

@@ -9,7 +9,13 @@
 
 namespace swish {
 
+enum class ThrowRule {
+  kAimed,      // starts drawn as the reference draws them, velocity solved to land at the target
+  kReference,  // the reference's rule, literal: velocity (aim - 2 start) * 2
+};
+
 struct ThrowerSpec {
+  ThrowRule rule = ThrowRule::kAimed;
   std::uint32_t seed = 1;
   int count = 1;
   double first_s = 0.0;      // time of the first throw, s
@@ -17,11 +23,28 @@ struct ThrowerSpec {
   Eigen::Vector3d aim_m{2.0, 1.0, 2.0};  // the reference's "init position"
   double radius_m = 0.3;
   double mass_kg = 1.0;
+  // Aimed: the point the ball's centre passes through, coming down (the
+  // centre of the net's top opening, at the rim's height), and how: the
+  // apex's height above that point (the ball rises there, or starts higher
+  // and only falls), or, when flight_s > 0, the time to get there.
+  Eigen::Vector3d target_m{2.0, 2.5, 2.0};
+  double apex_above_target_m = 1.0;
+  double flight_s = 0.0;
+  // What the ball flies through: gravity, and the linear drag c (w - v) of
+  // still air (air_drag_n_s_m, wind zero) and of the wind, summed.
+  Eigen::Vector3d gravity_m_s2{0.0, -9.8, 0.0};
+  double drag_n_s_m = 0.0;
+  Eigen::Vector3d drag_force_n{0.0, 0.0, 0.0};  // the wind's push on a ball at rest, c_wind w
 };
 
-// The reference's rule: start = aim + (a, b, c) with a, b in 5..9 and c in
-// 0..4 (integers), velocity = (aim - 2 start) * 2. Drawn from std::mt19937,
+// Reference: start = aim + (a, b, c) with a, b in 5..9 and c in 0..4
+// (integers), velocity = (aim - 2 start) * 2. Aimed: the same starts, and the
+// velocity whose flight under gravity and linear drag (solved in closed form)
+// passes through the target at the chosen time. Drawn from std::mt19937,
 // whose sequence the C++ standard fixes, so throws match on every platform.
 std::vector<Throw> seeded_throws(const ThrowerSpec& spec);
+
+// The aimed rule's velocity from `start` through spec.target_m.
+Eigen::Vector3d aimed_velocity(const ThrowerSpec& spec, const Eigen::Vector3d& start);
 
 }  // namespace swish

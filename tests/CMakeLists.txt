@@ -11,6 +11,8 @@ add_executable(swish_engine_tests
   engine/strain_limit_test.cpp
   engine/wind_test.cpp
   engine/parallel_test.cpp
+  engine/rest_test.cpp
+  engine/thrower_test.cpp
   engine/scene/scene_loader_test.cpp
   engine/scene/toml_guard_test.cpp)
 target_include_directories(swish_engine_tests PRIVATE engine ${PROJECT_SOURCE_DIR}/engine/scene)

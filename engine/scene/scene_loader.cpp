@@ -199,6 +199,20 @@ BallDefaults read_balls(TableReader& root, Model& m) {
   return d;
 }
 
+// Where an aimed throw goes: the centre of the net's top (the extent of its
+// highest knots: a basket's rim, a flat net's whole surface), at their height.
+Eigen::Vector3d opening_centre(const Model& m) {
+  if (m.rest_position_m.cols() == 0) return Eigen::Vector3d::Zero();
+  const double top = m.rest_position_m.row(1).maxCoeff();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+  for (Eigen::Index p = 0; p < m.rest_position_m.cols(); ++p)
+    if (m.rest_position_m(1, p) >= top - 1e-9) {
+      lo = lo.cwiseMin(m.rest_position_m.col(p));
+      hi = hi.cwiseMax(m.rest_position_m.col(p));
+    }
+  return 0.5 * (lo + hi);
+}
+
 void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
   Model& m = scene.model;
   std::vector<Throw> throws;
@@ -211,6 +225,21 @@ void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
     spec.aim_m = t->vec3("aim_m", scene.net.origin_m);
     spec.radius_m = d.radius_m;
     spec.mass_kg = d.mass_kg;
+    spec.rule = t->choice("rule", "aimed", {"aimed", "reference"}) == "aimed" ? ThrowRule::kAimed : ThrowRule::kReference;
+    spec.apex_above_target_m = t->number("apex_above_rim_m", spec.apex_above_target_m, Range::non_negative());
+    spec.flight_s = t->number("flight_s", 0.0, Range::positive());
+    if (spec.rule == ThrowRule::kReference)
+      for (const char* key : {"apex_above_rim_m", "flight_s"})
+        if (t->has(key)) t->fail(key, "only the aimed rule takes it (thrower.rule = \"aimed\")");
+    if (t->has("apex_above_rim_m") && t->has("flight_s"))
+      t->fail("flight_s", "give apex_above_rim_m or flight_s, not both");
+    spec.target_m = opening_centre(m);
+    spec.gravity_m_s2 = m.has(Effect::kGravity) ? m.gravity_m_s2 : Eigen::Vector3d::Zero();
+    if (m.has(Effect::kAirDrag)) spec.drag_n_s_m += m.air_drag_n_s_m;
+    if (m.has(Effect::kWind)) {
+      spec.drag_n_s_m += m.wind_drag_n_s_m;
+      spec.drag_force_n = m.wind_drag_n_s_m * m.wind_m_s;
+    }
     t->finish();
     throws = seeded_throws(spec);
   }

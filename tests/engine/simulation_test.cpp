@@ -108,6 +108,7 @@ INSTANTIATE_TEST_SUITE_P(All, BasketCatches, ::testing::ValuesIn(test::all_integ
 
 TEST(Thrower, SameSeedSameThrowsAndTheReferenceRule) {
   ThrowerSpec spec;
+  spec.rule = ThrowRule::kReference;
   spec.count = 50;
   const auto a = seeded_throws(spec), b = seeded_throws(spec);
   ASSERT_EQ(a.size(), 50u);
