@@ -53,7 +53,10 @@ std::string text_of(const std::string& path) {
   return s.str();
 }
 
-const std::string kVary =
+// The reference's throw rule: its ball is in view within the clip's 0.3 s
+// (an aimed throw takes about a second to come down into the picture).
+const std::string kThrow = " --set thrower.rule=reference";
+const std::string kVary = kThrow +
     " --vary net.structural.damper_n_s_m=10,150 --vary balls.radius_m=0.3,0.8 --seconds 0.3 --size 320x180 -q --no-cost";
 
 struct Comparison : testing::Test {
@@ -132,7 +135,7 @@ TEST_F(Comparison, TilesMatchTheFramesEachVariantRendersAlone) {
   const char* radius[2] = {"0.3", "0.8"};
   for (int c = 0; c < 2; ++c) {
     const std::string out = dir + "/alone_" + radius[c];
-    ASSERT_EQ(run(kSwish + " render " + kBasket + " --set net.structural.damper_n_s_m=10 --set balls.radius_m=" +
+    ASSERT_EQ(run(kSwish + " render " + kBasket + kThrow + " --set net.structural.damper_n_s_m=10 --set balls.radius_m=" +
                   radius[c] + " --seconds 0.3 --size 320x180 -q --force -o " + out + " > /dev/null"),
               0);
     alone[c] = read_png(out + "/frame_00009.png");
