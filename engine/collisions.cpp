@@ -7,6 +7,7 @@
 #include "derivative.hpp"
 #include "energy.hpp"
 #include "geometry.hpp"
+#include "net_contacts.hpp"
 #include "net_passage.hpp"
 
 namespace swish {
@@ -189,20 +190,18 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
   const Vec3 nrm = d / dist;
   const double w_sum = ball.w + w_point;
   const double vn = (s.bv.col(ball.b) - vp).dot(nrm);
-  // What has sunk in is undone by a separating speed of a fraction of the
-  // depth per step (Baumgarte), through the same momentum-conserving impulse:
-  // moving the knots out directly would stretch the net for nothing, and a
-  // light net would gain many times the ball's energy.
+  // What has sunk in is undone by moving the ball out by a fraction of the
+  // depth per step (a split impulse): moving the knots out would stretch the
+  // net for nothing, and a separating velocity made a resting ball jitter and,
+  // along leaning normals, drift.
   const double depth = ball.radius - dist;
   if (depth > 0.0) {
     const Vec3 push = kSinkRecovery * depth * nrm;
     profile.projected_j += lift_energy(m, 1.0 / ball.w, push);
     s.bx.col(ball.b) += push;
   }
-  const double bias = 0.0;
-  if (vn < bias) {
-    double target = bias;
-    if (vn < 0.0 && -vn >= m.rest_speed_m_s) target = std::max(target, -m.ball_restitution * vn);
+  if (vn < 0.0) {
+    const double target = -vn >= m.rest_speed_m_s ? -m.ball_restitution * vn : 0.0;
     const double jn = (target - vn) / w_sum;
     Vec3 impulse = jn * nrm;
     Vec3 stop;
@@ -298,13 +297,7 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
 
 // The net's broad-phase reach: the longest string or cell edge.
 double longest_string(const Model& m, CollisionBuffers& buf) {
-  if (buf.max_string_m < 0.0) {
-    buf.max_string_m = 0.0;
-    for (double l : m.springs[static_cast<int>(SpringKind::kStructural)].rest_m) buf.max_string_m = std::max(buf.max_string_m, l);
-    for (const auto& c : m.cells)
-      for (int k = 0; k < 3; ++k)
-        buf.max_string_m = std::max(buf.max_string_m, (m.rest_position_m.col(c[k]) - m.rest_position_m.col(c[(k + 1) % 3])).norm());
-  }
+  if (buf.max_string_m < 0.0) buf.max_string_m = longest_net_edge(m);
   return buf.max_string_m;
 }
 
