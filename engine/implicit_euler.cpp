@@ -477,9 +477,52 @@ void contact_friction(const Model& m, State& s, IntegratorBuffers& b, const std:
   }
 }
 
+// Whether the solved step would move the net too far for its own
+// linearisation: some spring's end-to-end vector changing over the step, by
+// |dd| = h |v1_i - v1_j| with v1 = v + dv, by more than `fraction` of its rest
+// length. The springs and dampers were linearised where the step began, along
+// the springs' directions then; once the ends move by a good part of the
+// spring's length relative to each other, the direction has turned and the
+// linear forces are nothing like the real ones (a flat net's strings have no
+// stiffness across them at rest), and the step overshoots. A spring of rest
+// length zero is left out: its stiffness is linear in d (-ks d), and measured
+// by its own length it would halve every step it moves.
+bool moves_too_far(const Model& m, const State& s, double h, const IntegratorBuffers& b, double fraction) {
+  const double* DV = b.dv.data();
+  const double* V = s.v.data();
+  const double f2 = fraction * fraction / (h * h);
+  for (const SpringSet& set : m.springs)
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      const Eigen::Index i = set.i[k], j = set.j[k];
+      double d2 = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double d = V[3 * i + c] + DV[3 * i + c] - V[3 * j + c] - DV[3 * j + c];
+        d2 += d * d;
+      }
+      if (d2 > f2 * set.rest_m[k] * set.rest_m[k] && set.rest_m[k] > 0.0) return true;
+    }
+  return false;
+}
+
+// A step whose springs would move by more than this fraction of their rest
+// length is taken as two half steps instead (at most kMaxSplits halvings).
+// On the through-the-net grid (tools/through), 0.5 left one heavy ball on
+// light knots gaining energy at dt 4 ms (the monitor stopped it), 0.3 none,
+// and no ordinary scene comes near either.
+constexpr double kSplitMotion = 0.3;
+constexpr int kMaxSplits = 8;
+
+void step_once(const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof, int splits);
+
 }  // namespace
 
 void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof) {
+  step_once(m, s, h, b, prof, 0);
+}
+
+namespace {
+
+void step_once(const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof, int splits) {
   ++prof.derivative_evaluations;
   accumulate_forces(m, s, b.forces, prof);
   const Eigen::Index np = s.x.cols(), nb = s.bx.cols();
@@ -529,6 +572,14 @@ void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Pr
     }
     if (changed == 0) break;
   }
+  if (splits < kMaxSplits && m.has(Effect::kSprings) && moves_too_far(m, s, h, b, kSplitMotion)) {
+    // Nothing of s has changed yet: take the step as two halves.
+    ++prof.split_steps;
+    b.dv.setZero();
+    step_once(m, s, 0.5 * h, b, prof, splits + 1);
+    step_once(m, s, 0.5 * h, b, prof, splits + 1);
+    return;
+  }
   s.v += b.dv.leftCols(np);
   s.bv += b.dv.rightCols(nb);
   contact_friction(m, s, b, impulse);
@@ -540,5 +591,7 @@ void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Pr
   s.bx += h * s.bv;
   rotate_orientations(s, h);
 }
+
+}  // namespace
 
 }  // namespace swish

@@ -70,7 +70,13 @@ void integrate(Integrator integrator, const Model& model, State& s, double h, In
 // same backward step with their drag, in the same solve as the knots: the
 // ball-net contacts are rows of the system (a velocity-level contact made
 // stiff rather than exact: C_c = kappa times the contact's effective mass),
-// held one-sided by letting go of any that pulls and solving again.
+// held one-sided by letting go of any that pulls and solving again. A step
+// that would move a spring's ends relative to each other by more than 0.3
+// of its rest length (a heavy or fast ball flinging light knots) is not taken:
+// it is taken as two half steps instead, up to 8 halvings deep, since the
+// springs linearised where it began know nothing of the pull that builds up
+// over such a move (a flat net's strings have no stiffness across them at
+// rest), and the step would overshoot and gain energy.
 void implicit_euler(const Model& model, State& s, double h, IntegratorBuffers& buf, Profile& profile);
 
 }  // namespace swish

@@ -17,6 +17,9 @@ struct Profile {
   // Balls put back on their side of the net after their centre crossed a
   // cell in a step (collisions.hpp): contact that failed, made good.
   std::int64_t rescues = 0;
+  // Implicit Euler: steps taken as two halves because the solved step moved
+  // the net too far for the springs' linearisation (each halving counts).
+  std::int64_t split_steps = 0;
   // Gravitational energy put in by pushing bodies out of what they sank into
   // (the ground, the frame, each other), J. Part of what the effects inject.
   double projected_j = 0.0;

@@ -313,15 +313,27 @@ void StabilityMonitor::fail(const Model& m, const State& s, const std::string& s
     // Backward Euler is linearised once per step: stable for any step on the
     // springs as they are, but not energy-safe when a step stretches the net
     // far from where it was linearised (a heavy ball dragging it metres down).
-    cause = "implicit_euler is stable at any dt, but it linearises the springs once per step, and at dt " + fmt(dt) +
+    cause = "implicit_euler is stable at any dt, but it linearises the springs once per step (halving a step that "
+            "moves them too far, up to 8 times), and at dt " + fmt(dt) +
             " s the net moved too far in a step for that (a heavy or fast ball dragging it), or an extreme input (a "
             "spring of zero length) is likely";
     remedy = "lower simulation.dt_s (a step should move the net less than its mesh spacing), or lighten the throws";
   } else {
-    cause = "dt " + fmt(dt) + " s is within " + name + "'s estimated stable step " +
-            (std::isinf(limit) ? std::string("(any)") : fmt(limit) + " s") +
-            ", so a collision response or an extreme input (a ball too fast, a spring of zero length) is likely";
-    remedy = "check the throws and the net for extreme values, or lower simulation.dt_s";
+    if (std::isinf(limit)) {
+      cause = "dt " + fmt(dt) + " s is within " + name +
+              "'s estimated stable step (any), so a collision response or an extreme input (a ball too fast, a "
+              "spring of zero length) is likely";
+      remedy = "check the throws and the net for extreme values, or lower simulation.dt_s";
+    } else {
+      // The estimate is the net's at rest; a net stretched or folded under
+      // a ball resists across its strings too, so its stable step shrinks.
+      cause = "dt " + fmt(dt) + " s is within " + name + "'s stable step for the net at rest (" + fmt(limit) +
+              " s), but a net stretched under a ball is stiffer than at rest (its strings resist across them as well "
+              "as along), or a collision response or an extreme input (a ball too fast, a spring of zero length) is "
+              "likely";
+      remedy = "run swish check --probe SECONDS on the scene (the stable step over the run) and set simulation.dt_s "
+               "below what it reports, or set simulation.integrator = \"implicit_euler\"";
+    }
   }
   throw InstabilityError(s.t_s, symptom, cause, remedy);
 }

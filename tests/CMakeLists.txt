@@ -12,6 +12,7 @@ add_executable(swish_engine_tests
   engine/wind_test.cpp
   engine/parallel_test.cpp
   engine/rest_test.cpp
+  engine/implicit_split_test.cpp
   engine/thrower_test.cpp
   engine/scene/scene_loader_test.cpp
   engine/scene/toml_guard_test.cpp)

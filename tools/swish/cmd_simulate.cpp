@@ -131,6 +131,8 @@ void print_summary(const Model& m, const State& s, double wall_s, const Simulati
   if (sim.profile().cg_iterations) std::cout << ", " << sim.profile().cg_iterations << " CG iterations";
   std::cout << ", " << sim.profile().contacts << " contact responses";
   if (sim.profile().rescues > 0) std::cout << ", " << sim.profile().rescues << " balls put back on their side of the net";
+  if (sim.profile().split_steps > 0)
+    std::cout << ", " << sim.profile().split_steps << " implicit steps halved (the net moved too far for one)";
   std::cout << "\n";
   std::cout.unsetf(std::ios::floatfield);
 }

@@ -1,0 +1,146 @@
+// Implicit Euler halves a step that would move the net too far for the
+// springs' linearisation (issue 12): a halved step is exactly two half
+// steps, it keeps the energy from growing where the once-linearised step
+// gains it, it holds a ball on knots fifty times lighter at any step, and
+// ordinary scenes rarely or never halve.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "energy.hpp"
+#include "integrators.hpp"
+#include "net_passage.hpp"
+#include "profile.hpp"
+#include "scene_loader.hpp"
+#include "simulation.hpp"
+#include "stability.hpp"
+#include "test_models.hpp"
+
+namespace swish {
+namespace {
+
+// A 1 kg knot on a 0.1 m spring to a pinned anchor, flung across the spring
+// at 10 m/s: at dt 10 ms one step moves it a whole rest length sideways,
+// where the linearised spring (no stiffness across it at rest) knows nothing
+// of the pull that builds up.
+Model flung_knot() {
+  Model m = test::one_spring(1.0, 1000.0, 0.0, 0.1, 0.0);
+  m.integrator = Integrator::kImplicitEuler;
+  return m;
+}
+
+State flung_state(const Model& m) {
+  State s = initial_state(m);
+  s.v(1, 1) = 10.0;
+  return s;
+}
+
+TEST(ImplicitSplit, AHalvedStepIsTwoHalfSteps) {
+  const Model m = flung_knot();
+  const double h = 0.01;
+  State whole = flung_state(m), halves = flung_state(m);
+  IntegratorBuffers bw, bh;
+  Profile pw, ph;
+  implicit_euler(m, whole, h, bw, pw);
+  implicit_euler(m, halves, 0.5 * h, bh, ph);
+  implicit_euler(m, halves, 0.5 * h, bh, ph);
+  EXPECT_GT(pw.split_steps, 0);
+  EXPECT_EQ(whole.x, halves.x);
+  EXPECT_EQ(whole.v, halves.v);
+}
+
+TEST(ImplicitSplit, TheFlungKnotNeverGainsEnergy) {
+  // Linearised once per step, backward Euler here would feed the knot
+  // energy (the spring's pull across it appears only after the step); with
+  // the steps halved, over 0.5 s at dt 10, 20 and 50 ms the energy never
+  // rises above what it started with, by more than 0.1%.
+  const Model m = flung_knot();
+  for (double h : {0.01, 0.02, 0.05}) {
+    State s = flung_state(m);
+    IntegratorBuffers b;
+    Profile prof;
+    const double start = energy(m, s).total();
+    double most = start;
+    for (int i = 0; i < static_cast<int>(0.5 / h + 0.5); ++i) {
+      implicit_euler(m, s, h, b, prof);
+      most = std::max(most, energy(m, s).total());
+    }
+    EXPECT_LE(most, 1.001 * start) << "dt " << h;
+    EXPECT_GT(prof.split_steps, 0) << "dt " << h;
+    EXPECT_TRUE(s.x.allFinite());
+  }
+}
+
+// The issue's flat net with knots of 0.02 kg (structural 4000 N/m, damper
+// 40 N s/m), a 1 kg ball at 200 m/s: fifty times the knots' mass, two
+// metres per step at dt 10 ms.
+Scene light_net(double dt, double radius, double angle_deg, double aim_x, double aim_z) {
+  // Aimed at (aim_x, 1, aim_z) on the net, from 2 m back along the throw.
+  const double sn = std::sin(angle_deg * M_PI / 180.0), c = std::cos(angle_deg * M_PI / 180.0);
+  const auto num = [](double v) { return std::to_string(v); };
+  const std::string throws = "throws=[{time_s=0.0,position_m=[" + num(aim_x - 2.0 * sn) + "," +
+                             num(1.0 + radius + 2.0 * c) + "," + num(aim_z) + "],velocity_m_s=[" + num(200.0 * sn) +
+                             "," + num(-200.0 * c) + ",0.0],radius_m=" + num(radius) + ",mass_kg=1.0}]";
+  return load_scene(std::string(SWISH_SOURCE_DIR) + "/tests/engine/data/flatnet.toml",
+                    {"simulation.integrator=implicit_euler", "simulation.dt_s=" + num(dt), "net.particle_mass_kg=0.02",
+                     "net.structural.stiffness_n_m=4000", "net.structural.damper_n_s_m=40", throws});
+}
+
+TEST(ImplicitSplit, AHeavyFastBallStaysOnItsSideOfALightNet) {
+  // At a knot, a string's middle and a cell's centre.
+  const double aims[3][2] = {{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.1}};
+  for (double dt : {0.004, 0.01, 1.0 / 60.0})
+    for (double radius : {0.02, 0.05, 0.1})
+      for (double angle : {0.0, 45.0})
+        for (const auto& aim : aims) {
+          const Scene sc = light_net(dt, radius, angle, aim[0], aim[1]);
+          const Model& m = sc.model;
+          State s = initial_state(m);
+          Simulation sim(m, s);
+          PassageWatch watch(m);
+          watch.look(s);
+          const std::string what = "dt " + std::to_string(dt) + " r " + std::to_string(radius) + " at " +
+                                   std::to_string(angle) + " deg, aimed at x " + std::to_string(aim[0]) + " z " +
+                                   std::to_string(aim[1]);
+          try {
+            while (s.t_s < 0.5 - 0.5 * dt) {
+              sim.step(s);
+              watch.look(s);
+            }
+          } catch (const InstabilityError& e) {
+            ADD_FAILURE() << what << ": " << e.what();
+          }
+          EXPECT_TRUE(watch.all().empty()) << what << ": through at t = " << watch.all().front().t_s << " s";
+          EXPECT_GT(sim.profile().split_steps, 0) << what;
+        }
+}
+
+TEST(ImplicitSplit, OrdinaryScenesRarelyHalve) {
+  // The basket at 4 ms through its first landing never halves a step: no
+  // step moves a spring's ends by 0.3 of its length. At 1/60 s it halves 3
+  // of 150 as the ball lands; the peer net (a 1 kg ball landing on knots of
+  // 0.12 g, 16 mm apart) 2 in its first 0.7 s, 76 of 3000 steps over 3 s:
+  // fewer than 1 step in 20.
+  for (double dt : {0.004, 1.0 / 60.0}) {
+    const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/basket.toml",
+                                {"simulation.integrator=implicit_euler", "simulation.dt_s=" + std::to_string(dt)});
+    State s = initial_state(sc.model);
+    Simulation sim(sc.model, s);
+    sim.run_until(s, 2.5);
+    if (dt < 0.005) {
+      EXPECT_EQ(sim.profile().split_steps, 0) << "basket at dt " << dt;
+    }
+    EXPECT_LT(sim.profile().split_steps, s.steps / 20) << "basket at dt " << dt;
+  }
+  const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml", {});
+  State s = initial_state(sc.model);
+  Simulation sim(sc.model, s);
+  sim.run_until(s, 0.7);
+  EXPECT_LT(sim.profile().split_steps, s.steps / 20) << "peer net";
+}
+
+}  // namespace
+}  // namespace swish
