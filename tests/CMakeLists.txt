@@ -57,6 +57,11 @@ add_test(NAME accuracy.basket_reduced COMMAND bash -c
 add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
 
+# The README's commands as a user types them (tests/cli/readme_test.sh says
+# what it shortens).
+add_test(NAME cli.readme COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh
+         $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
+
 # swish compare end to end (the binary, ffmpeg, GNU parallel): one process,
 # since its tests share one comparison.
 add_executable(swish_compare_tests cli/compare_end_to_end_test.cpp)

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The README's commands, run as a user would type them: every ```sh block, in
+# order, in a fresh folder where build/swish is this build and scenes/ the
+# project's. Each block must exit 0 (its last command) and write what its -o
+# names. Three
+# changes keep it short and inside this build, said here so the test is not
+# mistaken for the README:
+#   - "tools/setup.sh && " is dropped (this build is set up; CI runs it);
+#   - the block that runs ctest is skipped (it is the suite this test is in);
+#   - every render and compare of a scene simulates 0.2 s
+#     (--set simulation.duration_s=0.2 after the scene), not the scene's 6 s.
+#
+#   tests/cli/readme_test.sh SWISH SOURCE_DIR
+set -u
+swish=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/build"
+ln -s "$swish" "$tmp/build/swish"
+ln -s "$src/scenes" "$tmp/scenes"
+ln -s "$src/assets" "$tmp/assets"
+
+# The blocks, one file each, continuation lines joined.
+awk -v dir="$tmp" '
+  /^```sh[ \t]*$/ { n++; f = dir "/block" sprintf("%02d", n) ".sh"; inside = 1; next }
+  /^```/ { inside = 0; next }
+  inside { print > f }
+' "$src/README.md"
+
+fail=0 ran=0
+for block in "$tmp"/block*.sh; do
+  [ -e "$block" ] || { echo "FAIL: no sh blocks in README.md"; exit 1; }
+  name=$(basename "$block" .sh)
+  if grep -q "ctest" "$block"; then
+    echo "skip: $name runs the test suite itself"
+    continue
+  fi
+  sed -i -e 's#tools/setup\.sh && ##' \
+    -e 's#\(build/swish \(render\|compare\) [^ ]*\.toml\)#\1 --set simulation.duration_s=0.2#' "$block"
+  echo "== $name"
+  sed 's/^/   /' "$block"
+  # A block's status is its last command's: within one, a command may fail
+  # as the README says it does (GNU parallel counting an unstable variant).
+  if ! (cd "$tmp" && bash "$block") >"$tmp/$name.out" 2>&1; then
+    echo "FAIL: $name exited non-zero"
+    sed 's/^/   /' "$tmp/$name.out" | tail -20
+    fail=1
+    continue
+  fi
+  # What each command's -o or --video names must exist, a file with
+  # something in it or a folder.
+  for out in $(tr '\n' ' ' <"$block" | grep -oE -- '(-o|--video) [^ ]+' | sed 's/^[^ ]* //'); do
+    if [ -s "$tmp/$out" ] || [ -d "$tmp/$out" ]; then
+      echo "ok: $name wrote $out"
+    else
+      echo "FAIL: $name did not write $out"
+      fail=1
+    fi
+  done
+  ran=$((ran + 1))
+done
+[ "$ran" -gt 0 ] || { echo "FAIL: no README block ran"; fail=1; }
+exit $fail
