@@ -493,13 +493,15 @@ bool moves_too_far(const Model& m, const State& s, double h, const IntegratorBuf
   const double f2 = fraction * fraction / (h * h);
   for (const SpringSet& set : m.springs)
     for (std::size_t k = 0; k < set.size(); ++k) {
+      const double rest = set.rest_m[k];
+      if (!(rest > 0.0)) continue;
       const Eigen::Index i = set.i[k], j = set.j[k];
       double d2 = 0.0;
       for (int c = 0; c < 3; ++c) {
         const double d = V[3 * i + c] + DV[3 * i + c] - V[3 * j + c] - DV[3 * j + c];
         d2 += d * d;
       }
-      if (d2 > f2 * set.rest_m[k] * set.rest_m[k] && set.rest_m[k] > 0.0) return true;
+      if (d2 > f2 * rest * rest) return true;
     }
   return false;
 }

@@ -2,9 +2,8 @@
 # The README's commands, run as a user would type them: every ```sh block, in
 # order, in a fresh folder where build/swish is this build and scenes/ the
 # project's. Each block must exit 0 (its last command) and write what its -o
-# names. Three
-# changes keep it short and inside this build, said here so the test is not
-# mistaken for the README:
+# and --video name. Three changes keep it short and inside this build, said
+# here so the test is not mistaken for the README:
 #   - "tools/setup.sh && " is dropped (this build is set up; CI runs it);
 #   - the block that runs ctest is skipped (it is the suite this test is in);
 #   - every render and compare of a scene simulates 0.2 s
@@ -21,7 +20,7 @@ ln -s "$swish" "$tmp/build/swish"
 ln -s "$src/scenes" "$tmp/scenes"
 ln -s "$src/assets" "$tmp/assets"
 
-# The blocks, one file each, continuation lines joined.
+# The blocks, one script each (bash reads their continuation lines).
 awk -v dir="$tmp" '
   /^```sh[ \t]*$/ { n++; f = dir "/block" sprintf("%02d", n) ".sh"; inside = 1; next }
   /^```/ { inside = 0; next }
