@@ -4,17 +4,21 @@
 # a change of the physics updates it on purpose:
 #   tests/engine/state_hashes.sh build/swish --update
 # Usage: state_hashes.sh SWISH [--update]
+# SWISH_HASH_SECONDS=2 checks the longer table (state_hashes_2s.txt), where
+# every ball has reached the net: run by hand before a refactor lands (3 min).
 set -uo pipefail
 swish=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+seconds=${SWISH_HASH_SECONDS:-0.2}
 table=$here/tests/engine/state_hashes.txt
+[ "$seconds" = 0.2 ] || table=$here/tests/engine/state_hashes_${seconds}s.txt
 integrators="explicit_euler symplectic_euler midpoint rk4 implicit_euler"
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 for scene in "$here"/scenes/*.toml "$here"/scenes/hard/*.toml; do
   name=${scene#"$here"/}
   for integ in $integrators; do
-    result=$("$swish" simulate "$scene" --seconds 0.2 -q --set simulation.integrator="$integ" 2>/dev/null)
+    result=$("$swish" simulate "$scene" --seconds "$seconds" -q --set simulation.integrator="$integ" 2>/dev/null)
     code=$?
     case $code in
       0) hash=$(sed -n 's/^hash *//p' <<<"$result") ;;
