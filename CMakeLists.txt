@@ -20,7 +20,7 @@ option(SWISH_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 # compiler decides about fused multiply-adds: determinism is a feature.
 add_library(swish_flags INTERFACE)
 target_compile_options(swish_flags INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -Wall -Wextra -Wpedantic -Werror=switch -Wshadow -Wconversion -Wno-sign-conversion
   -ffp-contract=off -fno-math-errno
   $<$<CONFIG:Release>:-O2>)
 
@@ -41,6 +41,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(scene)
+add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(tools)
 

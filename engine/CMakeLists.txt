@@ -16,8 +16,17 @@ add_library(swish_engine STATIC
   strain_limit.cpp
   limits.cpp
   net_contacts.cpp
-  net_passage.cpp)
-target_include_directories(swish_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  net_passage.cpp
+  effects/effect.cpp
+  effects/registry.cpp
+  effects/gravity.cpp
+  effects/spring_pass.cpp
+  effects/springs.cpp
+  effects/dampers.cpp
+  effects/air_drag.cpp
+  effects/wind.cpp
+  effects/net_ground.cpp
+  effects/ball_ground.cpp)
+target_include_directories(swish_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags)
 
-add_subdirectory(scene)

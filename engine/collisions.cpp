@@ -1,14 +1,14 @@
-#include "collisions.hpp"
+#include "engine/collisions.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "contact_response.hpp"
-#include "derivative.hpp"
-#include "energy.hpp"
-#include "geometry.hpp"
-#include "net_contacts.hpp"
-#include "net_passage.hpp"
+#include "engine/contact_response.hpp"
+#include "engine/derivative.hpp"
+#include "engine/energy.hpp"
+#include "engine/geometry.hpp"
+#include "engine/net_contacts.hpp"
+#include "engine/net_passage.hpp"
 
 namespace swish {
 
@@ -49,13 +49,16 @@ void net_ground(const Model& m, State& s, Profile& profile) {
 }
 
 // The force pressing a ball on the ground, which the derivative cancels
-// while it rests there (gravity, drag and wind, vertical), N.
+// while it rests there (the vertical sum of the force effects on it but the
+// ground's own), N.
 double ground_load(const Model& m, const State& s, Eigen::Index b) {
-  const double mass = m.throws[static_cast<std::size_t>(b)].mass_kg;
-  double fy = m.has(Effect::kGravity) ? mass * m.gravity_m_s2.y() : 0.0;
-  if (m.has(Effect::kAirDrag)) fy -= m.air_drag_n_s_m * s.bv(1, b);
-  if (m.has(Effect::kWind)) fy += m.wind_drag_n_s_m * (m.wind_m_s.y() - s.bv(1, b));
-  return std::max(0.0, -fy);
+  ForceBuffers buf;
+  buf.bf.setZero(3, s.bx.cols());
+  buf.btau.setZero(3, s.bx.cols());
+  Profile scratch;
+  for (const auto& effect : m.forces)
+    if (effect->id() != Effect::kBallGround) effect->add_ball_forces(m, s, buf, scratch);
+  return std::max(0.0, -buf.bf(1, b));
 }
 
 // A ball within epsilon of the ground: a bounce (or a stop, below the rest

@@ -6,10 +6,10 @@
 
 #include <vector>
 
-#include "contact_response.hpp"
-#include "model.hpp"
-#include "profile.hpp"
-#include "state.hpp"
+#include "engine/contact_response.hpp"
+#include "engine/model.hpp"
+#include "engine/profile.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

@@ -1,8 +1,8 @@
-#include "contact_response.hpp"
+#include "engine/contact_response.hpp"
 
 #include <algorithm>
 
-#include "derivative.hpp"
+#include "engine/derivative.hpp"
 
 namespace swish {
 

@@ -7,8 +7,8 @@
 #include <array>
 #include <vector>
 
-#include "model.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

@@ -1,8 +1,9 @@
 #pragma once
-// Energies of a state, J, counting only the effects the Model has on.
+// Energies of a state, J: the kinetic energy, and what the Model's force
+// effects store (engine/effects/: gravity's and the springs').
 
-#include "model.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 
@@ -21,9 +22,10 @@ double spring_energy(const Model& model, const State& s);
 // Kinetic plus gravitational energy of ball b alone, J.
 double ball_energy(const Model& model, const State& s, Eigen::Index b);
 
-// The power the wind's push (c w, its part of c (w - v)) puts into the free
-// particles and balls, W (0 without the wind effect). The stability monitor
-// counts its work as energy put in.
-double wind_power(const Model& model, const State& s);
+// Whether some force effect puts energy in from outside (the wind's push).
+bool has_power_in(const Model& model);
+// The power the force effects put in from outside at s, W. The stability
+// monitor counts its work as energy put in.
+double power_in(const Model& model, const State& s);
 
 }  // namespace swish

@@ -3,9 +3,10 @@
 #include <array>
 #include <cmath>
 
-#include "contact_response.hpp"
-#include "integrators.hpp"
-#include "parallel.hpp"
+#include "engine/contact_response.hpp"
+#include "engine/effects/spring_pass.hpp"
+#include "engine/integrators.hpp"
+#include "engine/parallel.hpp"
 
 namespace swish {
 
@@ -16,14 +17,14 @@ namespace {
 //   for compressed springs, as Choi & Ko 2002 suggest), df_i/dv_i = -kd u u^T,
 // so -h D_s - h^2 K_s = alpha u u^T + beta I with beta = h^2 ks c and
 // alpha = h kd + h^2 ks - beta. Also adds h^2 K v0 to rhs.
-void spring_blocks(const Model& m, const State& s, double h, IntegratorBuffers& b) {
-  const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
+void spring_blocks(const Model& m, const LinearTerms& terms, const State& s, double h, IntegratorBuffers& b) {
   const auto total = static_cast<Eigen::Index>(m.n_springs());
   b.spring_block.resize(static_cast<std::size_t>(total));
   b.spring_y.resize(3, total);
   Eigen::Index offset = 0;
-  for (const SpringSet& set : m.springs) {
-    const double ks = springs ? set.stiffness_n_m : 0.0, kd = dampers ? set.damper_n_s_m : 0.0;
+  for (int kind = 0; kind < kSpringKinds; ++kind) {
+    const SpringSet& set = m.springs[kind];
+    const double ks = terms.stiffness_n_m[kind], kd = terms.damper_n_s_m[kind];
     parallel_for(set.size(), [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = begin; k < end; ++k) {
         const Eigen::Index n = offset + static_cast<Eigen::Index>(k);
@@ -529,15 +530,16 @@ void step_once(const Model& m, State& s, double h, IntegratorBuffers& b, Profile
   accumulate_forces(m, s, b.forces, prof);
   const Eigen::Index np = s.x.cols(), nb = s.bx.cols();
   const auto n_all = static_cast<std::size_t>(np + nb);
-  // Air drag and wind are -c v in the velocity: one diagonal term of the solve.
-  const double drag = h * ((m.has(Effect::kAirDrag) ? m.air_drag_n_s_m : 0.0) +
-                           (m.has(Effect::kWind) ? m.wind_drag_n_s_m : 0.0));
+  // The effects' linear parts: springs and dampers as blocks, -c v (air
+  // drag, wind) as one diagonal term of the solve.
+  const LinearTerms terms = linear_terms(m);
+  const double drag = h * terms.drag_n_s_m;
 
   // Right-hand side h f0 + h^2 K v0 for the knots, h f0 for the balls, and the contacts' share.
   b.rhs.resize(3, np + nb);
   b.rhs.leftCols(np) = h * b.forces.f;
   b.rhs.rightCols(nb) = h * b.forces.bf;
-  spring_blocks(m, s, h, b);
+  spring_blocks(m, terms, s, h, b);
   spread_blocks(m, b);
   gather_contacts(m, s, h, b, n_all);
 
@@ -574,7 +576,7 @@ void step_once(const Model& m, State& s, double h, IntegratorBuffers& b, Profile
     }
     if (changed == 0) break;
   }
-  if (splits < kMaxSplits && m.has(Effect::kSprings) && moves_too_far(m, s, h, b, kSplitMotion)) {
+  if (splits < kMaxSplits && terms.stiffness && moves_too_far(m, s, h, b, kSplitMotion)) {
     // Nothing of s has changed yet: take the step as two halves.
     ++prof.split_steps;
     b.dv.setZero();

@@ -1,4 +1,4 @@
-#include "integrators.hpp"
+#include "engine/integrators.hpp"
 
 namespace swish {
 

@@ -8,12 +8,12 @@
 #include <array>
 #include <vector>
 
-#include "derivative.hpp"
-#include "contact_response.hpp"
-#include "model.hpp"
-#include "net_contacts.hpp"
-#include "profile.hpp"
-#include "state.hpp"
+#include "engine/derivative.hpp"
+#include "engine/contact_response.hpp"
+#include "engine/model.hpp"
+#include "engine/net_contacts.hpp"
+#include "engine/profile.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

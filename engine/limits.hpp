@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "model.hpp"
-#include "net_builder.hpp"
+#include "engine/model.hpp"
+#include "engine/net_builder.hpp"
 
 namespace swish {
 

@@ -1,4 +1,6 @@
-#include "model.hpp"
+#include "engine/model.hpp"
+
+#include "engine/effects/registry.hpp"
 
 namespace swish {
 
@@ -65,9 +67,10 @@ std::size_t Model::n_pinned() const {
 void Model::set_effects(const std::vector<Effect>& list) {
   on.fill(false);
   for (Effect e : list) on[static_cast<int>(e)] = true;
-  effects.clear();
+  forces.clear();
   for (int e = 0; e < kEffectCount; ++e)
-    if (on[e]) effects.push_back(static_cast<Effect>(e));
+    if (on[e])
+      if (auto f = make_force_effect(static_cast<Effect>(e))) forces.push_back(std::move(f));
 }
 
 void Model::finalize() {

@@ -4,10 +4,13 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace swish {
+
+class ForceEffect;
 
 // The three kinds of spring a net is woven from.
 enum class SpringKind : int { kStructural = 0, kShear = 1, kBending = 2 };
@@ -123,9 +126,11 @@ struct Model {
   // Balls enter the scene by this schedule, sorted by time.
   std::vector<Throw> throws;
 
-  // Effects on, in the canonical order of Effect; on[e] mirrors the list.
-  std::vector<Effect> effects;
+  // Effects on (on[e]), and the force effects among them as objects, in the
+  // canonical order of Effect (engine/effects/): what the derivative, the
+  // implicit solve, the estimate and the monitor loop over.
   std::array<bool, kEffectCount> on{};
+  std::vector<std::shared_ptr<ForceEffect>> forces;
 
   Integrator integrator = Integrator::kRK4;
   double dt_s = 0.001;
@@ -138,7 +143,7 @@ struct Model {
   std::size_t n_springs() const;
   std::size_t n_pinned() const;
   bool has(Effect e) const { return on[static_cast<int>(e)]; }
-  // Sets the effect list (any order, duplicates ignored) and the on[] mirror.
+  // Sets the effects on (any order, duplicates ignored) and builds their force objects.
   void set_effects(const std::vector<Effect>& list);
   // Derives what follows from the rest: inv_mass from mass_kg and pinned, and
   // the spring adjacency. Call after changing particles or springs.

@@ -1,4 +1,4 @@
-#include "net_builder.hpp"
+#include "engine/net_builder.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,9 +1,9 @@
-#include "net_contacts.hpp"
+#include "engine/net_contacts.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "geometry.hpp"
+#include "engine/geometry.hpp"
 
 namespace swish {
 

@@ -10,8 +10,8 @@
 #include <array>
 #include <vector>
 
-#include "model.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

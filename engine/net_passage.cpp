@@ -1,4 +1,4 @@
-#include "net_passage.hpp"
+#include "engine/net_passage.hpp"
 
 #include <algorithm>
 #include <cmath>

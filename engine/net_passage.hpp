@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "model.hpp"
+#include "engine/model.hpp"
 
 namespace swish {
 

@@ -1,8 +1,8 @@
-#include "simulation.hpp"
+#include "engine/simulation.hpp"
 
-#include "energy.hpp"
-#include "limits.hpp"
-#include "strain_limit.hpp"
+#include "engine/energy.hpp"
+#include "engine/limits.hpp"
+#include "engine/strain_limit.hpp"
 
 namespace swish {
 
@@ -21,15 +21,15 @@ void Simulation::step(State& s) {
   honour_stop_request();
   throw_due_balls(s);
   collide_.remember(model_, s);
-  const bool wind = model_.has(Effect::kWind);
-  const double wind_before_w = wind ? wind_power(model_, s) : 0.0;
+  const bool powered = has_power_in(model_);
+  const double power_before_w = powered ? power_in(model_, s) : 0.0;
   integrate(model_.integrator, model_, s, model_.dt_s, integ_, profile_);
   const double projected = profile_.projected_j;
   if (model_.has(Effect::kStrainLimit)) limit_strain(model_, s, profile_);
   respond_to_collisions(model_, s, collide_, profile_);
   if (profile_.projected_j != projected) monitor_.inject(profile_.projected_j - projected);
-  // The wind's work over the step, by the trapezoid rule.
-  if (wind) monitor_.inject(0.5 * model_.dt_s * (wind_before_w + wind_power(model_, s)));
+  // The work of the effects that push from outside (the wind) over the step, by the trapezoid rule.
+  if (powered) monitor_.inject(0.5 * model_.dt_s * (power_before_w + power_in(model_, s)));
   ++s.steps;
   s.t_s = static_cast<double>(s.steps) * model_.dt_s;
   monitor_.check(model_, s);

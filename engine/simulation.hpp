@@ -1,12 +1,12 @@
 #pragma once
 // The step: one short list of stages, each with one job.
 
-#include "collisions.hpp"
-#include "integrators.hpp"
-#include "model.hpp"
-#include "profile.hpp"
-#include "stability.hpp"
-#include "state.hpp"
+#include "engine/collisions.hpp"
+#include "engine/integrators.hpp"
+#include "engine/model.hpp"
+#include "engine/profile.hpp"
+#include "engine/stability.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

@@ -1,4 +1,4 @@
-#include "stability.hpp"
+#include "engine/stability.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -8,9 +8,10 @@
 #include <sstream>
 #include <vector>
 
-#include "energy.hpp"
-#include "limits.hpp"
-#include "simulation.hpp"
+#include "engine/effects/effect.hpp"
+#include "engine/energy.hpp"
+#include "engine/limits.hpp"
+#include "engine/simulation.hpp"
 
 namespace swish {
 
@@ -27,7 +28,7 @@ void for_each_spring_block(const Model& m, Coef coef, const Eigen::Matrix3Xd* at
   const Eigen::Matrix3Xd& pos = at != nullptr ? *at : m.rest_position_m;
   for (int k = 0; k < kSpringKinds; ++k) {
     const SpringSet& set = m.springs[k];
-    const double c = coef(set);
+    const double c = coef(k);
     if (c == 0.0) continue;
     for (std::size_t n = 0; n < set.size(); ++n) {
       const Eigen::Index i = set.i[n], j = set.j[n];
@@ -187,13 +188,14 @@ std::string fmt(double v) {
 
 StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
   StabilityEstimate e;
-  const bool springs = m.has(Effect::kSprings), dampers = m.has(Effect::kDampers);
-  auto ks = [&](const SpringSet& s) { return springs ? s.stiffness_n_m : 0.0; };
-  auto kd = [&](const SpringSet& s) { return dampers ? s.damper_n_s_m : 0.0; };
-  for (const SpringSet& s : m.springs) {
-    if (s.size() == 0) continue;
-    e.max_stiffness_n_m = std::max(e.max_stiffness_n_m, ks(s));
-    e.max_damper_n_s_m = std::max(e.max_damper_n_s_m, kd(s));
+  // The effects' linear parts: springs, dampers and drag.
+  const LinearTerms terms = linear_terms(m);
+  auto ks = [&](int kind) { return terms.stiffness_n_m[kind]; };
+  auto kd = [&](int kind) { return terms.damper_n_s_m[kind]; };
+  for (int k = 0; k < kSpringKinds; ++k) {
+    if (m.springs[k].size() == 0) continue;
+    e.max_stiffness_n_m = std::max(e.max_stiffness_n_m, ks(k));
+    e.max_damper_n_s_m = std::max(e.max_damper_n_s_m, kd(k));
   }
   double max_mass = 0.0;
   e.min_mass_kg = std::numeric_limits<double>::infinity();
@@ -214,7 +216,7 @@ StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
   } else if (e.max_damper_n_s_m > 0.0) {
     e.gamma_max = top_eigen(m, kd, at, false, mode);
   }
-  const double drag = (m.has(Effect::kAirDrag) ? m.air_drag_n_s_m : 0.0) + (m.has(Effect::kWind) ? m.wind_drag_n_s_m : 0.0);
+  const double drag = terms.drag_n_s_m;
   const double drag_rate = max_mass > 0.0 ? drag / max_mass : 0.0;
   for (int i = 0; i < kIntegratorCount; ++i)
     e.max_dt_s[i] = max_stable_dt(static_cast<Integrator>(i), e, drag_rate);

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "model.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

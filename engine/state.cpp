@@ -1,4 +1,4 @@
-#include "state.hpp"
+#include "engine/state.hpp"
 
 #include <cstring>
 

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
-#include "model.hpp"
+#include "engine/model.hpp"
 
 namespace swish {
 

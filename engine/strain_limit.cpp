@@ -1,9 +1,9 @@
-#include "strain_limit.hpp"
+#include "engine/strain_limit.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "energy.hpp"
+#include "engine/energy.hpp"
 
 namespace swish {
 

@@ -6,9 +6,9 @@
 // Sweeps in a fixed order until every string is within the bound (to 0.1% of
 // it) or a sweep cap is reached.
 
-#include "model.hpp"
-#include "profile.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "engine/profile.hpp"
+#include "engine/state.hpp"
 
 namespace swish {
 

@@ -1,4 +1,4 @@
-#include "thrower.hpp"
+#include "engine/thrower.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "model.hpp"
+#include "engine/model.hpp"
 
 namespace swish {
 

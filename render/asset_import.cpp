@@ -1,6 +1,6 @@
 // The only file that includes assimp.
 
-#include "asset_import.hpp"
+#include "render/asset_import.hpp"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>

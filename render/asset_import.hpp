@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "mesh.hpp"
+#include "render/mesh.hpp"
 
 namespace swish::render {
 

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <string>
 
-#include "gl_context.hpp"
+#include "render/gl_context.hpp"
 
 namespace swish::render {
 

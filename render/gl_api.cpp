@@ -1,4 +1,4 @@
-#include "gl_api.hpp"
+#include "render/gl_api.hpp"
 
 #include <algorithm>
 

@@ -5,7 +5,7 @@
 
 #include <GL/glcorearb.h>
 
-#include "gl_context.hpp"
+#include "render/gl_context.hpp"
 
 namespace swish::render {
 

@@ -3,9 +3,11 @@
 // tolerance and a cap on the fraction of pixels beyond it (the scheme of
 // Blender's and VTK's render tests).
 
-#include "image.hpp"
+#include "io/image.hpp"
 
 namespace swish::render {
+
+using io::Image;
 
 struct Tolerance {
   // A pixel differs when any channel differs by more than this, in 0..1 of

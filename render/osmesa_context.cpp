@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "gl_context.hpp"
+#include "render/gl_context.hpp"
 
 namespace swish::render {
 

@@ -7,12 +7,14 @@
 #include <memory>
 #include <string>
 
-#include "draw_list.hpp"
-#include "gl_context.hpp"
-#include "image.hpp"
-#include "mesh.hpp"
+#include "render/draw_list.hpp"
+#include "render/gl_context.hpp"
+#include "io/image.hpp"
+#include "render/mesh.hpp"
 
 namespace swish::render {
+
+using io::Image;
 
 struct RenderAssets {
   Mesh ball;           // unit sphere

@@ -1,14 +1,14 @@
-#include "scene_assets.hpp"
+#include "render/scene_assets.hpp"
 
-#include "asset_import.hpp"
-#include "limits.hpp"
-#include "png_io.hpp"
+#include "render/asset_import.hpp"
+#include "engine/limits.hpp"
+#include "io/png_io.hpp"
 
 namespace swish::render {
 
 RenderAssets load_scene_assets(const Scene& scene, int max_texture_side) {
   // A texture may take an eighth of the memory budget.
-  const PngLimits limits{max_texture_side, static_cast<double>(memory_budget_bytes()) / 8.0};
+  const io::PngLimits limits{max_texture_side, static_cast<double>(memory_budget_bytes()) / 8.0};
   auto fail = [&](const AssetRef& ref, const std::exception& e) -> SceneError {
     return SceneError(scene.path + ": " + ref.key + ": " + e.what());
   };
@@ -16,8 +16,8 @@ RenderAssets load_scene_assets(const Scene& scene, int max_texture_side) {
   const SceneAssets& s = scene.assets;
   try { a.ball = load_mesh(s.ball_mesh.path); } catch (const std::exception& e) { throw fail(s.ball_mesh, e); }
   try { a.cylinder = load_mesh(s.frame_mesh.path); } catch (const std::exception& e) { throw fail(s.frame_mesh, e); }
-  try { a.ball_texture = read_png(s.ball_texture.path, limits); } catch (const std::exception& e) { throw fail(s.ball_texture, e); }
-  try { a.ground_texture = read_png(s.ground_texture.path, limits); } catch (const std::exception& e) { throw fail(s.ground_texture, e); }
+  try { a.ball_texture = io::read_png(s.ball_texture.path, limits); } catch (const std::exception& e) { throw fail(s.ball_texture, e); }
+  try { a.ground_texture = io::read_png(s.ground_texture.path, limits); } catch (const std::exception& e) { throw fail(s.ground_texture, e); }
   return a;
 }
 

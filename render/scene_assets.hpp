@@ -1,8 +1,8 @@
 #pragma once
 // The assets a scene names, loaded for the renderer.
 
-#include "renderer.hpp"
-#include "scene_loader.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::render {
 

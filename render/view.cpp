@@ -1,4 +1,4 @@
-#include "view.hpp"
+#include "render/view.hpp"
 
 #include <algorithm>
 #include <utility>

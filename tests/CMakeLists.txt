@@ -14,9 +14,8 @@ add_executable(swish_engine_tests
   engine/rest_test.cpp
   engine/implicit_split_test.cpp
   engine/thrower_test.cpp
-  engine/scene/scene_loader_test.cpp
-  engine/scene/toml_guard_test.cpp)
-target_include_directories(swish_engine_tests PRIVATE engine ${PROJECT_SOURCE_DIR}/engine/scene)
+  scene/scene_loader_test.cpp
+  scene/toml_guard_test.cpp)
 target_link_libraries(swish_engine_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_engine_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_engine_tests DISCOVERY_TIMEOUT 60)
@@ -24,7 +23,6 @@ gtest_discover_tests(swish_engine_tests DISCOVERY_TIMEOUT 60)
 # The stability suite (scenes/hard/ x every integrator); each pair writes its
 # cell of the README's table, which hard_cases.readme_table then checks.
 add_executable(swish_hard_cases_tests engine/hard_cases_test.cpp)
-target_include_directories(swish_hard_cases_tests PRIVATE engine)
 target_link_libraries(swish_hard_cases_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_hard_cases_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(HARD_CASES_DIR ${CMAKE_BINARY_DIR}/hard-cases)
@@ -38,13 +36,12 @@ set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_c
 # integrator and step; `swish_through` runs the whole grid and prints its table.
 add_test(NAME through_net.sample COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DIR}/engine/data/flatnet.toml --every 24 --list)
 
-add_executable(swish_render_tests render/renderer_test.cpp render/view_test.cpp render/text_io_test.cpp)
-target_link_libraries(swish_render_tests PRIVATE swish_render GTest::gtest GTest::gtest_main swish_flags)
+add_executable(swish_render_tests render/renderer_test.cpp render/view_test.cpp io/text_io_test.cpp)
+target_link_libraries(swish_render_tests PRIVATE swish_render swish_io GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp engine/test_models.cpp)
-target_include_directories(swish_tools_tests PRIVATE engine)
 target_link_libraries(swish_tools_tests PRIVATE swish_accuracy swish_compare GTest::gtest GTest::gtest_main swish_flags)
 gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60)
 
@@ -65,7 +62,7 @@ add_test(NAME cli.readme COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_tes
 # swish compare end to end (the binary, ffmpeg, GNU parallel): one process,
 # since its tests share one comparison.
 add_executable(swish_compare_tests cli/compare_end_to_end_test.cpp)
-target_link_libraries(swish_compare_tests PRIVATE swish_render GTest::gtest GTest::gtest_main swish_flags)
+target_link_libraries(swish_compare_tests PRIVATE swish_render swish_io GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_compare_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SWISH_BINARY="$<TARGET_FILE:swish>")
 add_dependencies(swish_compare_tests swish)

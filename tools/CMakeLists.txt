@@ -1,13 +1,15 @@
 # The accuracy study: a library, so that its logic has tests of its own.
 add_library(swish_accuracy STATIC accuracy/accuracy_study.cpp)
-target_include_directories(swish_accuracy PUBLIC accuracy)
 target_link_libraries(swish_accuracy PUBLIC swish_engine PRIVATE swish_flags)
 
 # The comparison's plan, layout and tiling: a library for the same reason.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(swish_compare STATIC compare/compare.cpp)
-target_include_directories(swish_compare PUBLIC compare)
-target_link_libraries(swish_compare PUBLIC swish_scene PRIVATE swish_render nlohmann_json::nlohmann_json swish_flags)
+target_link_libraries(swish_compare PUBLIC swish_scene PRIVATE swish_render swish_io nlohmann_json::nlohmann_json swish_flags)
+
+# The loop that simulates a scene and draws its frames (render and snapshot).
+add_library(swish_frame_loop STATIC frame_loop/frame_loop.cpp)
+target_link_libraries(swish_frame_loop PUBLIC swish_render swish_scene PRIVATE swish_flags)
 
 add_executable(swish
   swish/main.cpp
@@ -21,8 +23,7 @@ add_executable(swish
   swish/stop_signals.cpp
   swish/outputs.cpp
   swish/cmd_compare.cpp)
-target_include_directories(swish PRIVATE swish)
-target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_accuracy swish_compare CLI11::CLI11
+target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_io swish_frame_loop swish_accuracy swish_compare CLI11::CLI11
                       nlohmann_json::nlohmann_json swish_flags)
 # The binary lands at the top of the build tree: build/swish.
 set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -36,14 +37,13 @@ if(SWISH_BUILD_BENCHMARKS)
 endif()
 
 add_executable(swish_render_bench bench/render_bench.cpp)
-target_link_libraries(swish_render_bench PRIVATE swish_render swish_flags)
+target_link_libraries(swish_render_bench PRIVATE swish_render swish_io swish_flags)
 target_compile_definitions(swish_render_bench PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(swish_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The through-the-net sweep (issue 12): a library for CTest's sample and the
 # full grid's tool.
 add_library(swish_through_grid STATIC through/through_grid.cpp)
-target_include_directories(swish_through_grid PUBLIC through)
 target_link_libraries(swish_through_grid PUBLIC swish_engine PRIVATE swish_scene swish_flags)
 add_executable(swish_through through/main.cpp)
 target_link_libraries(swish_through PRIVATE swish_through_grid swish_flags)

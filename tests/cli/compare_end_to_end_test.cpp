@@ -17,14 +17,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "image.hpp"
-#include "png_io.hpp"
+#include "io/image.hpp"
+#include "io/png_io.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using swish::render::Image;
-using swish::render::read_png;
+using swish::io::Image;
+using swish::io::read_png;
 
 const std::string kSwish = SWISH_BINARY;
 const std::string kBasket = std::string(SWISH_SOURCE_DIR) + "/scenes/basket.toml";

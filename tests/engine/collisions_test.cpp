@@ -1,15 +1,15 @@
 // Collision effects against what conservation laws and closed forms say.
 
-#include "collisions.hpp"
+#include "engine/collisions.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "energy.hpp"
-#include "net_builder.hpp"
-#include "simulation.hpp"
-#include "test_models.hpp"
+#include "engine/energy.hpp"
+#include "engine/net_builder.hpp"
+#include "engine/simulation.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {

@@ -19,12 +19,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "energy.hpp"
-#include "net_passage.hpp"
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "stability.hpp"
-#include "strain_limit.hpp"
+#include "engine/energy.hpp"
+#include "engine/net_passage.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "engine/stability.hpp"
+#include "engine/strain_limit.hpp"
 
 namespace swish {
 namespace {

@@ -10,14 +10,14 @@
 #include <cmath>
 #include <string>
 
-#include "energy.hpp"
-#include "integrators.hpp"
-#include "net_passage.hpp"
-#include "profile.hpp"
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "stability.hpp"
-#include "test_models.hpp"
+#include "engine/energy.hpp"
+#include "engine/integrators.hpp"
+#include "engine/net_passage.hpp"
+#include "engine/profile.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "engine/stability.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {

@@ -1,14 +1,14 @@
 // Integrators against closed forms: free fall, a spring's period, a damped
 // spring's decay, convergence orders and energy behaviour.
 
-#include "integrators.hpp"
+#include "engine/integrators.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "energy.hpp"
-#include "test_models.hpp"
+#include "engine/energy.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {

@@ -1,6 +1,6 @@
 // Nets as the reference describes them.
 
-#include "net_builder.hpp"
+#include "engine/net_builder.hpp"
 
 #include <gtest/gtest.h>
 

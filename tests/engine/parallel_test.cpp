@@ -1,7 +1,7 @@
 // The engine's thread pool: every index once, whatever the thread count, and
 // a team whose barrier orders its passes (run under TSan in CI).
 
-#include "parallel.hpp"
+#include "engine/parallel.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,10 +7,10 @@
 
 #include <cmath>
 
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "stability.hpp"
-#include "test_models.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "engine/stability.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {

@@ -1,14 +1,14 @@
 // The whole step on real scenes: determinism, work per effect, the basket
 // catching a ball under every integrator, the thrower.
 
-#include "simulation.hpp"
+#include "engine/simulation.hpp"
 
 #include <gtest/gtest.h>
 
-#include "parallel.hpp"
-#include "scene_loader.hpp"
-#include "test_models.hpp"
-#include "thrower.hpp"
+#include "engine/parallel.hpp"
+#include "scene/scene_loader.hpp"
+#include "tests/engine/test_models.hpp"
+#include "engine/thrower.hpp"
 
 namespace swish {
 namespace {

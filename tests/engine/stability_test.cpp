@@ -1,12 +1,12 @@
 // The stable-dt estimate and the monitor's diagnosis.
 
-#include "stability.hpp"
+#include "engine/stability.hpp"
 
 #include <gtest/gtest.h>
 
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "test_models.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {

@@ -1,11 +1,11 @@
 // Strain limiting (Provot 1995) bounds a string's stretch.
 
-#include "strain_limit.hpp"
+#include "engine/strain_limit.hpp"
 
 #include <gtest/gtest.h>
 
-#include "simulation.hpp"
-#include "test_models.hpp"
+#include "engine/simulation.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {

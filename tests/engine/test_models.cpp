@@ -1,4 +1,4 @@
-#include "test_models.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish::test {
 

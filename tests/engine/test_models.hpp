@@ -1,8 +1,8 @@
 #pragma once
 // Small hand-built models for closed-form tests.
 
-#include "model.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "engine/state.hpp"
 
 namespace swish::test {
 

@@ -2,15 +2,15 @@
 // simulation_test.cpp): its flight against its closed form, and every aimed throw of seeds 1 to 100
 // landing in the reference basket.
 
-#include "thrower.hpp"
+#include "engine/thrower.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "test_models.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {

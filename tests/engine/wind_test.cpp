@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "energy.hpp"
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "test_models.hpp"
+#include "engine/energy.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {
@@ -73,15 +73,23 @@ TEST(Wind, AnUpdraftLiftsAPinnedClothWithoutTrippingTheMonitor) {
   }
 }
 
-// Off, it is not there: no work, and the same state as a scene without it.
+// Off, it is not there: a scene that sets a wind but does not turn the
+// effect on holds no wind object, does no wind work, and ends in the very
+// state of the same scene with no wind set at all.
 TEST(Wind, OffCostsNothing) {
-  const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/cloth.toml",
-                              {"net.points=[16,16]", "world.wind_m_s=[0,0,8]"});
-  State s = initial_state(sc.model);
-  Simulation sim(sc.model, s);
-  sim.run_until(s, 0.1);
-  EXPECT_EQ(sim.profile().of(Effect::kWind), 0);
-  EXPECT_EQ(wind_power(sc.model, s), 0.0);
+  const std::string cloth = std::string(SWISH_SOURCE_DIR) + "/scenes/cloth.toml";
+  const Scene windy = load_scene(cloth, {"net.points=[16,16]", "world.wind_m_s=[0,0,8]"});
+  const Scene calm = load_scene(cloth, {"net.points=[16,16]", "world.wind_m_s=[0,0,0]"});
+  ASSERT_FALSE(windy.model.has(Effect::kWind));
+  EXPECT_EQ(windy.model.forces.size(), calm.model.forces.size());
+  EXPECT_FALSE(has_power_in(windy.model));
+  State a = initial_state(windy.model), b = initial_state(calm.model);
+  Simulation run_a(windy.model, a), run_b(calm.model, b);
+  run_a.run_until(a, 0.1);
+  run_b.run_until(b, 0.1);
+  EXPECT_EQ(run_a.profile().of(Effect::kWind), 0);
+  EXPECT_EQ(state_hash(a), state_hash(b));
+  EXPECT_GT(a.x.cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace

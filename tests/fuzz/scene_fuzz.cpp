@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "limits.hpp"
-#include "scene_loader.hpp"
+#include "engine/limits.hpp"
+#include "scene/scene_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // A small budget: a net the fuzzer asks for is refused, not built.

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "limits.hpp"
-#include "scene_loader.hpp"
+#include "engine/limits.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace {
 const std::string& basket() {

@@ -2,7 +2,7 @@
 // is known in outline: sky above, ground below, a ball in the middle, its
 // shadow under it; OSMesa and EGL drawing the same pixels.
 
-#include "renderer.hpp"
+#include "render/renderer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <set>
 
-#include "asset_import.hpp"
-#include "png_io.hpp"
+#include "render/asset_import.hpp"
+#include "io/png_io.hpp"
 
 namespace swish::render {
 namespace {
@@ -19,8 +19,8 @@ namespace {
 const std::string kAssets = std::string(SWISH_SOURCE_DIR) + "/assets/";
 
 RenderAssets assets() {
-  return {load_mesh(kAssets + "ball.obj"), load_mesh(kAssets + "cylinder.obj"), read_png(kAssets + "ball.png"),
-          read_png(kAssets + "ground.png")};
+  return {load_mesh(kAssets + "ball.obj"), load_mesh(kAssets + "cylinder.obj"), io::read_png(kAssets + "ball.png"),
+          io::read_png(kAssets + "ground.png")};
 }
 
 struct Rgb {
@@ -159,9 +159,9 @@ TEST(PngIo, RoundTripIsExactAndLeavesNoPartFile) {
   // Frames are opaque: alpha is not stored, and reads back as 255.
   for (std::size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = k % 4 == 3 ? 255 : static_cast<std::uint8_t>((k * 7919) % 256);
   const std::string path = testing::TempDir() + "/swish_roundtrip.png";
-  write_png(path, img);
+  io::write_png(path, img);
   EXPECT_FALSE(std::filesystem::exists(path + ".part"));
-  const Image back = read_png(path);
+  const Image back = io::read_png(path);
   EXPECT_EQ(back.width, 37);
   EXPECT_EQ(back.height, 11);
   EXPECT_TRUE(back.rgba == img.rgba);
@@ -183,9 +183,9 @@ TEST(PngIo, ImagesOverOneIdatChunkRoundTrip) {
   const std::vector<std::uint8_t> bytes = encode_png(img);
   EXPECT_GT(bytes.size(), std::size_t(1) << 20);
   const std::string path = testing::TempDir() + "/swish_noise.png";
-  write_png(path, img);
+  io::write_png(path, img);
   EXPECT_EQ(std::filesystem::file_size(path), bytes.size());
-  EXPECT_TRUE(read_png(path).rgba == img.rgba);
+  EXPECT_TRUE(io::read_png(path).rgba == img.rgba);
   std::filesystem::remove(path);
 }
 
@@ -207,7 +207,7 @@ TEST(AssetImport, MissingAndBrokenMeshesAreClearErrors) {
 }  // namespace
 }  // namespace swish::render
 
-#include "image_compare.hpp"
+#include "render/image_compare.hpp"
 
 namespace swish::render {
 namespace {

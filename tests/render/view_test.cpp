@@ -1,10 +1,10 @@
 // The view: what of the model and state a frame shows.
 
-#include "view.hpp"
+#include "render/view.hpp"
 
 #include <gtest/gtest.h>
 
-#include "scene_loader.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::render {
 namespace {

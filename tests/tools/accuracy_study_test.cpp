@@ -1,12 +1,12 @@
 // The accuracy study's own logic, on a spring whose solution is known.
 
-#include "accuracy_study.hpp"
+#include "tools/accuracy/accuracy_study.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "test_models.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish::accuracy {
 namespace {

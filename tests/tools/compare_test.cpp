@@ -2,11 +2,11 @@
 // variants and their labels, the commands as shell lines, and how
 // --assemble places folders it is given.
 
-#include "compare.hpp"
+#include "tools/compare/compare.hpp"
 
 #include <gtest/gtest.h>
 
-#include "scene_error.hpp"
+#include "scene/scene_error.hpp"
 
 namespace swish::cli::compare {
 namespace {

@@ -1,4 +1,4 @@
-#include "accuracy_study.hpp"
+#include "tools/accuracy/accuracy_study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,8 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "energy.hpp"
-#include "simulation.hpp"
+#include "engine/energy.hpp"
+#include "engine/simulation.hpp"
 
 namespace swish::accuracy {
 

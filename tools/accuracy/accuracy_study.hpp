@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "model.hpp"
+#include "engine/model.hpp"
 
 namespace swish::accuracy {
 

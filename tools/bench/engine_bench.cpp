@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <string>
 
-#include "scene_loader.hpp"
-#include "simulation.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
 
 namespace swish {
 namespace {

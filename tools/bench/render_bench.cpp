@@ -10,13 +10,13 @@
 #include <filesystem>
 #include <string>
 
-#include "frame_writer.hpp"
-#include "png_io.hpp"
-#include "renderer.hpp"
-#include "scene_assets.hpp"
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "view.hpp"
+#include "io/frame_writer.hpp"
+#include "io/png_io.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_assets.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "render/view.hpp"
 
 using namespace swish;
 using Clock = std::chrono::steady_clock;
@@ -54,9 +54,9 @@ int main(int argc, char** argv) {
     const render::DrawList list = render::make_draw_list(scene.model, s, scene.view);
     const auto t2 = Clock::now();
     render::FrameTimings ft;
-    const render::Image img = renderer.draw(list, &ft);
+    const io::Image img = renderer.draw(list, &ft);
     const auto t3 = Clock::now();
-    render::write_png(tmp, img);
+    io::write_png(tmp, img);
     const auto t4 = Clock::now();
     sim_ms += ms(t0, t1);
     view_ms += ms(t1, t2);
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   Simulation sim2(scene.model, e);
   const auto start = Clock::now();
   {
-    render::FrameWriter writer(dir, 2, 4);
+    io::FrameWriter writer(dir, 2, 4);
     for (int k = 0; k < frames; ++k) {
       sim2.run_until(e, static_cast<double>(k) / fps);
       writer.submit(k, renderer.draw(render::make_draw_list(scene.model, e, scene.view)));

@@ -1,4 +1,4 @@
-#include "compare.hpp"
+#include "tools/compare/compare.hpp"
 
 #include <stdlib.h>
 #include <unistd.h>
@@ -16,9 +16,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "process.hpp"
-#include "text_io.hpp"
-#include "scene_error.hpp"
+#include "engine/limits.hpp"
+#include "io/ffmpeg.hpp"
+#include "io/process.hpp"
+#include "io/text_io.hpp"
+#include "scene/scene_error.hpp"
 
 namespace swish::cli::compare {
 
@@ -124,30 +126,16 @@ struct TempDir {
   }
 };
 
-// Runs ffmpeg with `args` (after the program), reporting "frame=N" from its
-// -progress file. Throws with ffmpeg's complaint on failure.
+// Runs ffmpeg with `args`, reporting "frame=N" from its -progress file.
+// Throws with ffmpeg's complaint on failure, io::Stopped on Ctrl-C.
 void run_ffmpeg(const std::vector<std::string>& args, const std::string& work, const std::string& what,
                 const std::function<void(int)>& frames_done) {
-  const std::string ffmpeg = render::find_program("ffmpeg");
-  if (ffmpeg.empty()) throw std::runtime_error("swish compare needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
-  const std::string progress = work + "/progress.txt", log = work + "/ffmpeg.log";
-  std::vector<std::string> argv = {ffmpeg, "-y", "-nostdin", "-loglevel", "error", "-progress", progress, "-nostats"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const pid_t pid = render::spawn(argv, "", log);
-  int code = -1;
-  while ((code = render::poll_exit(pid)) < 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    if (!frames_done) continue;
-    std::ifstream in(progress);
-    int last = -1;
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind("frame=", 0) == 0) last = std::atoi(line.c_str() + 6);
-    if (last >= 0) frames_done(last);
-  }
-  if (code != 0) {
-    const std::string complaint = render::read_text(log);
-    throw std::runtime_error("ffmpeg failed to encode " + what + (complaint.empty() ? "" : ": " + complaint));
-  }
+  io::FfmpegJob job;
+  job.args = args;
+  job.progress_file = work + "/progress.txt";
+  job.frames_done = frames_done;
+  job.stop = [] { return swish::stop_requested() != 0; };
+  io::run_ffmpeg(job, "swish compare", what);
 }
 
 }  // namespace
@@ -359,8 +347,8 @@ void write_tables(const std::vector<Result>& results, const std::string& csv, co
          << ',' << csv_field(r.message) << ',' << csv_field(r.dir) << '\n';
     c += line.str();
   }
-  render::write_text_whole(csv, c);
-  render::write_text_whole(md, markdown_table(results));
+  io::write_text_whole(csv, c);
+  io::write_text_whole(md, markdown_table(results));
 }
 
 void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out,

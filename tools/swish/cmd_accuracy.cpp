@@ -7,11 +7,11 @@
 #include <memory>
 #include <sstream>
 
-#include "accuracy_study.hpp"
-#include "commands.hpp"
-#include "outputs.hpp"
-#include "report.hpp"
-#include "scene_loader.hpp"
+#include "tools/accuracy/accuracy_study.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/swish/outputs.hpp"
+#include "tools/swish/report.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::cli {
 

@@ -4,11 +4,11 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
-#include "report.hpp"
-#include "scene_assets.hpp"
-#include "scene_loader.hpp"
-#include "stability.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/swish/report.hpp"
+#include "render/scene_assets.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/stability.hpp"
 
 namespace swish::cli {
 

@@ -14,16 +14,16 @@
 #include <thread>
 #include <utility>
 
-#include "commands.hpp"
-#include "compare.hpp"
-#include "outputs.hpp"
-#include "process.hpp"
-#include "report.hpp"
-#include "progress.hpp"
-#include "scene_error.hpp"
-#include "scene_loader.hpp"
-#include "stop_signals.hpp"
-#include "text_io.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/compare/compare.hpp"
+#include "tools/swish/outputs.hpp"
+#include "io/process.hpp"
+#include "tools/swish/report.hpp"
+#include "tools/swish/progress.hpp"
+#include "scene/scene_error.hpp"
+#include "scene/scene_loader.hpp"
+#include "tools/swish/stop_signals.hpp"
+#include "io/text_io.hpp"
 
 namespace swish::cli {
 
@@ -151,7 +151,7 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
       std::vector<std::string> c = plan.commands[next];
       c.insert(c.begin() + 3, {"--threads", std::to_string(share)});
       running.push_back(
-          {next, render::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)}), false});
+          {next, io::spawn(c, "/dev/null", log_of(next), {"LP_NUM_THREADS=" + std::to_string(share)}), false});
       ++next;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -159,7 +159,7 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
       for (Job& j : running)
         if (!std::exchange(j.stopped, true)) kill(j.pid, SIGTERM);
     for (auto it = running.begin(); it != running.end();) {
-      const int code = render::poll_exit(it->pid);
+      const int code = io::poll_exit(it->pid);
       if (code < 0) {
         ++it;
         continue;
@@ -167,7 +167,7 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
       done[it->index] = true;
       if (code != 0 && code != kExitUnstable && failure.empty() && caught_signal() == 0)
         failure = "variant " + plan.names[it->index] + " failed (swish render exit " + std::to_string(code) +
-                  "): " + render::read_text(log_of(it->index));
+                  "): " + io::read_text(log_of(it->index));
       it = running.erase(it);
     }
     double frames = 0;
@@ -231,7 +231,7 @@ Runner add_compare(CLI::App& app) {
     // Everything that can be wrong with the input is found before any work.
     if (!a->gif.empty() && fs::path(a->gif).extension() != ".gif")
       throw SceneError("--gif " + a->gif + ": expected a file name ending in .gif");
-    if (render::find_program("ffmpeg").empty() && !a->plan)
+    if (io::find_program("ffmpeg").empty() && !a->plan)
       throw SceneError("swish compare needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
     if (!a->assemble.empty()) {
       if (!a->scene.empty() || !a->vary.empty())

@@ -6,19 +6,20 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
-#include "frame_loop.hpp"
-#include "frame_writer.hpp"
-#include "limits.hpp"
-#include "progress.hpp"
-#include "renderer.hpp"
-#include "scene_assets.hpp"
-#include "scene_loader.hpp"
-#include "outputs.hpp"
-#include "report.hpp"
-#include "stop_signals.hpp"
-#include "text_io.hpp"
-#include "video.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/frame_loop/frame_loop.hpp"
+#include "io/frame_writer.hpp"
+#include "engine/limits.hpp"
+#include "tools/swish/progress.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_assets.hpp"
+#include "scene/scene_loader.hpp"
+#include "tools/swish/outputs.hpp"
+#include "tools/swish/report.hpp"
+#include "tools/swish/stop_signals.hpp"
+#include "io/text_io.hpp"
+#include "io/ffmpeg.hpp"
+#include "io/process.hpp"
 
 namespace swish::cli {
 
@@ -63,7 +64,7 @@ struct Summary {
   std::string status = "ok";  // ok | unstable | interrupted
   int first = 0, expected = 0, written = 0, width = 0, height = 0;
   double wall_s = 0.0;
-  render::RunStats stats;
+  frames::RunStats stats;
   std::string message;  // the stability monitor's, when unstable
 };
 
@@ -87,7 +88,7 @@ void write_summary(const RenderArgs& a, const Summary& r) {
   j["simulation_ms_per_simulated_s"] = r.stats.t_s > 0.0 ? 1000.0 * r.stats.simulation_wall_s / r.stats.t_s : 0.0;
   j["final_energy_j"] = r.stats.energy_j;
   j["message"] = r.message;
-  render::write_text_whole(a.summary, j.dump(2) + "\n");
+  io::write_text_whole(a.summary, j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -125,7 +126,7 @@ Runner add_render(CLI::App& app) {
     const int total = frame_count(seconds, a->fps, a->seconds >= 0 ? seconds_option : "simulation.duration_s");
     const auto [first, last] = parse_frames(a->frames, total);
     if (!a->video.empty()) {
-      if (render::find_ffmpeg().empty())
+      if (io::find_ffmpeg().empty())
         throw SceneError("--video " + a->video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
     }
     check_frame_memory(width, height, a->samples, "--size " + a->size);
@@ -139,7 +140,7 @@ Runner add_render(CLI::App& app) {
     folder.clear_earlier_run({a->summary});
 
     render::Renderer renderer(*ctx, assets, {width, height, a->samples, 2048});
-    render::FrameWriter writer(a->out, 2, 4);
+    io::FrameWriter writer(a->out, 2, 4);
     Progress progress("render", last - first + 1, "frames");
     const auto start = std::chrono::steady_clock::now();
     std::vector<int> frames;
@@ -162,9 +163,9 @@ Runner add_render(CLI::App& app) {
       write_summary(*a, summary);
     };
     try {
-      render::render_frames(
+      frames::render_frames(
           scene, renderer, a->fps, frames,
-          [&](int k, render::Image img) {
+          [&](int k, io::Image img) {
             writer.submit(k, std::move(img));
             ++rendered;
             if (!a->quiet) progress.update(rendered);
@@ -190,8 +191,8 @@ Runner add_render(CLI::App& app) {
     std::cout << "gl          " << renderer.gl_renderer() << ", " << renderer.gl_version() << "\n";
     if (!a->video.empty()) {
       try {
-        render::encode_video(a->out, first, writer.written(), a->fps, a->video);
-      } catch (const StopRequested&) {
+        io::encode_video(a->out, first, writer.written(), a->fps, a->video, [] { return stop_requested() != 0; });
+      } catch (const io::Stopped&) {
         std::cerr << "swish render: " << caught_what() << " while encoding; no video written (the frames are in "
                   << a->out << ")\n";
         return 128 + caught_signal();

@@ -10,15 +10,15 @@
 #include <memory>
 #include <sstream>
 
-#include "commands.hpp"
-#include "energy.hpp"
-#include "progress.hpp"
-#include "outputs.hpp"
-#include "report.hpp"
-#include "scene_assets.hpp"
-#include "text_io.hpp"
-#include "scene_loader.hpp"
-#include "simulation.hpp"
+#include "tools/swish/commands.hpp"
+#include "engine/energy.hpp"
+#include "tools/swish/progress.hpp"
+#include "tools/swish/outputs.hpp"
+#include "tools/swish/report.hpp"
+#include "render/scene_assets.hpp"
+#include "io/text_io.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
 
 namespace swish::cli {
 
@@ -65,7 +65,7 @@ std::vector<Traced> parse_traces(const std::vector<std::string>& specs, const Mo
   return out;
 }
 
-// Writes the CSV whole (render::WholeFile): it gets its name only when the
+// Writes the CSV whole (io::WholeFile): it gets its name only when the
 // run ends well, so a failed or interrupted run never leaves a half file or
 // replaces a good one.
 class CsvTrajectory {
@@ -103,7 +103,7 @@ class CsvTrajectory {
     file_.write(out_.str());
     out_.str("");
   }
-  render::WholeFile file_;
+  io::WholeFile file_;
   std::vector<Traced> traced_;
   const Model& model_;
   std::ostringstream out_;

@@ -9,16 +9,16 @@
 #include <memory>
 #include <sstream>
 
-#include "commands.hpp"
-#include "frame_loop.hpp"
-#include "frame_writer.hpp"
-#include "image_compare.hpp"
-#include "outputs.hpp"
-#include "png_io.hpp"
-#include "text_io.hpp"
-#include "renderer.hpp"
-#include "scene_assets.hpp"
-#include "scene_loader.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/frame_loop/frame_loop.hpp"
+#include "io/frame_writer.hpp"
+#include "render/image_compare.hpp"
+#include "tools/swish/outputs.hpp"
+#include "io/png_io.hpp"
+#include "io/text_io.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_assets.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::cli {
 
@@ -73,7 +73,7 @@ std::vector<int> parse_frame_list(const std::string& s, int total) {
 // DIR/frame_00015.png, then the accepted alternatives DIR/frame_00015_1.png, _2, ...
 std::vector<std::string> baselines_of(const std::string& dir, int k) {
   std::vector<std::string> out;
-  const std::string main = render::frame_path(dir, k);
+  const std::string main = io::frame_path(dir, k);
   if (fs::exists(main)) out.push_back(main);
   const std::string stem = main.substr(0, main.size() - 4);
   for (int alt = 1; fs::exists(stem + "_" + std::to_string(alt) + ".png"); ++alt)
@@ -149,25 +149,25 @@ Runner add_snapshot(CLI::App& app) {
       baseline = std::make_unique<OutputFolder>("--baseline", a->baseline, true);
       baseline->keep();
     }
-    render::render_frames(scene, renderer, a->fps, frames, [&](int k, render::Image img) {
+    frames::render_frames(scene, renderer, a->fps, frames, [&](int k, io::Image img) {
       const std::string name = "frame " + std::to_string(k);
       if (update) {
-        render::write_png(render::frame_path(a->baseline, k), img);
+        io::write_png(io::frame_path(a->baseline, k), img);
         std::cout << name << ": baseline written\n";
         return;
       }
       const std::vector<std::string> candidates = baselines_of(a->baseline, k);
       if (candidates.empty()) {
         ++failed;
-        std::cout << name << ": FAIL no baseline " << render::frame_path(a->baseline, k)
+        std::cout << name << ": FAIL no baseline " << io::frame_path(a->baseline, k)
                   << " (run with --update to make it)\n";
         return;
       }
       render::Comparison best;
       std::string best_path;
-      render::Image best_image;
+      io::Image best_image;
       for (const std::string& path : candidates) {
-        render::Image expected = render::read_png(path);
+        io::Image expected = io::read_png(path);
         const render::Comparison c = render::compare(expected, img, tol);
         if (best_path.empty() || (c.same_size && (!best.same_size || c.fraction_beyond < best.fraction_beyond))) {
           best = c;
@@ -184,8 +184,8 @@ Runner add_snapshot(CLI::App& app) {
       }
       ++failed;
       fs::create_directories(report);
-      const std::string out = render::frame_path(report, k);
-      render::write_png(out, render::side_by_side(best_image, img, tol));
+      const std::string out = io::frame_path(report, k);
+      io::write_png(out, render::side_by_side(best_image, img, tol));
       if (!best.same_size)
         std::cout << name << ": FAIL size " << img.width << "x" << img.height << " against " << against << "'s "
                   << best_image.width << "x" << best_image.height << "; expected | actual | difference in " << out << "\n";
@@ -195,7 +195,7 @@ Runner add_snapshot(CLI::App& app) {
                   << " against " << against << "; expected | actual | difference in " << out << "\n";
     });
     if (update) {
-      render::write_text_whole(a->baseline + "/renderer.txt",
+      io::write_text_whole(a->baseline + "/renderer.txt",
                                "GL_RENDERER: " + now_renderer + "\nGL_VERSION: " + now_version + "\n");
       return kExitOk;
     }

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "gl_context.hpp"
-#include "scene_loader.hpp"
+#include "render/gl_context.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::cli {
 

@@ -10,14 +10,14 @@
 #include <map>
 #include <sstream>
 
-#include "commands.hpp"
-#include "gl_api.hpp"
-#include "limits.hpp"
-#include "nearest.hpp"
-#include "parallel.hpp"
-#include "stop_signals.hpp"
-#include "scene_error.hpp"
-#include "stability.hpp"
+#include "tools/swish/commands.hpp"
+#include "render/gl_api.hpp"
+#include "engine/limits.hpp"
+#include "scene/nearest.hpp"
+#include "engine/parallel.hpp"
+#include "tools/swish/stop_signals.hpp"
+#include "scene/scene_error.hpp"
+#include "engine/stability.hpp"
 
 namespace swish::cli {
 

@@ -1,4 +1,4 @@
-#include "outputs.hpp"
+#include "tools/swish/outputs.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "scene_error.hpp"
+#include "scene/scene_error.hpp"
 
 namespace swish::cli {
 

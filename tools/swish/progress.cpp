@@ -1,4 +1,4 @@
-#include "progress.hpp"
+#include "tools/swish/progress.hpp"
 
 #include <unistd.h>
 

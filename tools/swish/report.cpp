@@ -1,4 +1,4 @@
-#include "report.hpp"
+#include "tools/swish/report.hpp"
 
 #include <cmath>
 #include <iomanip>

@@ -4,10 +4,10 @@
 #include <ostream>
 #include <string>
 
-#include "model.hpp"
-#include "scene_loader.hpp"
-#include "stability.hpp"
-#include "state.hpp"
+#include "engine/model.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/stability.hpp"
+#include "engine/state.hpp"
 
 namespace swish::cli {
 

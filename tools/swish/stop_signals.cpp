@@ -1,8 +1,8 @@
-#include "stop_signals.hpp"
+#include "tools/swish/stop_signals.hpp"
 
 #include <csignal>
 
-#include "limits.hpp"
+#include "engine/limits.hpp"
 
 namespace swish::cli {
 

@@ -14,7 +14,7 @@
 #include <map>
 #include <string>
 
-#include "through_grid.hpp"
+#include "tools/through/through_grid.hpp"
 
 int main(int argc, char** argv) {
   using namespace swish;

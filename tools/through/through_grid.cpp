@@ -1,12 +1,12 @@
-#include "through_grid.hpp"
+#include "tools/through/through_grid.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "net_passage.hpp"
-#include "scene_loader.hpp"
-#include "simulation.hpp"
-#include "stability.hpp"
+#include "engine/net_passage.hpp"
+#include "scene/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "engine/stability.hpp"
 
 namespace swish::through {
 

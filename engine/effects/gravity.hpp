@@ -1,0 +1,20 @@
+#pragma once
+// Gravity: m g on every knot and ball (the Model's gravity_m_s2), and the
+// gravitational energy, measured from the ground plane.
+
+#include "engine/effects/effect.hpp"
+
+namespace swish {
+
+class Gravity final : public ForceEffect {
+ public:
+  Effect id() const override { return Effect::kGravity; }
+  void add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  void add_ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  void add_energy(const Model& m, const State& s, Energy& e) const override;
+};
+
+// The gravitational energy of a body of `mass_kg` at x, J (0 without gravity).
+double height_energy(const Model& m, double mass_kg, const Eigen::Vector3d& x);
+
+}  // namespace swish

@@ -1,0 +1,37 @@
+#pragma once
+// The ffmpeg program: the one place swish runs it (render's --video and
+// compare's tiling both come here).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace swish::io {
+
+// The ffmpeg program on PATH, or "" if there is none.
+std::string find_ffmpeg();
+
+// One run of ffmpeg. `args` follow the program and its common flags
+// (-y -nostdin -loglevel error); a job writing through /dev/fd/3 gives the
+// descriptor as `output_fd` (a WholeFile's, so that nothing is left under the
+// final name on failure).
+struct FfmpegJob {
+  std::vector<std::string> args;
+  int output_fd = -1;
+  std::string progress_file;               // when set: -progress FILE, read for frames_done
+  std::function<void(int)> frames_done;    // frames encoded so far, about five times a second
+  std::function<bool()> stop;              // polled; true ends ffmpeg (Stopped is thrown)
+};
+
+// Runs the job to its end. `needed_by` names who asked, for the message when
+// ffmpeg is missing ("--video", "swish compare"); `what` names the output, for
+// the message when ffmpeg fails. Throws std::runtime_error with ffmpeg's last
+// error lines, and process.hpp's Stopped when `stop` asked it to end.
+void run_ffmpeg(const FfmpegJob& job, const std::string& needed_by, const std::string& what);
+
+// Encodes `count` frames DIR/frame_%05d.png from `first` into `out` (H.264,
+// yuv420p, even dimensions, at fps), written whole.
+void encode_video(const std::string& frames_dir, int first, int count, int fps, const std::string& out,
+                  const std::function<bool()>& stop = {});
+
+}  // namespace swish::io

@@ -1,0 +1,359 @@
+#include "scene/scene_loader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "engine/limits.hpp"
+#include "scene/overrides.hpp"
+#include "scene/table_reader.hpp"
+#include "engine/thrower.hpp"
+#include "scene/toml_guard.hpp"
+
+namespace swish {
+
+namespace {
+
+std::vector<std::string> names_of(auto name_fn, int count) {
+  std::vector<std::string> out;
+  for (int i = 0; i < count; ++i) out.emplace_back(name_fn(i));
+  return out;
+}
+
+void read_simulation(TableReader& root, Scene& scene) {
+  Model& m = scene.model;
+  auto t = root.table("simulation");
+  if (!t) return;
+  const auto names = names_of([](int i) { return integrator_name(static_cast<Integrator>(i)); }, kIntegratorCount);
+  const std::string integ = t->choice("integrator", integrator_name(m.integrator), names);
+  m.integrator = static_cast<Integrator>(std::find(names.begin(), names.end(), integ) - names.begin());
+  m.dt_s = t->number("dt_s", m.dt_s, Range::positive());
+  for (const char* key : {"dt_s", "duration_s"})
+    if (t->has(key)) scene.located[std::string("simulation.") + key] = t->location(key);
+  if (m.dt_s > 1.0) t->fail("dt_s", "a step of more than 1 s is not a time step");
+  scene.duration_s = t->number("duration_s", scene.duration_s, Range::non_negative());
+  m.cg_tolerance = t->number("cg_tolerance", m.cg_tolerance, Range{0.0, 1.0, true, true});
+  m.cg_max_iterations = t->integer("cg_max_iterations", m.cg_max_iterations, 1, 100000);
+  t->finish();
+}
+
+void read_effects(TableReader& root, Model& m) {
+  std::vector<Effect> on;
+  if (auto t = root.table("effects")) {
+    for (int e = 0; e < kEffectCount; ++e)
+      if (t->boolean(effect_name(static_cast<Effect>(e)), false)) on.push_back(static_cast<Effect>(e));
+    t->finish();
+  }
+  m.set_effects(on);
+}
+
+void read_world(TableReader& root, Model& m) {
+  auto t = root.table("world");
+  if (!t) return;
+  m.gravity_m_s2 = t->vec3("gravity_m_s2", m.gravity_m_s2);
+  m.ground_y_m = t->number("ground_y_m", m.ground_y_m);
+  m.epsilon_m = t->number("epsilon_m", m.epsilon_m, Range::non_negative());
+  m.restitution = t->number("restitution", m.restitution, Range::unit());
+  m.friction = t->number("friction", m.friction, Range::non_negative());
+  m.rest_speed_m_s = t->number("rest_speed_m_s", m.rest_speed_m_s, Range::non_negative());
+  m.air_drag_n_s_m = t->number("air_drag_n_s_m", m.air_drag_n_s_m, Range::non_negative());
+  m.wind_m_s = t->vec3("wind_m_s", m.wind_m_s);
+  m.wind_drag_n_s_m = t->number("wind_drag_n_s_m", m.wind_drag_n_s_m, Range::non_negative());
+  m.ground_rolling_resistance = t->number("rolling_resistance", m.ground_rolling_resistance, Range::non_negative());
+  t->finish();
+}
+
+void read_springs(TableReader& net, const char* kind, SpringParams& p) {
+  auto t = net.table(kind);
+  if (!t) return;
+  p.enabled = t->boolean("enabled", p.enabled);
+  p.stiffness_n_m = t->number("stiffness_n_m", p.stiffness_n_m, Range::non_negative());
+  p.damper_n_s_m = t->number("damper_n_s_m", p.damper_n_s_m, Range::non_negative());
+  t->finish();
+}
+
+void read_net(TableReader& root, Scene& scene) {
+  NetSpec& n = scene.net;
+  auto t = root.table("net");
+  if (!t) root.fail("net", "a scene needs a [net] table");
+  const std::string shape = t->choice("shape", "box", {"box", "flat"});
+  n.shape = shape == "box" ? NetShape::kBox : NetShape::kFlat;
+  const std::size_t dims = n.shape == NetShape::kBox ? 3 : 2;
+  const char* dims_note = n.shape == NetShape::kBox ? "(x, y, z)" : "(x, z)";
+  n.origin_m = t->vec3("origin_m", n.origin_m);
+  if (n.shape == NetShape::kFlat) {
+    n.faces.clear();
+    n.pins = {"corners"};
+  }
+  const std::vector<double> size = t->numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, dims, dims,
+                                              Range::positive());
+  if (dims == 3) n.size_m = {size[0], size[1], size[2]};
+  else n.size_m = {size[0], 0.0, size[1]};
+  if (t->has("points")) {
+    const std::vector<double> pts = t->numbers("points", {}, dims, dims, Range{2.0, 4096.0});
+    for (double p : pts)
+      if (p != static_cast<int>(p)) t->fail("points", std::string("grid points ") + dims_note + " must be integers");
+    if (dims == 3) n.points = {int(pts[0]), int(pts[1]), int(pts[2])};
+    else n.points = {int(pts[0]), 1, int(pts[1])};
+  } else if (dims == 2) {
+    t->fail("points", "a flat net needs points = [nx, nz]");
+  }
+  if (n.shape == NetShape::kBox) {
+    n.faces = t->strings("faces", n.faces, face_names());
+    if (n.faces.empty()) t->fail("faces", "a box net needs at least one face");
+  } else if (t->has("faces")) {
+    t->fail("faces", "only a box net has faces");
+  }
+  n.pins = t->strings("pins", n.pins, pin_names(n.shape));
+  n.particle_mass_kg = t->number("particle_mass_kg", n.particle_mass_kg, Range::positive());
+  n.total_mass_kg = t->number("total_mass_kg", 0.0, Range::positive());
+  if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
+    t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
+  const bool cells = t->boolean("cells_collide", true);
+  scene.model.max_stretch = t->number("max_stretch", scene.model.max_stretch, Range::positive());
+  scene.model.net_rolling_resistance =
+      t->number("rolling_resistance", scene.model.net_rolling_resistance, Range::non_negative());
+  read_springs(*t, "structural", n.springs[0]);
+  read_springs(*t, "shear", n.springs[1]);
+  read_springs(*t, "bending", n.springs[2]);
+  // Extra springs between two knots: [[net.ties]] knots = [a, b], rest_m
+  // (default: their distance at the start), kind (whose coefficients).
+  struct Tie {
+    TableReader where;
+    std::int32_t a, b;
+    double rest_m;
+    int kind;
+  };
+  std::vector<Tie> ties;
+  for (TableReader& tie : t->tables("ties")) {
+    const std::vector<double> knots = tie.numbers("knots", {}, 2, 2, Range{0.0, 2147483647.0});
+    for (double k : knots)
+      if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
+    const double rest = tie.number("rest_m", -1.0, Range::non_negative());
+    const std::string kind = tie.choice("kind", "structural", {"structural", "shear", "bending"});
+    const int kind_index = kind == "structural" ? 0 : kind == "shear" ? 1 : 2;
+    tie.finish();
+    if (knots[0] == knots[1]) tie.fail("knots", "a tie joins two different knots");
+    ties.push_back({tie, static_cast<std::int32_t>(knots[0]), static_cast<std::int32_t>(knots[1]),
+                    tie.has("rest_m") ? rest : -1.0, kind_index});
+  }
+  t->finish();
+
+  if (auto f = root.table("frame")) {
+    n.frame_radius_m = f->number("radius_m", n.frame_radius_m, Range::non_negative());
+    n.frame_leg_extension_m = f->number("leg_extension_m", n.frame_leg_extension_m, Range::non_negative());
+    f->finish();
+  }
+
+  // The net's size, from its counts, before a byte of it is allocated.
+  const NetCounts counts = count_net(n);
+  const double need = net_memory_bytes(counts);
+  if (need > static_cast<double>(memory_budget_bytes()))
+    t->fail("points", "a net of " + std::to_string(counts.knots) + " knots and up to " + std::to_string(counts.springs) +
+                          " springs needs about " + bytes_text(need) + " of memory, beyond the memory budget of " +
+                          bytes_text(static_cast<double>(memory_budget_bytes())) +
+                          " (set with --memory-budget or SWISH_MEMORY_BUDGET)");
+  NetGeometry g;
+  try {
+    g = build_net(n);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(t->where_table() + "net: " + e.what());
+  }
+  for (Tie& tie : ties) {
+    const auto n_knots = static_cast<std::int32_t>(g.x.cols());
+    if (tie.a >= n_knots || tie.b >= n_knots)
+      tie.where.fail("knots", "the net has knots 0 to " + std::to_string(n_knots - 1));
+    SpringSet& set = g.springs[static_cast<std::size_t>(tie.kind)];
+    if (!n.springs[static_cast<std::size_t>(tie.kind)].enabled)
+      tie.where.fail("kind", "that kind of spring is not enabled in this net");
+    set.i.push_back(tie.a);
+    set.j.push_back(tie.b);
+    set.rest_m.push_back(tie.rest_m >= 0.0 ? tie.rest_m : (g.x.col(tie.a) - g.x.col(tie.b)).norm());
+  }
+  Model& m = scene.model;
+  m.rest_position_m = std::move(g.x);
+  m.mass_kg = std::move(g.mass_kg);
+  m.pinned = std::move(g.pinned);
+  m.springs = std::move(g.springs);
+  m.capsules = std::move(g.capsules);
+  m.surface = std::move(g.cells);
+  if (cells) m.cells = m.surface;
+  m.finalize();
+}
+
+struct BallDefaults {
+  double radius_m = 0.3, mass_kg = 1.0;
+};
+
+BallDefaults read_balls(TableReader& root, Model& m) {
+  BallDefaults d;
+  if (auto t = root.table("balls")) {
+    d.radius_m = t->number("radius_m", d.radius_m, Range::positive());
+    d.mass_kg = t->number("mass_kg", d.mass_kg, Range::positive());
+    m.ball_restitution = t->number("restitution", m.ball_restitution, Range::unit());
+    m.ball_friction = t->number("friction", m.ball_friction, Range::non_negative());
+    t->finish();
+  }
+  return d;
+}
+
+// Where an aimed throw goes: the centre of the net's top (the extent of its
+// highest knots: a basket's rim, a flat net's whole surface), at their height.
+Eigen::Vector3d opening_centre(const Model& m) {
+  if (m.rest_position_m.cols() == 0) return Eigen::Vector3d::Zero();
+  const double top = m.rest_position_m.row(1).maxCoeff();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+  for (Eigen::Index p = 0; p < m.rest_position_m.cols(); ++p)
+    if (m.rest_position_m(1, p) >= top - 1e-9) {
+      lo = lo.cwiseMin(m.rest_position_m.col(p));
+      hi = hi.cwiseMax(m.rest_position_m.col(p));
+    }
+  return 0.5 * (lo + hi);
+}
+
+void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
+  Model& m = scene.model;
+  std::vector<Throw> throws;
+  if (auto t = root.table("thrower")) {
+    ThrowerSpec spec;
+    spec.seed = static_cast<std::uint32_t>(t->integer("seed", 1, 0, 2147483647));
+    spec.count = t->integer("count", 1, 0, 100000);
+    spec.first_s = t->number("first_s", 0.0, Range::non_negative());
+    spec.interval_s = t->number("interval_s", 1.0, Range::positive());
+    spec.aim_m = t->vec3("aim_m", scene.net.origin_m);
+    spec.radius_m = d.radius_m;
+    spec.mass_kg = d.mass_kg;
+    spec.rule = t->choice("rule", "aimed", {"aimed", "reference"}) == "aimed" ? ThrowRule::kAimed : ThrowRule::kReference;
+    spec.apex_above_target_m = t->number("apex_above_rim_m", spec.apex_above_target_m, Range::non_negative());
+    spec.flight_s = t->number("flight_s", 0.0, Range::positive());
+    if (spec.rule == ThrowRule::kReference)
+      for (const char* key : {"apex_above_rim_m", "flight_s"})
+        if (t->has(key)) t->fail(key, "only the aimed rule takes it (thrower.rule = \"aimed\")");
+    if (t->has("apex_above_rim_m") && t->has("flight_s"))
+      t->fail("flight_s", "give apex_above_rim_m or flight_s, not both");
+    spec.target_m = opening_centre(m);
+    spec.gravity_m_s2 = m.has(Effect::kGravity) ? m.gravity_m_s2 : Eigen::Vector3d::Zero();
+    if (m.has(Effect::kAirDrag)) spec.drag_n_s_m += m.air_drag_n_s_m;
+    if (m.has(Effect::kWind)) {
+      spec.drag_n_s_m += m.wind_drag_n_s_m;
+      spec.drag_force_n = m.wind_drag_n_s_m * m.wind_m_s;
+    }
+    t->finish();
+    throws = seeded_throws(spec);
+  }
+  for (TableReader& t : root.tables("throws")) {
+    Throw th;
+    th.time_s = t.number("time_s", 0.0, Range::non_negative());
+    th.position_m = t.vec3("position_m", Eigen::Vector3d::Zero());
+    if (!t.has("position_m")) t.fail("position_m", "a throw needs a position_m");
+    th.velocity_m_s = t.vec3("velocity_m_s", Eigen::Vector3d::Zero());
+    th.spin_rad_s = t.vec3("spin_rad_s", Eigen::Vector3d::Zero());
+    th.radius_m = t.number("radius_m", d.radius_m, Range::positive());
+    th.mass_kg = t.number("mass_kg", d.mass_kg, Range::positive());
+    t.finish();
+    throws.push_back(th);
+  }
+  std::stable_sort(throws.begin(), throws.end(), [](const Throw& a, const Throw& b) { return a.time_s < b.time_s; });
+  m.throws = std::move(throws);
+}
+
+void read_view(TableReader& root, Scene& scene, const std::string& folder) {
+  ViewSpec& v = scene.view;
+  v.target_m = scene.net.origin_m;
+  if (auto t = root.table("camera")) {
+    v.eye_m = t->vec3("eye_m", v.eye_m);
+    v.target_m = t->vec3("target_m", v.target_m);
+    v.fov_deg = t->number("fov_deg", v.fov_deg, Range{1.0, 170.0});
+    t->finish();
+  }
+  // A path the scene gives is relative to the scene file; by default the
+  // project's own assets/ folder is used, wherever the scene lives.
+  auto asset = [&](std::optional<TableReader>& t, const char* key, const char* def) {
+    if (!t || !t->has(key)) return AssetRef{std::string(SWISH_ASSETS_DIR) + "/" + def, std::string("render.") + key};
+    std::string rel = t->text(key, def);
+    const std::string path = rel.empty() || rel[0] == '/' ? rel : folder + rel;
+    return AssetRef{path, std::string("render.") + key};
+  };
+  auto t = root.table("render");
+  SceneAssets& a = scene.assets;
+  a.ball_mesh = asset(t, "ball_mesh", "ball.obj");
+  a.ball_texture = asset(t, "ball_texture", "ball.png");
+  a.frame_mesh = asset(t, "frame_mesh", "cylinder.obj");
+  a.ground_texture = asset(t, "ground_texture", "ground.png");
+  if (!t) return;
+  v.draw_springs[0] = t->boolean("draw_structural", v.draw_springs[0]);
+  v.draw_springs[1] = t->boolean("draw_shear", v.draw_springs[1]);
+  v.draw_springs[2] = t->boolean("draw_bending", v.draw_springs[2]);
+  v.draw_knots = t->boolean("draw_knots", v.draw_knots);
+  v.string_radius_m = t->number("string_radius_m", v.string_radius_m, Range::positive());
+  v.knot_radius_m = t->number("knot_radius_m", v.knot_radius_m, Range::positive());
+  v.string_color = t->vec3("string_color", v.string_color, Range::unit());
+  v.knot_color = t->vec3("knot_color", v.knot_color, Range::unit());
+  v.frame_color = t->vec3("frame_color", v.frame_color, Range::unit());
+  v.ground_tile_m = t->number("ground_tile_m", v.ground_tile_m, Range::positive());
+  t->finish();
+}
+
+void read_monitor(TableReader& root, Model& m) {
+  auto t = root.table("monitor");
+  if (!t) return;
+  m.monitor.enabled = t->boolean("enabled", m.monitor.enabled);
+  m.monitor.max_speed_m_s = t->number("max_speed_m_s", m.monitor.max_speed_m_s, Range::positive());
+  m.monitor.energy_growth_j = t->number("energy_growth_j", m.monitor.energy_growth_j, Range::non_negative());
+  m.monitor.energy_growth_fraction =
+      t->number("energy_growth_fraction", m.monitor.energy_growth_fraction, Range::non_negative());
+  m.monitor.energy_every_steps = t->integer("energy_every_steps", m.monitor.energy_every_steps, 1, 1000000);
+  t->finish();
+}
+
+Scene load(toml::table& doc, const std::string& name, const std::vector<std::string>& overrides) {
+  const auto slash = name.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? std::string() : name.substr(0, slash + 1);
+  ReadContext ctx;
+  ctx.file = name;
+  ctx.overridden = apply_overrides(doc, overrides);
+  TableReader root(doc, "", ctx);
+  Scene scene;
+  scene.path = name;
+  read_simulation(root, scene);
+  read_effects(root, scene.model);
+  read_world(root, scene.model);
+  read_net(root, scene);
+  const BallDefaults d = read_balls(root, scene.model);
+  read_throws(root, scene, d);
+  read_monitor(root, scene.model);
+  read_view(root, scene, folder);
+  root.finish();
+  return scene;
+}
+
+toml::table parse(const std::string& text, const std::string& name) {
+  if (const auto bad = toml_guard(text))
+    throw SceneError(name + ":" + std::to_string(bad->line) + ":" + std::to_string(bad->column) + ": " + bad->message);
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream o;
+    o << name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    throw SceneError(o.str());
+  }
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  toml::table doc = parse(text, name);
+  return load(doc, name, overrides);
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the scene file (does it exist?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_scene_text(text.str(), path, overrides);
+}
+
+}  // namespace swish

@@ -1,0 +1,247 @@
+#include "scene/table_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "scene/nearest.hpp"
+
+namespace swish {
+
+namespace {
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+std::string one_of(const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  return list;
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool has_lo = lo > -kLimit, has_hi = hi < kLimit;
+  if (has_lo && has_hi) return "between " + num(lo) + " and " + num(hi);
+  if (has_lo) return lo == 0.0 && lo_open ? "positive" : (lo_open ? "above " : "at least ") + num(lo);
+  if (has_hi) return (hi_open ? "below " : "at most ") + num(hi);
+  return "a finite number";
+}
+
+std::string Range::violated_by(double v) const {
+  // Every range is capped at +-kLimit (so that sums of values stay finite);
+  // a value past the cap is told the cap, not the range's other end.
+  const bool below = lo_open ? !(v > lo) : !(v >= lo);
+  if (!below && hi >= kLimit && v > hi) return "at most " + num(hi);
+  if (below && lo <= -kLimit && v < lo) return "at least " + num(lo);
+  return describe();
+}
+
+TableReader::TableReader(const toml::table& t, std::string path, const ReadContext& ctx)
+    : t_(t), path_(std::move(path)), ctx_(ctx) {}
+
+const std::string* ReadContext::override_of(const std::string& key_path) const {
+  // The key itself, or the table above it that a --set gave whole.
+  for (std::string p = key_path;;) {
+    const auto it = overridden.find(p);
+    if (it != overridden.end()) return &it->second;
+    const auto dot = p.find_last_of('.');
+    if (dot == std::string::npos) return nullptr;
+    p.resize(dot);
+  }
+}
+
+std::string TableReader::where(const toml::node* n, const std::string& key) const {
+  if (const std::string* o = ctx_.override_of(full(key))) return *o + ": ";
+  if (n && n->source().begin.line > 0)
+    return ctx_.file + ":" + std::to_string(n->source().begin.line) + ":" +
+           std::to_string(n->source().begin.column) + ": ";
+  return where_table();
+}
+
+std::string TableReader::where_table() const {
+  if (const std::string* o = ctx_.override_of(path_)) return *o + ": ";
+  if (t_.source().begin.line > 0)
+    return ctx_.file + ":" + std::to_string(t_.source().begin.line) + ":" + std::to_string(t_.source().begin.column) +
+           ": ";
+  return ctx_.file + ": ";
+}
+
+void TableReader::fail(const std::string& key, const std::string& message) const {
+  throw SceneError(where(t_.get(key), key) + full(key) + ": " + message);
+}
+
+const toml::node* TableReader::get(const std::string& key) {
+  read_.insert(key);
+  return t_.get(key);
+}
+
+double TableReader::read_number(const toml::node& n, const std::string& key, Range range) const {
+  if (!n.is_number()) throw SceneError(where(&n, key) + full(key) + ": expected a number, found " + type_name(n));
+  double v = 0.0;
+  if (const auto* i = n.as_integer()) {
+    // A double holds integers exactly up to 2^53; past that, toml++ would
+    // give no value (and a silent 0), so say so.
+    const std::int64_t k = i->get();
+    constexpr std::int64_t kExact = std::int64_t{1} << 53;
+    if (k > kExact || k < -kExact)
+      throw SceneError(where(&n, key) + full(key) + ": the integer " + std::to_string(k) +
+                       " has no exact floating-point value (integers up to 2^53 = 9007199254740992 have); "
+                       "write it with a decimal point or an exponent");
+    v = static_cast<double>(k);
+  } else {
+    v = n.as_floating_point()->get();
+  }
+  if (std::isnan(v)) throw SceneError(where(&n, key) + full(key) + ": NaN is not a value");
+  if (!std::isfinite(v)) throw SceneError(where(&n, key) + full(key) + ": must be finite, got " + num(v));
+  if (!range.contains(v))
+    throw SceneError(where(&n, key) + full(key) + ": must be " + range.violated_by(v) + ", got " + num(v));
+  return v;
+}
+
+double TableReader::number(const std::string& key, double def, Range range) {
+  const toml::node* n = get(key);
+  return n ? read_number(*n, key, range) : def;
+}
+
+int TableReader::integer(const std::string& key, int def, int lo, int hi) {
+  const toml::node* n = get(key);
+  if (!n) return def;
+  if (!n->is_integer()) throw SceneError(where(n, key) + full(key) + ": expected an integer, found " + type_name(*n));
+  const std::int64_t v = n->value<std::int64_t>().value_or(0);
+  if (v < lo || v > hi)
+    throw SceneError(where(n, key) + full(key) + ": must be between " + std::to_string(lo) + " and " +
+                     std::to_string(hi) + ", got " + std::to_string(v));
+  return static_cast<int>(v);
+}
+
+bool TableReader::boolean(const std::string& key, bool def) {
+  const toml::node* n = get(key);
+  if (!n) return def;
+  if (!n->is_boolean()) throw SceneError(where(n, key) + full(key) + ": expected true or false, found " + type_name(*n));
+  return n->value<bool>().value_or(def);
+}
+
+std::string TableReader::choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed) {
+  const toml::node* n = get(key);
+  if (!n) return def;
+  if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
+  const std::string v = n->value<std::string>().value_or("");
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+    throw SceneError(where(n, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(allowed));
+  return v;
+}
+
+std::string TableReader::text(const std::string& key, const std::string& def) {
+  const toml::node* n = get(key);
+  if (!n) return def;
+  if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
+  return n->value<std::string>().value_or(def);
+}
+
+std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
+                                         std::size_t max_n, Range range) {
+  const toml::node* n = get(key);
+  const std::string count_needed = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
+  // A default of the wrong length means the key has none: it is required.
+  if (!n && def.size() < min_n) fail(key, "is needed: an array of " + count_needed + " numbers");
+  if (!n) return def;
+  const toml::array* a = n->as_array();
+  const std::string count = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
+  if (!a) throw SceneError(where(n, key) + full(key) + ": expected an array of " + count + " numbers, found " + type_name(*n));
+  if (a->size() < min_n || a->size() > max_n)
+    throw SceneError(where(n, key) + full(key) + ": expected " + count + " numbers, found " + std::to_string(a->size()));
+  std::vector<double> out;
+  for (std::size_t k = 0; k < a->size(); ++k) out.push_back(read_number(*a->get(k), key, range));
+  return out;
+}
+
+Eigen::Vector3d TableReader::vec3(const std::string& key, const Eigen::Vector3d& def, Range range) {
+  const auto v = numbers(key, {def.x(), def.y(), def.z()}, 3, 3, range);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<std::string> TableReader::strings(const std::string& key, const std::vector<std::string>& def,
+                                              const std::vector<std::string>& allowed) {
+  const toml::node* n = get(key);
+  if (!n) return def;
+  const toml::array* a = n->as_array();
+  if (!a) throw SceneError(where(n, key) + full(key) + ": expected an array of strings, found " + type_name(*n));
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < a->size(); ++k) {
+    const toml::node* e = a->get(k);
+    if (!e->is_string()) throw SceneError(where(e, key) + full(key) + ": expected strings, found " + type_name(*e));
+    const std::string v = e->value<std::string>().value_or("");
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+      throw SceneError(where(e, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(allowed));
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::optional<TableReader> TableReader::table(const std::string& key) {
+  const toml::node* n = get(key);
+  if (!n) return std::nullopt;
+  if (!n->is_table()) throw SceneError(where(n, key) + full(key) + ": expected a table, found " + type_name(*n));
+  return TableReader(*n->as_table(), full(key), ctx_);
+}
+
+std::vector<TableReader> TableReader::tables(const std::string& key) {
+  std::vector<TableReader> out;
+  const toml::node* n = get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) throw SceneError(where(n, key) + full(key) + ": expected an array of tables ([[" + full(key) + "]])");
+  for (std::size_t k = 0; k < a->size(); ++k) {
+    const toml::node* e = a->get(k);
+    if (!e->is_table()) throw SceneError(where(e, key) + full(key) + ": expected tables, found " + type_name(*e));
+    out.emplace_back(*e->as_table(), full(key) + "." + std::to_string(k), ctx_);
+  }
+  return out;
+}
+
+void TableReader::finish() const {
+  for (auto&& [k, node] : t_) {
+    const std::string key(k.str());
+    if (read_.count(key)) continue;
+    std::string best;
+    std::size_t best_d = 1000;
+    for (const auto& known : read_) {
+      const std::size_t d = edit_distance(key, known);
+      if (d < best_d) { best_d = d; best = known; }
+    }
+    std::string msg = "unknown key \"" + key + "\"" + (path_.empty() ? "" : " in [" + path_ + "]");
+    if (!best.empty() && best_d <= std::max<std::size_t>(2, key.size() / 3)) msg += "; did you mean \"" + best + "\"?";
+    std::string loc;
+    if (const std::string* o = ctx_.override_of(full(key))) loc = *o + ": ";
+    else if (k.source().begin.line > 0)
+      loc = ctx_.file + ":" + std::to_string(k.source().begin.line) + ":" + std::to_string(k.source().begin.column) + ": ";
+    else loc = where(&node, key);
+    throw SceneError(loc + msg);
+  }
+}
+
+}  // namespace swish

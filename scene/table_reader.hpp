@@ -1,0 +1,87 @@
+#pragma once
+// Reads one TOML table with location-aware errors: every value read is checked
+// for type and range, and finish() reports the keys nobody read, suggesting
+// the nearest known one.
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "scene/scene_error.hpp"
+
+namespace swish {
+
+// What every reader of one document shares: file name, and which key paths
+// came from --set (for messages).
+struct ReadContext {
+  std::string file;
+  std::map<std::string, std::string> overridden;  // key path -> "--set ..."
+  // The "--set ..." that gave this key path (or a table holding it), or null.
+  const std::string* override_of(const std::string& key_path) const;
+};
+
+// Accepted range of a number; NaN and infinities are never accepted, and no
+// number beyond +-kLimit.
+struct Range {
+  static constexpr double kLimit = 1e300;
+  double lo = -kLimit, hi = kLimit;
+  bool lo_open = false, hi_open = false;  // open bounds exclude the end
+  static Range positive() { return {0.0, kLimit, true, false}; }
+  static Range non_negative() { return {0.0, kLimit, false, false}; }
+  static Range unit() { return {0.0, 1.0, false, false}; }
+  static Range any() { return {}; }
+  bool contains(double v) const;
+  std::string describe() const;
+  // What `v` (outside the range) breaks: "positive", "at most 1e+300", ...
+  std::string violated_by(double v) const;
+};
+
+class TableReader {
+ public:
+  TableReader(const toml::table& t, std::string path, const ReadContext& ctx);
+
+  double number(const std::string& key, double def, Range range = Range::any());
+  int integer(const std::string& key, int def, int lo, int hi);
+  bool boolean(const std::string& key, bool def);
+  std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed);
+  // Any string.
+  std::string text(const std::string& key, const std::string& def);
+  Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& def, Range range = Range::any());
+  // An array of n numbers (n = 2 or 3).
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
+                              std::size_t max_n, Range range);
+  std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& def,
+                                   const std::vector<std::string>& allowed);
+  // A sub-table; nullopt when absent. Marks the key read.
+  std::optional<TableReader> table(const std::string& key);
+  // An array of tables ([[key]]).
+  std::vector<TableReader> tables(const std::string& key);
+  bool has(const std::string& key) const { return t_.contains(key); }
+
+  // Reports the first key that was never read.
+  void finish() const;
+
+  // "file:line:col: " for a node (or "--set k=v: " when --set put it there).
+  std::string where(const toml::node* n, const std::string& key) const;
+  std::string where_table() const;
+  // "file:line:col: " (or "--set ...: ") of a key present, else "".
+  std::string location(const std::string& key) const { return has(key) ? where(t_.get(key), key) : ""; }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  const toml::node* get(const std::string& key);
+  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  double read_number(const toml::node& n, const std::string& key, Range range) const;
+  const toml::table& t_;
+  std::string path_;
+  const ReadContext& ctx_;
+  std::set<std::string> read_;
+};
+
+}  // namespace swish

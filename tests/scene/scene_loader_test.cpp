@@ -1,0 +1,159 @@
+// The loader: the scenes we ship, and every kind of bad input, located.
+
+#include "scene/scene_loader.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swish {
+namespace {
+
+const std::string kScenes = std::string(SWISH_SOURCE_DIR) + "/scenes/";
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_scene_text(text, "scene.toml", overrides);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const char* kMinimal = R"([simulation]
+dt_s = 0.001
+[effects]
+gravity = true
+[net]
+shape = "flat"
+size_m = [1.0, 1.0]
+points = [4, 4]
+)";
+
+TEST(SceneLoader, ShippedScenesLoad) {
+  const Scene basket = load_scene(kScenes + "basket.toml");
+  EXPECT_EQ(basket.model.n_particles(), 604u);
+  EXPECT_EQ(basket.model.n_pinned(), 92u);
+  EXPECT_EQ(basket.model.springs[0].stiffness_n_m, 2500.0);
+  EXPECT_EQ(basket.model.springs[0].damper_n_s_m, 50.0);
+  EXPECT_EQ(basket.model.dt_s, 0.001);
+  EXPECT_EQ(basket.model.integrator, Integrator::kExplicitEuler);
+  EXPECT_EQ(basket.model.throws.size(), 3u);
+  const Scene goal = load_scene(kScenes + "goal_net.toml");
+  EXPECT_EQ(goal.model.n_particles(), 1357u);
+  EXPECT_EQ(goal.model.n_pinned(), 211u);
+  const Scene hammock = load_scene(kScenes + "hammock.toml");
+  EXPECT_EQ(hammock.model.springs[2].size(), 0u);  // bending left out
+}
+
+TEST(SceneLoader, OnlyNamedEffectsAreOn) {
+  const Scene s = load_scene_text(kMinimal, "scene.toml");
+  EXPECT_TRUE(s.model.has(Effect::kGravity));
+  EXPECT_FALSE(s.model.has(Effect::kSprings));
+  ASSERT_EQ(s.model.forces.size(), 1u);  // gravity: the Model holds only the effects named
+}
+
+TEST(SceneLoader, SyntaxErrorsAreLocated) {
+  const std::string e = error_of("[simulation]\ndt_s = = 0.001\n");
+  EXPECT_EQ(e.rfind("scene.toml:2:", 0), 0u) << e;
+}
+
+TEST(SceneLoader, UnknownKeysSuggestTheNearestKnownKey) {
+  const std::string e = error_of(std::string(kMinimal) + "particle_mas_kg = 0.2\n");
+  EXPECT_EQ(e.rfind("scene.toml:9:1: ", 0), 0u) << e;
+  EXPECT_NE(e.find("unknown key \"particle_mas_kg\" in [net]; did you mean \"particle_mass_kg\"?"), std::string::npos) << e;
+  const std::string top = error_of(std::string("[simulaton]\n") + kMinimal);
+  EXPECT_NE(top.find("did you mean \"simulation\""), std::string::npos) << top;
+}
+
+TEST(SceneLoader, WrongTypesAreLocated) {
+  const std::string e = error_of("[simulation]\ndt_s = \"fast\"\n");
+  EXPECT_EQ(e, "scene.toml:2:8: simulation.dt_s: expected a number, found a string");
+}
+
+TEST(SceneLoader, OutOfRangeValuesAreRejected) {
+  EXPECT_NE(error_of(std::string(kMinimal) + "particle_mass_kg = -0.2\n").find("net.particle_mass_kg: must be positive"),
+            std::string::npos);
+  EXPECT_NE(error_of("[simulation]\ndt_s = 0.0\n").find("simulation.dt_s: must be positive, got 0"), std::string::npos);
+  EXPECT_NE(error_of("[simulation]\ndt_s = -1.0\n").find("must be positive"), std::string::npos);
+  EXPECT_NE(error_of("[simulation]\ndt_s = nan\n").find("NaN is not a value"), std::string::npos);
+  EXPECT_NE(error_of("[world]\nrestitution = 1.5\n").find("must be between 0 and 1"), std::string::npos);
+}
+
+TEST(SceneLoader, EmptyNetsAreRejected) {
+  const std::string e = error_of("[net]\nshape = \"flat\"\nsize_m = [1.0, 1.0]\npoints = [1, 4]\n");
+  EXPECT_NE(e.find("net.points: must be between 2 and 4096, got 1"), std::string::npos) << e;
+  const std::string f = error_of("[net]\nfaces = []\n");
+  EXPECT_NE(f.find("at least one face"), std::string::npos) << f;
+  EXPECT_NE(error_of("[simulation]\ndt_s = 0.001\n").find("needs a [net] table"), std::string::npos);
+}
+
+TEST(SceneLoader, MissingFileIsAClearError) {
+  try {
+    load_scene("/nonexistent/scene.toml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.toml: cannot open the scene file (does it exist?)");
+  }
+}
+
+TEST(SceneLoader, SetOverridesAnyValueAndIsValidated) {
+  const Scene s = load_scene(kScenes + "basket.toml",
+                             {"simulation.dt_s=0.0005", "simulation.integrator=rk4", "net.shear.enabled=false",
+                              "effects.air_drag=true", "world.gravity_m_s2=[0, -1.6, 0]"});
+  EXPECT_EQ(s.model.dt_s, 0.0005);
+  EXPECT_EQ(s.model.integrator, Integrator::kRK4);
+  EXPECT_EQ(s.model.springs[1].size(), 0u);
+  EXPECT_TRUE(s.model.has(Effect::kAirDrag));
+  EXPECT_EQ(s.model.gravity_m_s2.y(), -1.6);
+
+  const std::string bad = error_of(kMinimal, {"simulation.dt=0.1"});
+  EXPECT_NE(bad.find("--set simulation.dt=0.1: unknown key \"dt\" in [simulation]; did you mean \"dt_s\"?"),
+            std::string::npos) << bad;
+  const std::string neg = error_of(kMinimal, {"simulation.dt_s=-1"});
+  EXPECT_EQ(neg, "--set simulation.dt_s=-1: simulation.dt_s: must be positive, got -1");
+  const std::string type = error_of(kMinimal, {"simulation.dt_s=fast"});
+  EXPECT_EQ(type, "--set simulation.dt_s=fast: simulation.dt_s: expected a number, found a string");
+  EXPECT_NE(error_of(kMinimal, {"nonsense"}).find("expected key.path=value"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"simulation.dt_s.x=1"}).find("is a value, not a table"), std::string::npos);
+}
+
+// A float key holds integers exactly up to 2^53; past that the loader says
+// so instead of reading 0 (toml++ gives no double for them).
+TEST(SceneLoader, IntegersBeyondADoublesPrecisionAreRefused) {
+  EXPECT_NE(error_of(kMinimal, {"world.ground_y_m=9007199254740993"}).find("no exact floating-point value"),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"world.gravity_m_s2=[0, -9007199254740995, 0]"}).find("world.gravity_m_s2"),
+            std::string::npos);
+  EXPECT_EQ(load_scene_text(kMinimal, "scene.toml", {"world.ground_y_m=-9007199254740992"}).model.ground_y_m,
+            -9007199254740992.0);
+}
+
+// The message states the bound the value broke, including the cap on every
+// number.
+TEST(SceneLoader, RangeMessagesStateTheRealLimit) {
+  EXPECT_NE(error_of(kMinimal, {"world.epsilon_m=1e301"}).find("must be at most 1e+300, got 1e+301"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"world.ground_y_m=-1e305"}).find("must be at least -1e+300"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"world.epsilon_m=-1"}).find("must be at least 0, got -1"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"net.particle_mass_kg=0"}).find("must be positive, got 0"), std::string::npos);
+}
+
+// An error in a value a --set gave names that --set, also when the --set
+// gave a table or an array of tables holding it; a --set of a whole table
+// that the file has is refused.
+TEST(SceneLoader, SetErrorsNameTheSet) {
+  const std::string e = error_of(kMinimal, {"throws=[{time_s=-1, position_m=[0, 1, 0]}]"});
+  EXPECT_EQ(e.rfind("--set throws=[{time_s=-1, position_m=[0, 1, 0]}]: throws.0.time_s", 0), 0u) << e;
+  EXPECT_NE(error_of(kMinimal, {"simulation={ dt_s = -1 }"}).find("would replace the whole [simulation] table"),
+            std::string::npos);
+  const std::string c = error_of(kMinimal, {"camera={ fov_deg = 500 }"});
+  EXPECT_EQ(c.rfind("--set camera={ fov_deg = 500 }: camera.fov_deg", 0), 0u) << c;
+}
+
+// A key with no default is required: a tie without its knots is an error at
+// the tie (the fuzzer found it read an empty array).
+TEST(SceneLoader, RequiredArraysAreNamed) {
+  const std::string e = error_of(std::string(kMinimal) + "[[net.ties]]\nkind = \"shear\"\n");
+  EXPECT_NE(e.find("net.ties.0.knots: is needed"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace swish

@@ -1,0 +1,37 @@
+#include "tools/frame_loop/frame_loop.hpp"
+
+#include <chrono>
+
+#include "engine/energy.hpp"
+#include "render/view.hpp"
+
+namespace swish::frames {
+
+void render_frames(const Scene& scene, render::Renderer& renderer, int fps, const std::vector<int>& frames,
+                   const std::function<void(int, io::Image)>& frame, const std::function<bool()>& keep_going,
+                   RunStats* stats) {
+  const Model& m = scene.model;
+  State s = initial_state(m);
+  Simulation sim(m, s);
+  double sim_wall_s = 0.0;
+  // Where the run got to, once the loop ends (by an instability too).
+  auto record = [&] {
+    if (stats) *stats = {s.steps, s.t_s, energy(m, s).total(), sim_wall_s};
+  };
+  for (int k : frames) {
+    if (keep_going && !keep_going()) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      sim.run_until(s, static_cast<double>(k) / fps);
+    } catch (const InstabilityError&) {
+      sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      record();
+      throw;
+    }
+    sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    frame(k, renderer.draw(render::make_draw_list(m, s, scene.view)));
+  }
+  record();
+}
+
+}  // namespace swish::frames
