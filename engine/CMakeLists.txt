@@ -25,6 +25,8 @@ add_library(swish_engine STATIC
   effects/dampers.cpp
   effects/air_drag.cpp
   effects/wind.cpp
+  effects/magnus.cpp
+  effects/cell_wind.cpp
   effects/net_ground.cpp
   effects/ball_ground.cpp)
 target_include_directories(swish_engine PUBLIC ${PROJECT_SOURCE_DIR})

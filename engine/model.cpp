@@ -20,6 +20,8 @@ const char* effect_name(Effect e) {
     case Effect::kDampers: return "dampers";
     case Effect::kAirDrag: return "air_drag";
     case Effect::kWind: return "wind";
+    case Effect::kMagnus: return "magnus";
+    case Effect::kCellWind: return "cell_wind";
     case Effect::kNetGround: return "net_ground";
     case Effect::kBallGround: return "ball_ground";
     case Effect::kBallBall: return "ball_ball";

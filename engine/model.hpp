@@ -27,13 +27,17 @@ struct SpringSet {
   std::size_t size() const { return i.size(); }
 };
 
-// Physical effects. The Model lists only the ones the scene names.
+// Physical effects, in the canonical order the derivative sums them in (the
+// ground effects last: they cancel what pushes into the ground). The Model
+// lists only the ones the scene names; the force effects are in engine/effects/.
 enum class Effect : int {
   kGravity = 0,
   kSprings,
   kDampers,
   kAirDrag,
   kWind,
+  kMagnus,
+  kCellWind,
   kNetGround,
   kBallGround,
   kBallBall,

@@ -6,6 +6,8 @@
 
 #include <toml++/toml.h>
 
+#include "engine/effects/cell_wind.hpp"
+#include "engine/effects/magnus.hpp"
 #include "engine/limits.hpp"
 #include "scene/overrides.hpp"
 #include "scene/table_reader.hpp"
@@ -62,6 +64,27 @@ void read_world(TableReader& root, Model& m) {
   m.wind_m_s = t->vec3("wind_m_s", m.wind_m_s);
   m.wind_drag_n_s_m = t->number("wind_drag_n_s_m", m.wind_drag_n_s_m, Range::non_negative());
   m.ground_rolling_resistance = t->number("rolling_resistance", m.ground_rolling_resistance, Range::non_negative());
+  t->finish();
+}
+
+// [magnus]: the Magnus lift's coefficient (engine/effects/magnus.hpp).
+void read_magnus(TableReader& root, Model& m) {
+  auto t = root.table("magnus");
+  if (!t) return;
+  MagnusLift* lift = find_effect<MagnusLift>(m);
+  const double s = t->number("coefficient_kg", lift ? lift->coefficient_kg : MagnusLift().coefficient_kg,
+                             Range::non_negative());
+  if (lift) lift->coefficient_kg = s;
+  t->finish();
+}
+
+// [cell_wind]: the cells' wind pressure coefficient (engine/effects/cell_wind.hpp).
+void read_cell_wind(TableReader& root, Model& m) {
+  auto t = root.table("cell_wind");
+  if (!t) return;
+  CellWind* wind = find_effect<CellWind>(m);
+  const double c = t->number("drag_n_s_m3", wind ? wind->drag_n_s_m3 : CellWind().drag_n_s_m3, Range::non_negative());
+  if (wind) wind->drag_n_s_m3 = c;
   t->finish();
 }
 
@@ -320,6 +343,8 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   read_simulation(root, scene);
   read_effects(root, scene.model);
   read_world(root, scene.model);
+  read_magnus(root, scene.model);
+  read_cell_wind(root, scene.model);
   read_net(root, scene);
   const BallDefaults d = read_balls(root, scene.model);
   read_throws(root, scene, d);

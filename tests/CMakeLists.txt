@@ -14,6 +14,8 @@ add_executable(swish_engine_tests
   engine/rest_test.cpp
   engine/implicit_split_test.cpp
   engine/thrower_test.cpp
+  engine/effects/magnus_test.cpp
+  engine/effects/cell_wind_test.cpp
   scene/scene_loader_test.cpp
   scene/toml_guard_test.cpp)
 target_link_libraries(swish_engine_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)

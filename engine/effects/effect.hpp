@@ -63,4 +63,13 @@ class ForceEffect {
 // The linear terms of all the Model's effects.
 LinearTerms linear_terms(const Model& m);
 
+// The Model's force effect of type T, or null when the scene does not name
+// it (for the loader, to set an effect's own parameters).
+template <typename T>
+T* find_effect(Model& m) {
+  for (const auto& f : m.forces)
+    if (auto* e = dynamic_cast<T*>(f.get())) return e;
+  return nullptr;
+}
+
 }  // namespace swish

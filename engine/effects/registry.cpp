@@ -2,8 +2,10 @@
 
 #include "engine/effects/air_drag.hpp"
 #include "engine/effects/ball_ground.hpp"
+#include "engine/effects/cell_wind.hpp"
 #include "engine/effects/dampers.hpp"
 #include "engine/effects/gravity.hpp"
+#include "engine/effects/magnus.hpp"
 #include "engine/effects/net_ground.hpp"
 #include "engine/effects/springs.hpp"
 #include "engine/effects/wind.hpp"
@@ -17,6 +19,8 @@ std::shared_ptr<ForceEffect> make_force_effect(Effect e) {
     case Effect::kDampers: return std::make_shared<Dampers>();
     case Effect::kAirDrag: return std::make_shared<AirDrag>();
     case Effect::kWind: return std::make_shared<Wind>();
+    case Effect::kMagnus: return std::make_shared<MagnusLift>();
+    case Effect::kCellWind: return std::make_shared<CellWind>();
     case Effect::kNetGround: return std::make_shared<NetGround>();
     case Effect::kBallGround: return std::make_shared<BallGround>();
     // The collision stage's (collisions.hpp) and the strain limit's.
