@@ -6,8 +6,9 @@ add_library(swish_engine STATIC
   derivative.cpp
   collisions.cpp
   contact_response.cpp
-  integrators.cpp
-  implicit_euler.cpp
+  integrators/integrators.cpp
+  integrators/explicit_rk.cpp
+  integrators/implicit_euler.cpp
   energy.cpp
   thrower.cpp
   parallel.cpp

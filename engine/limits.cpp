@@ -1,5 +1,7 @@
 #include "engine/limits.hpp"
 
+#include "engine/integrators/integrators.hpp"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -49,12 +51,10 @@ double net_memory_bytes(const NetCounts& c) {
 
 namespace {
 double evaluations_per_step(const Model& m) {
-  switch (m.integrator) {
-    case Integrator::kMidpoint: return 2.0;
-    case Integrator::kRK4: return 4.0;
-    case Integrator::kImplicitEuler: return 2.0 + std::min(m.cg_max_iterations, 20);  // CG products, a typical count
-    default: return 1.0;
-  }
+  const IntegratorInfo info = integrator_info(m.integrator);
+  // Implicit Euler: its CG's products besides, a typical count.
+  const double cg = info.kind == IntegratorKind::kImplicitEuler ? 1.0 + std::min(m.cg_max_iterations, 20) : 0.0;
+  return info.force_evaluations + cg;
 }
 
 double elements(const Model& m) {

@@ -46,14 +46,6 @@ const char* integrator_name(Integrator i) {
   return "?";
 }
 
-int derivative_evaluations(Integrator i) {
-  switch (i) {
-    case Integrator::kMidpoint: return 2;
-    case Integrator::kRK4: return 4;
-    default: return 1;
-  }
-}
-
 std::size_t Model::n_springs() const {
   std::size_t n = 0;
   for (const auto& s : springs) n += s.size();

@@ -62,8 +62,6 @@ enum class Integrator : int {
 inline constexpr int kIntegratorCount = static_cast<int>(Integrator::kCount);
 // Scene-file name of an integrator ("rk4").
 const char* integrator_name(Integrator i);
-// Derivative evaluations one step of the integrator makes.
-int derivative_evaluations(Integrator i);
 
 // A static capsule of the frame (rim or leg): segment a-b, radius.
 struct Capsule {

@@ -2,7 +2,7 @@
 // The step: one short list of stages, each with one job.
 
 #include "engine/collisions.hpp"
-#include "engine/integrators.hpp"
+#include "engine/integrators/integrators.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"
 #include "engine/stability.hpp"

@@ -10,6 +10,7 @@
 
 #include "engine/effects/effect.hpp"
 #include "engine/energy.hpp"
+#include "engine/integrators/integrators.hpp"
 #include "engine/limits.hpp"
 #include "engine/simulation.hpp"
 
@@ -134,28 +135,59 @@ double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd* at, const Eig
   return x.cwiseProduct(y).sum();
 }
 
-// Is the linear mode x'' = -w2 x - g x' stable under `integ` at step h?
-bool mode_stable(Integrator integ, double h, double w2, double g) {
-  if (integ == Integrator::kImplicitEuler) return true;
-  if (integ == Integrator::kSymplecticEuler) return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
-  // On the imaginary axis explicit Euler and midpoint grow at any step.
-  if (g == 0.0 && w2 > 0.0 && (integ == Integrator::kExplicitEuler || integ == Integrator::kMidpoint)) return false;
+// Whether a method with stability polynomial R grows on the imaginary axis
+// near 0 (|R(iy)|^2 > 1 for small y > 0), so that an undamped mode grows at
+// any step: the sign of the lowest nonzero coefficient of |R(iy)|^2 - 1.
+// (Explicit Euler: y^2; midpoint: y^4 / 4; RK4: -y^6 / 72.)
+bool grows_on_imaginary_axis(const std::vector<double>& r) {
+  // R(iy) = sum r_k i^k y^k; |R|^2 = (sum of the even terms)^2 + (sum of the odd terms)^2.
+  const std::size_t n = r.size();
+  std::vector<double> re(n, 0.0), im(n, 0.0), sq(2 * n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) ((k % 2 == 0) ? re : im)[k] = (k % 4 < 2 ? 1.0 : -1.0) * r[k];
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) sq[a + b] += re[a] * re[b] + im[a] * im[b];
+  sq[0] -= 1.0;
+  for (const double c : sq)
+    if (std::abs(c) > 1e-12) return c > 0.0;
+  return false;
+}
+
+// The amplification of an explicit Runge-Kutta method at z: R(z) by Horner.
+std::complex<double> amplification(const std::vector<double>& r, std::complex<double> z) {
+  std::complex<double> acc = 0.0;
+  for (std::size_t k = r.size(); k-- > 0;) acc = acc * z + r[k];
+  return acc;
+}
+
+}  // namespace
+
+bool rk_mode_stable(const std::vector<double>& r, double h, double w2, double g) {
+  if (g == 0.0 && w2 > 0.0 && grows_on_imaginary_axis(r)) return false;
   const std::complex<double> disc = std::sqrt(std::complex<double>(g * g / 4.0 - w2, 0.0));
   for (int sign = -1; sign <= 1; sign += 2) {
     const std::complex<double> z = h * (-g / 2.0 + double(sign) * disc);
-    std::complex<double> r;
-    switch (integ) {
-      case Integrator::kExplicitEuler: r = 1.0 + z; break;
-      case Integrator::kMidpoint: r = 1.0 + z + z * z / 2.0; break;
-      default: r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0; break;
-    }
-    if (std::abs(r) > 1.0 + 1e-12) return false;
+    if (std::abs(amplification(r, z)) > 1.0 + 1e-12) return false;
   }
   return true;
 }
 
+namespace {
+
+// Is the linear mode x'' = -w2 x - g x' stable under `integ` at step h? Each
+// kind of integrator from its own definition; an explicit Runge-Kutta
+// method from its tableau's stability polynomial.
+bool mode_stable(Integrator integ, double h, double w2, double g) {
+  const IntegratorInfo info = integrator_info(integ);
+  switch (info.kind) {
+    case IntegratorKind::kImplicitEuler: return true;
+    case IntegratorKind::kSymplecticEuler: return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
+    case IntegratorKind::kExplicitRK: break;
+  }
+  return rk_mode_stable(stability_polynomial(*info.tableau), h, w2, g);
+}
+
 double max_stable_dt(Integrator integ, const StabilityEstimate& e, double drag_rate) {
-  if (integ == Integrator::kImplicitEuler) return std::numeric_limits<double>::infinity();
+  if (integrator_info(integ).kind == IntegratorKind::kImplicitEuler) return std::numeric_limits<double>::infinity();
   // The top mode and softer modes down six decades, damping proportional to w2.
   auto stable = [&](double h) {
     if (e.omega2_max == 0.0) return mode_stable(integ, h, 0.0, e.gamma_max + drag_rate);

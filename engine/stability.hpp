@@ -5,6 +5,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "engine/model.hpp"
 #include "engine/state.hpp"
@@ -27,6 +28,11 @@ struct StabilityEstimate {
   // infinity = unconditionally stable.
   std::array<double, kIntegratorCount> max_dt_s{};
 };
+
+// Whether the mode x'' = -w2 x - g x' stays bounded at step h under an
+// explicit Runge-Kutta method of stability polynomial r (explicit_rk.hpp's
+// stability_polynomial): |R(h lambda)| <= 1 at both of the mode's roots.
+bool rk_mode_stable(const std::vector<double>& r, double h, double w2, double g);
 
 // Estimated from the net's stiffest mode (power iteration on the springs'
 // stiffness over the particle masses, at rest) and its damping: each

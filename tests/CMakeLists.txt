@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(swish_engine_tests
   engine/test_models.cpp
   engine/integrators_test.cpp
+  engine/integrators/explicit_rk_test.cpp
   engine/collisions_test.cpp
   engine/net_builder_test.cpp
   engine/stability_test.cpp

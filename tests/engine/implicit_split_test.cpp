@@ -11,7 +11,7 @@
 #include <string>
 
 #include "engine/energy.hpp"
-#include "engine/integrators.hpp"
+#include "engine/integrators/integrators.hpp"
 #include "engine/net_passage.hpp"
 #include "engine/profile.hpp"
 #include "scene/scene_loader.hpp"
@@ -42,7 +42,7 @@ TEST(ImplicitSplit, AHalvedStepIsTwoHalfSteps) {
   const Model m = flung_knot();
   const double h = 0.01;
   State whole = flung_state(m), halves = flung_state(m);
-  IntegratorBuffers bw, bh;
+  ImplicitBuffers bw, bh;
   Profile pw, ph;
   implicit_euler(m, whole, h, bw, pw);
   implicit_euler(m, halves, 0.5 * h, bh, ph);
@@ -60,7 +60,7 @@ TEST(ImplicitSplit, TheFlungKnotNeverGainsEnergy) {
   const Model m = flung_knot();
   for (double h : {0.01, 0.02, 0.05}) {
     State s = flung_state(m);
-    IntegratorBuffers b;
+    ImplicitBuffers b;
     Profile prof;
     const double start = energy(m, s).total();
     double most = start;

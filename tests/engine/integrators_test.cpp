@@ -1,7 +1,7 @@
 // Integrators against closed forms: free fall, a spring's period, a damped
 // spring's decay, convergence orders and energy behaviour.
 
-#include "engine/integrators.hpp"
+#include "engine/integrators/integrators.hpp"
 
 #include <gtest/gtest.h>
 

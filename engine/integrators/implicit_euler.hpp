@@ -1,15 +1,13 @@
 #pragma once
-// Integrators over the whole coupled system (net and balls together). Each one
-// advances the ODE part of the State by dt through the one derivative function
-// (implicit Euler also asks for the spring and damper Jacobians) and knows
-// nothing about what the forces are.
+// Backward Euler for the coupled system (net and balls in one solve).
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <vector>
 
-#include "engine/derivative.hpp"
 #include "engine/contact_response.hpp"
+#include "engine/effects/effect.hpp"
 #include "engine/model.hpp"
 #include "engine/net_contacts.hpp"
 #include "engine/profile.hpp"
@@ -26,10 +24,8 @@ struct SpringBlock {
   BlockReal alpha, beta;
 };
 
-// Buffers the integrators stage in, reused across steps.
-struct IntegratorBuffers {
-  Rate k1, k2, k3, k4;
-  State stage;
+// Implicit Euler's buffers, reused across steps.
+struct ImplicitBuffers {
   ForceBuffers forces;
   // Implicit Euler: per spring (all kinds in order), the block
   // A_s = alpha_s u u^T + beta_s I of  M - h df/dv - h^2 df/dx.
@@ -58,10 +54,6 @@ struct IntegratorBuffers {
   NetSupport support;  // one ball's contacts, for stopping it against the net
 };
 
-// Advances s by h with the given integrator (time and counters untouched).
-void integrate(Integrator integrator, const Model& model, State& s, double h, IntegratorBuffers& buf,
-               Profile& profile);
-
 // Backward Euler after Baraff & Witkin 1998, linearised once per step:
 //   (M - h D - h^2 K) dv = h (f0 + h K v0),  v1 = v0 + dv,  x1 = x0 + h v1,
 // K = df/dx and D = df/dv of springs, dampers and drag; one preconditioned
@@ -77,6 +69,6 @@ void integrate(Integrator integrator, const Model& model, State& s, double h, In
 // springs linearised where it began know nothing of the pull that builds up
 // over such a move (a flat net's strings have no stiffness across them at
 // rest), and the step would overshoot and gain energy.
-void implicit_euler(const Model& model, State& s, double h, IntegratorBuffers& buf, Profile& profile);
+void implicit_euler(const Model& model, State& s, double h, ImplicitBuffers& buf, Profile& profile);
 
 }  // namespace swish

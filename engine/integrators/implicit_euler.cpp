@@ -1,11 +1,12 @@
-// Backward Euler for the coupled system: see integrators.hpp.
+// Backward Euler for the coupled system: see implicit_euler.hpp.
 
 #include <array>
 #include <cmath>
 
 #include "engine/contact_response.hpp"
 #include "engine/effects/spring_pass.hpp"
-#include "engine/integrators.hpp"
+#include "engine/integrators/implicit_euler.hpp"
+#include "engine/derivative.hpp"
 #include "engine/parallel.hpp"
 
 namespace swish {
@@ -17,7 +18,7 @@ namespace {
 //   for compressed springs, as Choi & Ko 2002 suggest), df_i/dv_i = -kd u u^T,
 // so -h D_s - h^2 K_s = alpha u u^T + beta I with beta = h^2 ks c and
 // alpha = h kd + h^2 ks - beta. Also adds h^2 K v0 to rhs.
-void spring_blocks(const Model& m, const LinearTerms& terms, const State& s, double h, IntegratorBuffers& b) {
+void spring_blocks(const Model& m, const LinearTerms& terms, const State& s, double h, ImplicitBuffers& b) {
   const auto total = static_cast<Eigen::Index>(m.n_springs());
   b.spring_block.resize(static_cast<std::size_t>(total));
   b.spring_y.resize(3, total);
@@ -55,7 +56,7 @@ void spring_blocks(const Model& m, const LinearTerms& terms, const State& s, dou
 
 // Copies each spring's block into the adjacency order, so that the matvec
 // and the preconditioner read them in one stream per particle.
-void spread_blocks(const Model& m, IntegratorBuffers& b) {
+void spread_blocks(const Model& m, ImplicitBuffers& b) {
   b.adj_block.resize(m.adjacency.size());
   parallel_for(static_cast<std::size_t>(m.n_particles()), [&](std::size_t begin, std::size_t end) {
     for (auto e = static_cast<std::size_t>(m.adjacency_start[begin]); e < static_cast<std::size_t>(m.adjacency_start[end]); ++e)
@@ -66,7 +67,7 @@ void spread_blocks(const Model& m, IntegratorBuffers& b) {
 // (A x)_p = (m_p + h c_drag) x_p + sum over p's springs of A_s (x_p - x_o),
 // o the spring's other end; own is x_p, other(o) gives x_o.
 template <typename Other>
-inline void apply_row(const Model& m, const IntegratorBuffers& b, double diag, std::size_t p, const double* own,
+inline void apply_row(const Model& m, const ImplicitBuffers& b, double diag, std::size_t p, const double* own,
                       Other other, double* y) {
   y[0] = diag * own[0];
   y[1] = diag * own[1];
@@ -99,7 +100,7 @@ constexpr double kBreakTolerance_m_s = 1e-4;
 
 // J_c x = n . (x_ball - sum_k w_k x_k) for contact c, column o of x read by read(o, out).
 template <typename Read>
-inline double contact_j(const IntegratorBuffers& b, std::size_t c, std::size_t np, Read read) {
+inline double contact_j(const ImplicitBuffers& b, std::size_t c, std::size_t np, Read read) {
   const NetContact& ct = b.contacts[c];
   const double n0 = ct.normal.x(), n1 = ct.normal.y(), n2 = ct.normal.z();
   double x[3];
@@ -113,7 +114,7 @@ inline double contact_j(const IntegratorBuffers& b, std::size_t c, std::size_t n
 }
 
 // Adds row p's share of sum_c C_c J_c^T s_c (s_c = J_c x, given per contact).
-inline void add_contact_rows(const IntegratorBuffers& b, std::size_t p, const double* s_of, double* y) {
+inline void add_contact_rows(const ImplicitBuffers& b, std::size_t p, const double* s_of, double* y) {
   for (auto e = static_cast<std::size_t>(b.contact_start[p]); e < static_cast<std::size_t>(b.contact_start[p + 1]); ++e) {
     const auto [c, k] = b.contact_entry[e];
     if (!b.contact_on[static_cast<std::size_t>(c)]) continue;
@@ -139,7 +140,7 @@ double ball_diag(const Model& m, std::size_t ball, double drag) { return m.throw
 // y = A x for A = M + h c_drag I + sum_s A_s over (i,i), (j,j), -(i,j), -(j,i)
 // on the knots, (m_b + h c_drag) I on the balls, plus the contacts' rows.
 // Pinned rows are left to the filter.
-void apply_system(const Model& m, IntegratorBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
+void apply_system(const Model& m, ImplicitBuffers& b, double diag_drag, const Eigen::Matrix3Xd& x,
                   Eigen::Matrix3Xd& y) {
   y.resize(3, x.cols());
   const double* X = x.data();
@@ -165,7 +166,7 @@ inline void apply_block(const std::array<double, 6>& a, const double* r, double*
   z[2] = a[4] * r[0] + a[5] * r[1] + a[2] * r[2];
 }
 
-void precondition(const IntegratorBuffers& b, const Eigen::Matrix3Xd& r, Eigen::Matrix3Xd& z) {
+void precondition(const ImplicitBuffers& b, const Eigen::Matrix3Xd& r, Eigen::Matrix3Xd& z) {
   parallel_for(static_cast<std::size_t>(r.cols()), [&](std::size_t begin, std::size_t end) {
     for (std::size_t p = begin; p < end; ++p) apply_block(b.precond[p], r.data() + 3 * p, z.data() + 3 * p);
   }, 2048);
@@ -182,7 +183,7 @@ std::array<double, 6> invert_block(double xx, double yy, double zz, double xy, d
 // Block-Jacobi: per particle (and ball) the inverse of its 3 x 3 diagonal
 // block of A, gathered over its springs and contacts (symmetric, so six
 // numbers each way).
-void build_preconditioner(const Model& m, IntegratorBuffers& b, double diag_drag, std::size_t n_all) {
+void build_preconditioner(const Model& m, ImplicitBuffers& b, double diag_drag, std::size_t n_all) {
   const auto np = static_cast<std::size_t>(m.n_particles());
   b.precond.resize(n_all);
   auto add_contacts = [&](std::size_t p, double* a) {
@@ -247,7 +248,7 @@ inline void filter_one(const Model& m, std::size_t p, double* v) {
 // weight C_c (kappa times the contact's effective mass) and its target:
 // close a gap at most to touching, or sink no deeper. Adds
 // their share C_c J_c^T (target_c - J_c v0) to the right-hand side.
-void gather_contacts(const Model& m, const State& s, double h, IntegratorBuffers& b, std::size_t n_all) {
+void gather_contacts(const Model& m, const State& s, double h, ImplicitBuffers& b, std::size_t n_all) {
   if (b.longest_edge_m < 0.0) b.longest_edge_m = longest_net_edge(m);
   // The speeds the step would reach under its forces alone (explicitly): an
   // upper bound on how fast the net can close on a ball in the step.
@@ -308,7 +309,7 @@ constexpr std::size_t kBlock = 512;
 // updates of dv, r and z = S P r with r.z and r.r. Every thread sums the
 // blocks' partial dot products in block order, so all take the same decisions
 // and the result does not depend on the thread count.
-void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, Profile& prof) {
+void solve_filtered(const Model& m, ImplicitBuffers& b, double drag, Profile& prof) {
   const Eigen::Index n_all = b.rhs.cols();
   const auto np = static_cast<std::size_t>(m.n_particles());
   const auto n_cols = static_cast<std::size_t>(n_all);
@@ -437,7 +438,7 @@ void solve_filtered(const Model& m, IntegratorBuffers& b, double drag, Profile& 
 
 // The impulse contact c gave over the step, C_c (target_c - J_c v1), N s
 // (positive: it pushed the ball off the net).
-double contact_impulse(const IntegratorBuffers& b, std::size_t c, const State& s) {
+double contact_impulse(const ImplicitBuffers& b, std::size_t c, const State& s) {
   const auto np = static_cast<std::size_t>(s.x.cols());
   const double* DV = b.dv.data();
   auto v1 = [&](std::size_t o, double* out) {
@@ -449,7 +450,7 @@ double contact_impulse(const IntegratorBuffers& b, std::size_t c, const State& s
 
 // Friction and rolling resistance at each contact that pushed, from its
 // impulse (the collision stage's rules), on the new velocities.
-void contact_friction(const Model& m, State& s, IntegratorBuffers& b, const std::vector<double>& impulse) {
+void contact_friction(const Model& m, State& s, ImplicitBuffers& b, const std::vector<double>& impulse) {
   if (!m.has(Effect::kBallSpin)) return;
   for (Eigen::Index ball_index = 0; ball_index < s.bx.cols(); ++ball_index) {
     const BallBody ball = ball_body(m, ball_index);
@@ -488,7 +489,7 @@ void contact_friction(const Model& m, State& s, IntegratorBuffers& b, const std:
 // stiffness across them at rest), and the step overshoots. A spring of rest
 // length zero is left out: its stiffness is linear in d (-ks d), and measured
 // by its own length it would halve every step it moves.
-bool moves_too_far(const Model& m, const State& s, double h, const IntegratorBuffers& b, double fraction) {
+bool moves_too_far(const Model& m, const State& s, double h, const ImplicitBuffers& b, double fraction) {
   const double* DV = b.dv.data();
   const double* V = s.v.data();
   const double f2 = fraction * fraction / (h * h);
@@ -515,17 +516,17 @@ bool moves_too_far(const Model& m, const State& s, double h, const IntegratorBuf
 constexpr double kSplitMotion = 0.3;
 constexpr int kMaxSplits = 8;
 
-void step_once(const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof, int splits);
+void step_once(const Model& m, State& s, double h, ImplicitBuffers& b, Profile& prof, int splits);
 
 }  // namespace
 
-void implicit_euler(const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof) {
+void implicit_euler(const Model& m, State& s, double h, ImplicitBuffers& b, Profile& prof) {
   step_once(m, s, h, b, prof, 0);
 }
 
 namespace {
 
-void step_once(const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof, int splits) {
+void step_once(const Model& m, State& s, double h, ImplicitBuffers& b, Profile& prof, int splits) {
   ++prof.derivative_evaluations;
   accumulate_forces(m, s, b.forces, prof);
   const Eigen::Index np = s.x.cols(), nb = s.bx.cols();

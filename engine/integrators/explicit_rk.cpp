@@ -1,0 +1,82 @@
+#include "engine/integrators/explicit_rk.hpp"
+
+#include "engine/derivative.hpp"
+
+namespace swish {
+
+namespace {
+
+// f(member) for each of the State's integrated arrays and the Rate's.
+template <typename F>
+void for_each_array(F f) {
+  f(&State::x, &Rate::x);
+  f(&State::v, &Rate::v);
+  f(&State::bx, &Rate::bx);
+  f(&State::bv, &Rate::bv);
+  f(&State::bq, &Rate::bq);
+  f(&State::bw, &Rate::bw);
+}
+
+// out = base + h sum_j a[j] k_j over the nonzero a[j] (one term: exactly add_scaled's sum).
+void form_stage(const std::array<double, kMaxStages>& a, int terms, const State& base, double h, RkBuffers& b) {
+  State& out = b.stage;
+  out.t_s = base.t_s;
+  out.steps = base.steps;
+  for_each_array([&](auto sm, auto rm) {
+    out.*sm = base.*sm;
+    for (int j = 0; j < terms; ++j)
+      if (a[static_cast<std::size_t>(j)] != 0.0) out.*sm += (h * a[static_cast<std::size_t>(j)]) * (b.k[static_cast<std::size_t>(j)].*rm);
+  });
+}
+
+}  // namespace
+
+void explicit_rk(const ButcherTableau& t, const Model& m, State& s, double h, RkBuffers& b, Profile& profile) {
+  for (int i = 0; i < t.stages; ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    if (i == 0) {
+      evaluate(m, s, b.k[0], b.forces, profile);
+      continue;
+    }
+    form_stage(t.a[si], i, s, h, b);
+    evaluate(m, b.stage, b.k[si], b.forces, profile);
+  }
+  // s += (h / denominator) (weight_0 k_0 + weight_1 k_1 + ...), left to right, zero weights left out.
+  const double w = h / t.denominator;
+  for_each_array([&](auto sm, auto rm) {
+    auto& acc = b.sum.*rm;
+    bool started = false;
+    for (int i = 0; i < t.stages; ++i) {
+      const double wi = t.weight[static_cast<std::size_t>(i)];
+      if (wi == 0.0) continue;
+      const auto& k = b.k[static_cast<std::size_t>(i)].*rm;
+      if (!started) acc = wi == 1.0 ? k : (wi * k).eval();
+      else if (wi == 1.0) acc += k;
+      else acc += wi * k;
+      started = true;
+    }
+    if (started) s.*sm += w * acc;
+  });
+}
+
+std::vector<double> stability_polynomial(const ButcherTableau& t) {
+  // y = A^(k-1) 1, starting from the ones vector; r_k = b . y.
+  const int n = t.stages;
+  std::vector<double> r{1.0};
+  std::array<double, kMaxStages> y{};
+  for (int i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] = 1.0;
+  for (int k = 1; k <= n; ++k) {
+    double bk = 0.0;
+    for (int i = 0; i < n; ++i)
+      bk += t.weight[static_cast<std::size_t>(i)] / t.denominator * y[static_cast<std::size_t>(i)];
+    r.push_back(bk);
+    std::array<double, kMaxStages> next{};
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < i; ++j)
+        next[static_cast<std::size_t>(i)] += t.a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * y[static_cast<std::size_t>(j)];
+    y = next;
+  }
+  return r;
+}
+
+}  // namespace swish
