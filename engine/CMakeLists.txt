@@ -12,7 +12,9 @@ add_library(swish_engine STATIC
   energy.cpp
   thrower.cpp
   parallel.cpp
-  stability.cpp
+  stable_step.cpp
+  monitor.cpp
+  probe.cpp
   simulation.cpp
   strain_limit.cpp
   limits.cpp

@@ -5,7 +5,7 @@
 #include "engine/integrators/integrators.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"
-#include "engine/stability.hpp"
+#include "engine/monitor.hpp"
 #include "engine/state.hpp"
 
 namespace swish {

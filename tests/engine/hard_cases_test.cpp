@@ -23,7 +23,8 @@
 #include "engine/net_passage.hpp"
 #include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
-#include "engine/stability.hpp"
+#include "engine/monitor.hpp"
+#include "engine/probe.hpp"
 #include "engine/strain_limit.hpp"
 
 namespace swish {

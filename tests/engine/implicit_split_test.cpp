@@ -16,7 +16,7 @@
 #include "engine/profile.hpp"
 #include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
-#include "engine/stability.hpp"
+#include "engine/monitor.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {

@@ -9,7 +9,7 @@
 
 #include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
-#include "engine/stability.hpp"
+#include "engine/stable_step.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {

@@ -1,6 +1,7 @@
 // The stable-dt estimate and the monitor's diagnosis.
 
-#include "engine/stability.hpp"
+#include "engine/monitor.hpp"
+#include "engine/stable_step.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,8 @@
 #include "tools/swish/report.hpp"
 #include "render/scene_assets.hpp"
 #include "scene/scene_loader.hpp"
-#include "engine/stability.hpp"
+#include "engine/probe.hpp"
+#include "engine/stable_step.hpp"
 
 namespace swish::cli {
 

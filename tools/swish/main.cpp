@@ -17,7 +17,7 @@
 #include "engine/parallel.hpp"
 #include "tools/swish/stop_signals.hpp"
 #include "scene/scene_error.hpp"
-#include "engine/stability.hpp"
+#include "engine/monitor.hpp"
 
 namespace swish::cli {
 

@@ -6,7 +6,7 @@
 
 #include "engine/model.hpp"
 #include "scene/scene_loader.hpp"
-#include "engine/stability.hpp"
+#include "engine/stable_step.hpp"
 #include "engine/state.hpp"
 
 namespace swish::cli {

@@ -6,7 +6,8 @@
 #include "engine/net_passage.hpp"
 #include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
-#include "engine/stability.hpp"
+#include "engine/monitor.hpp"
+#include "engine/stable_step.hpp"
 
 namespace swish::through {
 

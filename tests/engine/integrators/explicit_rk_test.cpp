@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "engine/derivative.hpp"
-#include "engine/stability.hpp"
+#include "engine/stable_step.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {

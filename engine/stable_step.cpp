@@ -1,18 +1,15 @@
-#include "engine/stability.hpp"
+#include "engine/stable_step.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 #include "engine/effects/effect.hpp"
-#include "engine/energy.hpp"
 #include "engine/integrators/integrators.hpp"
 #include "engine/limits.hpp"
-#include "engine/simulation.hpp"
 
 namespace swish {
 
@@ -209,15 +206,6 @@ double max_stable_dt(Integrator integ, const StabilityEstimate& e, double drag_r
   return lo;
 }
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(3);
-  o << v;
-  return o.str();
-}
-
-}  // namespace
-
 StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
   StabilityEstimate e;
   // The effects' linear parts: springs, dampers and drag.
@@ -255,121 +243,10 @@ StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
   return e;
 }
 
+}  // namespace
+
 StabilityEstimate estimate_stability(const Model& m) { return estimate_at(m, nullptr); }
 
 StabilityEstimate estimate_stability(const Model& m, const State& s) { return estimate_at(m, &s.x); }
-
-StabilityEstimate probe_stability(const Model& model, double seconds, double every_s) {
-  StabilityEstimate worst = estimate_stability(model);
-  Model probe = model;
-  probe.integrator = Integrator::kImplicitEuler;
-  State s = initial_state(probe);
-  Simulation sim(probe, s);
-  const auto take = [&] {
-    const StabilityEstimate e = estimate_stability(probe, s);
-    if (e.omega2_max > worst.omega2_max) {
-      worst.omega2_max = e.omega2_max;
-      worst.gamma_max = e.gamma_max;
-    }
-    if (e.gamma_top > worst.gamma_top) {
-      worst.gamma_top = e.gamma_top;
-      worst.omega2_at_gamma_top = e.omega2_at_gamma_top;
-    }
-    for (int i = 0; i < kIntegratorCount; ++i) worst.max_dt_s[i] = std::min(worst.max_dt_s[i], e.max_dt_s[i]);
-  };
-  try {
-    for (double next = every_s; s.t_s < seconds - 0.5 * probe.dt_s;) {
-      sim.step(s);
-      if (s.t_s >= next - 0.5 * probe.dt_s) {
-        take();
-        next += every_s;
-      }
-    }
-  } catch (const InstabilityError&) {
-    // The probe's own run stopped; what it saw so far stands.
-  }
-  return worst;
-}
-
-InstabilityError::InstabilityError(double t, std::string s, std::string c, std::string r)
-    : std::runtime_error("unstable at t = " + fmt(t) + " s: " + s + ". Likely cause: " + c + ". Remedy: " + r + "."),
-      t_s(t), symptom(std::move(s)), cause(std::move(c)), remedy(std::move(r)) {}
-
-StabilityMonitor::StabilityMonitor(const Model& m, const State& s) : start_j_(energy(m, s).total()) {}
-
-void StabilityMonitor::check(const Model& m, const State& s) {
-  if (!m.monitor.enabled) return;
-  const double limit2 = m.monitor.max_speed_m_s * m.monitor.max_speed_m_s;
-  // Positions: one sum, which is NaN or infinite if any entry is.
-  if (!std::isfinite(s.x.sum() + s.bx.sum() + s.bq.sum() + s.bw.sum()))
-    fail(m, s, "non-finite positions");
-  for (Eigen::Index p = 0; p < s.v.cols(); ++p) {
-    const double v2 = s.v.col(p).squaredNorm();
-    if (!(v2 <= limit2))
-      fail(m, s, "particle " + std::to_string(p) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
-                     fmt(m.monitor.max_speed_m_s) + " m/s)");
-  }
-  for (Eigen::Index b = 0; b < s.bv.cols(); ++b) {
-    const double v2 = s.bv.col(b).squaredNorm();
-    if (!(v2 <= limit2))
-      fail(m, s, "ball " + std::to_string(b) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
-                     fmt(m.monitor.max_speed_m_s) + " m/s)");
-  }
-  if (++since_energy_ < m.monitor.energy_every_steps) return;
-  since_energy_ = 0;
-  const double budget = start_j_ + injected_j_;
-  const double allowed = budget + m.monitor.energy_growth_j +
-                         m.monitor.energy_growth_fraction * (std::abs(start_j_) + injected_j_);
-  const double now = energy(m, s).total();
-  if (!(now <= allowed))
-    fail(m, s, "energy grew to " + fmt(now) + " J from " + fmt(budget) + " J put in");
-}
-
-void StabilityMonitor::fail(const Model& m, const State& s, const std::string& symptom) const {
-  const StabilityEstimate e = estimate_stability(m);
-  const double dt = m.dt_s, limit = e.max_dt_s[static_cast<int>(m.integrator)];
-  const std::string name = integrator_name(m.integrator);
-  std::string cause, remedy;
-  if (limit < dt) {
-    std::ostringstream c;
-    c << name << " with stiffness " << fmt(e.max_stiffness_n_m) << " N/m and damper " << fmt(e.max_damper_n_s_m)
-      << " N s/m on particles of " << fmt(e.min_mass_kg) << " kg ";
-    if (limit == 0.0) c << "is unstable at any step (nothing damps its growth)";
-    else c << "exceeds its stable step (dt " << fmt(dt) << " s > " << fmt(limit) << " s)";
-    cause = c.str();
-    remedy = limit > 0.0 ? "set simulation.dt_s below " + fmt(0.8 * limit) + ", or " : "";
-    // Suggest the cheapest explicit integrator that holds at this dt, else implicit.
-    std::string holds = "implicit_euler";
-    for (Integrator i : {Integrator::kSymplecticEuler, Integrator::kRK4})
-      if (e.max_dt_s[static_cast<int>(i)] >= 1.25 * dt) { holds = integrator_name(i); break; }
-    remedy += "set simulation.integrator = \"" + holds + "\", which holds at dt " + fmt(dt) + " s";
-  } else if (m.integrator == Integrator::kImplicitEuler) {
-    // Backward Euler is linearised once per step: stable for any step on the
-    // springs as they are, but not energy-safe when a step stretches the net
-    // far from where it was linearised (a heavy ball dragging it metres down).
-    cause = "implicit_euler is stable at any dt, but it linearises the springs once per step (halving a step that "
-            "moves them too far, up to 8 times), and at dt " + fmt(dt) +
-            " s the net moved too far in a step for that (a heavy or fast ball dragging it), or an extreme input (a "
-            "spring of zero length) is likely";
-    remedy = "lower simulation.dt_s (a step should move the net less than its mesh spacing), or lighten the throws";
-  } else {
-    if (std::isinf(limit)) {
-      cause = "dt " + fmt(dt) + " s is within " + name +
-              "'s estimated stable step (any), so a collision response or an extreme input (a ball too fast, a "
-              "spring of zero length) is likely";
-      remedy = "check the throws and the net for extreme values, or lower simulation.dt_s";
-    } else {
-      // The estimate is the net's at rest; a net stretched or folded under
-      // a ball resists across its strings too, so its stable step shrinks.
-      cause = "dt " + fmt(dt) + " s is within " + name + "'s stable step for the net at rest (" + fmt(limit) +
-              " s), but a net stretched under a ball is stiffer than at rest (its strings resist across them as well "
-              "as along), or a collision response or an extreme input (a ball too fast, a spring of zero length) is "
-              "likely";
-      remedy = "run swish check --probe SECONDS on the scene (the stable step over the run) and set simulation.dt_s "
-               "below what it reports, or set simulation.integrator = \"implicit_euler\"";
-    }
-  }
-  throw InstabilityError(s.t_s, symptom, cause, remedy);
-}
 
 }  // namespace swish

@@ -1,10 +1,8 @@
 #pragma once
-// How large a step the explicit integrators can take on a model, and the
-// monitor that stops a run whose state blows up, with a diagnosis.
+// How large a step each integrator can take on a model: the net's stiffest
+// modes and their damping, against each integrator's stability region.
 
 #include <array>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "engine/model.hpp"
@@ -43,36 +41,4 @@ StabilityEstimate estimate_stability(const Model& model);
 // The same at a state: the springs' directions there, and their tension's
 // sideways stiffness (a taut net's transverse modes stiffen with its load).
 StabilityEstimate estimate_stability(const Model& model, const State& s);
-// The scene's worst case over a run: the estimate at rest and at the states
-// an implicit-Euler run of the model reaches (sampled every every_s for
-// `seconds`), taking per integrator the smallest stable step seen.
-StabilityEstimate probe_stability(const Model& model, double seconds, double every_s = 0.05);
-
-// Why a run stopped: when, what was seen, the likely cause and a remedy.
-class InstabilityError : public std::runtime_error {
- public:
-  InstabilityError(double t_s, std::string symptom, std::string cause, std::string remedy);
-  double t_s;
-  std::string symptom, cause, remedy;
-};
-
-// Checks each step cheaply: every value finite, every speed under the bound,
-// and (every few steps) the energy no more than the start plus what was
-// injected (thrown balls) plus a tolerance.
-class StabilityMonitor {
- public:
-  StabilityMonitor(const Model& model, const State& s);
-  // Energy the scene put in (a thrown ball's), J.
-  void inject(double joules) { injected_j_ += joules; }
-  // Throws InstabilityError when the state is not sound.
-  void check(const Model& model, const State& s);
-  double start_energy_j() const { return start_j_; }
-  double injected_j() const { return injected_j_; }
-
- private:
-  [[noreturn]] void fail(const Model& model, const State& s, const std::string& symptom) const;
-  double start_j_ = 0.0, injected_j_ = 0.0;
-  int since_energy_ = 0;
-};
-
 }  // namespace swish
