@@ -9,6 +9,8 @@ add_library(swish_engine STATIC
   integrators/integrators.cpp
   integrators/explicit_rk.cpp
   integrators/implicit_euler.cpp
+  solvers/pcg.cpp
+  contacts/implicit_holds.cpp
   energy.cpp
   thrower.cpp
   parallel.cpp
