@@ -4,8 +4,8 @@ add_library(swish_engine STATIC
   state.cpp
   net_builder.cpp
   derivative.cpp
-  collisions.cpp
-  contact_response.cpp
+  contacts/collisions.cpp
+  contacts/contact_response.cpp
   integrators/integrators.cpp
   integrators/explicit_rk.cpp
   integrators/implicit_euler.cpp
@@ -20,8 +20,8 @@ add_library(swish_engine STATIC
   simulation.cpp
   strain_limit.cpp
   limits.cpp
-  net_contacts.cpp
-  net_passage.cpp
+  contacts/net_contacts.cpp
+  contacts/net_passage.cpp
   effects/effect.cpp
   effects/registry.cpp
   effects/gravity.cpp

@@ -1,7 +1,7 @@
 #pragma once
 // The step: one short list of stages, each with one job.
 
-#include "engine/collisions.hpp"
+#include "engine/contacts/collisions.hpp"
 #include "engine/integrators/integrators.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"

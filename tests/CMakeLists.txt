@@ -3,9 +3,9 @@ include(GoogleTest)
 # Tests mirror the sources: tests/engine/X_test.cpp tests engine/X.cpp.
 add_executable(swish_engine_tests
   engine/test_models.cpp
-  engine/integrators_test.cpp
+  engine/integrators/integrators_test.cpp
   engine/integrators/explicit_rk_test.cpp
-  engine/collisions_test.cpp
+  engine/contacts/collisions_test.cpp
   engine/net_builder_test.cpp
   engine/stability_test.cpp
   engine/simulation_test.cpp

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "engine/contact_response.hpp"
+#include "engine/contacts/contact_response.hpp"
 #include "engine/effects/effect.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/model.hpp"
-#include "engine/net_contacts.hpp"
+#include "engine/contacts/net_contacts.hpp"
 
 namespace swish {
 

@@ -20,7 +20,7 @@
 #include <sstream>
 
 #include "engine/energy.hpp"
-#include "engine/net_passage.hpp"
+#include "engine/contacts/net_passage.hpp"
 #include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
 #include "engine/monitor.hpp"

@@ -12,7 +12,7 @@
 
 #include "engine/energy.hpp"
 #include "engine/integrators/integrators.hpp"
-#include "engine/net_passage.hpp"
+#include "engine/contacts/net_passage.hpp"
 #include "engine/profile.hpp"
 #include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/net_passage.hpp"
+#include "engine/contacts/net_passage.hpp"
 #include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
 #include "engine/monitor.hpp"

@@ -1,14 +1,14 @@
-#include "engine/collisions.hpp"
+#include "engine/contacts/collisions.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "engine/contact_response.hpp"
+#include "engine/contacts/contact_response.hpp"
 #include "engine/derivative.hpp"
 #include "engine/energy.hpp"
 #include "engine/geometry.hpp"
-#include "engine/net_contacts.hpp"
-#include "engine/net_passage.hpp"
+#include "engine/contacts/net_contacts.hpp"
+#include "engine/contacts/net_passage.hpp"
 
 namespace swish {
 

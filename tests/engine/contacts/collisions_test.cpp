@@ -1,6 +1,6 @@
 // Collision effects against what conservation laws and closed forms say.
 
-#include "engine/collisions.hpp"
+#include "engine/contacts/collisions.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "engine/net_contacts.hpp"
+#include "engine/contacts/net_contacts.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "engine/contact_response.hpp"
+#include "engine/contacts/contact_response.hpp"
 
 #include <algorithm>
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "engine/contact_response.hpp"
+#include "engine/contacts/contact_response.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"
 #include "engine/state.hpp"

@@ -1,4 +1,4 @@
-#include "engine/net_passage.hpp"
+#include "engine/contacts/net_passage.hpp"
 
 #include <algorithm>
 #include <cmath>
