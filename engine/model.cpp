@@ -46,6 +46,18 @@ const char* integrator_name(Integrator i) {
   return "?";
 }
 
+const char* integrator_label(Integrator i) {
+  switch (i) {
+    case Integrator::kExplicitEuler: return "explicit Euler";
+    case Integrator::kSymplecticEuler: return "symplectic Euler";
+    case Integrator::kMidpoint: return "midpoint";
+    case Integrator::kRK4: return "RK4";
+    case Integrator::kImplicitEuler: return "implicit Euler";
+    case Integrator::kCount: break;
+  }
+  return "?";
+}
+
 std::size_t Model::n_springs() const {
   std::size_t n = 0;
   for (const auto& s : springs) n += s.size();

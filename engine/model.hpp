@@ -62,6 +62,8 @@ enum class Integrator : int {
 inline constexpr int kIntegratorCount = static_cast<int>(Integrator::kCount);
 // Scene-file name of an integrator ("rk4").
 const char* integrator_name(Integrator i);
+// How a person writes it ("RK4", "implicit Euler"), for labels.
+const char* integrator_label(Integrator i);
 
 // A static capsule of the frame (rim or leg): segment a-b, radius.
 struct Capsule {

@@ -22,6 +22,7 @@
 #include "engine/energy.hpp"
 #include "engine/contacts/net_passage.hpp"
 #include "scene/scene_loader.hpp"
+#include "engine/integrators/integrators.hpp"
 #include "engine/simulation.hpp"
 #include "engine/monitor.hpp"
 #include "engine/probe.hpp"
@@ -31,12 +32,20 @@ namespace swish {
 namespace {
 
 enum class Outcome { kBounded, kDiagnosed };
+using Outcomes = std::array<Outcome, kIntegratorCount>;
+
+// Per integrator, in Integrator order (explicit Euler, symplectic Euler,
+// midpoint, RK4, implicit Euler): a new integrator fails to compile here
+// until its outcome on every case is stated.
+template <typename... O>
+constexpr Outcomes per_integrator(O... outcome) {
+  static_assert(sizeof...(O) == kIntegratorCount, "state the outcome of every integrator on this case");
+  return {outcome...};
+}
 
 struct HardCase {
   const char* scene;
-  // Per integrator, in Integrator order: explicit Euler, symplectic Euler,
-  // midpoint, RK4, implicit Euler.
-  std::array<Outcome, kIntegratorCount> expected;
+  Outcomes expected;
 };
 
 constexpr Outcome B = Outcome::kBounded, D = Outcome::kDiagnosed;
@@ -46,17 +55,17 @@ constexpr double kUndecided = 0.05;
 
 // Stated beforehand; implicit Euler is bounded on every one.
 const HardCase kCases[] = {
-    {"stiff", {D, D, B, B, B}},          // 1e5 N/m: symplectic's limit 0.90 ms < dt
-    {"heavy_damping", {D, D, D, D, B}},  // damper 150 N s/m: the reference's explosion
-    {"large_step", {D, D, D, D, B}},     // dt 1/60 s
-    {"fast_ball", {B, B, B, B, B}},      // 0.05 m ball at 30 m/s, knots 0.22 m apart
-    {"pile", {B, B, B, B, B}},           // 30 balls in the basket
-    {"long_rest", {B, B, B, B, B}},      // 60 s at rest
+    {"stiff", per_integrator(D, D, B, B, B)},          // 1e5 N/m: symplectic's limit 0.90 ms < dt
+    {"heavy_damping", per_integrator(D, D, D, D, B)},  // damper 150 N s/m: the reference's explosion
+    {"large_step", per_integrator(D, D, D, D, B)},     // dt 1/60 s
+    {"fast_ball", per_integrator(B, B, B, B, B)},      // 0.05 m ball at 30 m/s, knots 0.22 m apart
+    {"pile", per_integrator(B, B, B, B, B)},           // 30 balls in the basket
+    {"long_rest", per_integrator(B, B, B, B, B)},      // 60 s at rest
     // 20 kg on a net pinned at its corners. RK4 restated in session 5 (ball-net
     // contacts without a separating bias velocity): it holds at 1 ms, with
     // check's probe at 0.96 ms, within the band where the estimate does not decide.
-    {"heavy_ball", {D, D, D, B, B}},
-    {"degenerate", {B, B, B, B, B}},     // coincident balls, zero-length spring, knots below ground
+    {"heavy_ball", per_integrator(D, D, D, B, B)},
+    {"degenerate", per_integrator(B, B, B, B, B)},     // coincident balls, zero-length spring, knots below ground
 };
 
 struct CaseRun {
@@ -158,7 +167,7 @@ TEST_P(HardCases, OutcomeAsStated) {
   }
 
   // swish check's estimate predicts the explicit integrators' outcome.
-  if (integ != Integrator::kImplicitEuler) {
+  if (integrator_info(integ).kind != IntegratorKind::kImplicitEuler) {
     const StabilityEstimate est = probe_stability(sc.model, std::min(3.0, sc.duration_s));
     // A linear estimate over sampled states: within 5% of dt it does not decide.
     const double limit = est.max_dt_s[static_cast<int>(integ)], dt = sc.model.dt_s;

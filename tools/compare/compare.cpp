@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "engine/limits.hpp"
+#include "engine/model.hpp"
 #include "io/ffmpeg.hpp"
 #include "io/process.hpp"
 #include "io/text_io.hpp"
@@ -60,12 +61,9 @@ std::string unquote(const std::string& v) {
 // How a setting reads on a tile: "RK4", "damper 150", "ball spin off".
 std::string describe(const std::string& key, const std::string& value, int parts) {
   const std::string v = unquote(value);
-  static const std::map<std::string, std::string> integrators = {{"explicit_euler", "explicit Euler"},
-                                                                 {"symplectic_euler", "symplectic Euler"},
-                                                                 {"midpoint", "midpoint"},
-                                                                 {"rk4", "RK4"},
-                                                                 {"implicit_euler", "implicit Euler"}};
-  if (short_name(key) == "integrator" && integrators.count(v)) return integrators.at(v);
+  if (short_name(key) == "integrator")
+    for (int i = 0; i < kIntegratorCount; ++i)
+      if (v == integrator_name(static_cast<Integrator>(i))) return integrator_label(static_cast<Integrator>(i));
   if (v == "true") return short_name(key, parts) + " on";
   if (v == "false") return short_name(key, parts) + " off";
   return short_name(key, parts) + " " + v;
