@@ -1,5 +1,7 @@
 #include "engine/integrators/explicit_rk.hpp"
 
+#include <type_traits>
+
 #include "engine/derivative.hpp"
 
 namespace swish {
@@ -17,16 +19,47 @@ void for_each_array(F f) {
   f(&State::bw, &Rate::bw);
 }
 
-// out = base + h sum_j a[j] k_j over the nonzero a[j] (one term: exactly add_scaled's sum).
+// out = base + h sum_j a[j] k_j over the nonzero a[j], in one pass per array
+// (one term: exactly add_scaled's sum).
 void form_stage(const std::array<double, kMaxStages>& a, int terms, const State& base, double h, RkBuffers& b) {
   State& out = b.stage;
   out.t_s = base.t_s;
   out.steps = base.steps;
+  int used = 0, last = -1;
+  for (int j = 0; j < terms; ++j)
+    if (a[static_cast<std::size_t>(j)] != 0.0) ++used, last = j;
   for_each_array([&](auto sm, auto rm) {
+    if (used == 1) {
+      out.*sm = base.*sm + (h * a[static_cast<std::size_t>(last)]) * (b.k[static_cast<std::size_t>(last)].*rm);
+      return;
+    }
     out.*sm = base.*sm;
     for (int j = 0; j < terms; ++j)
       if (a[static_cast<std::size_t>(j)] != 0.0) out.*sm += (h * a[static_cast<std::size_t>(j)]) * (b.k[static_cast<std::size_t>(j)].*rm);
   });
+}
+
+// s += w (weight_0 k_0 + weight_1 k_1 + ...) for one array, in one pass: per
+// entry the sum left to right over the nonzero weights, then the update.
+template <typename M>
+void add_weighted(M& s, double w, const ButcherTableau& t, const std::array<const M*, kMaxStages>& k) {
+  double* out = s.data();
+  const Eigen::Index n = s.size();
+  std::array<const double*, kMaxStages> kd{};
+  std::array<double, kMaxStages> wt{};
+  int terms = 0;
+  for (int i = 0; i < t.stages; ++i) {
+    const double wi = t.weight[static_cast<std::size_t>(i)];
+    if (wi == 0.0) continue;
+    kd[static_cast<std::size_t>(terms)] = k[static_cast<std::size_t>(i)]->data();
+    wt[static_cast<std::size_t>(terms)] = wi;
+    ++terms;
+  }
+  for (Eigen::Index e = 0; e < n; ++e) {
+    double acc = wt[0] * kd[0][e];
+    for (int i = 1; i < terms; ++i) acc += wt[static_cast<std::size_t>(i)] * kd[static_cast<std::size_t>(i)][e];
+    out[e] += w * acc;
+  }
 }
 
 }  // namespace
@@ -41,21 +74,13 @@ void explicit_rk(const ButcherTableau& t, const Model& m, State& s, double h, Rk
     form_stage(t.a[si], i, s, h, b);
     evaluate(m, b.stage, b.k[si], b.forces, profile);
   }
-  // s += (h / denominator) (weight_0 k_0 + weight_1 k_1 + ...), left to right, zero weights left out.
+  // s += (h / denominator) (weight_0 k_0 + weight_1 k_1 + ...), zero weights left out.
   const double w = h / t.denominator;
   for_each_array([&](auto sm, auto rm) {
-    auto& acc = b.sum.*rm;
-    bool started = false;
-    for (int i = 0; i < t.stages; ++i) {
-      const double wi = t.weight[static_cast<std::size_t>(i)];
-      if (wi == 0.0) continue;
-      const auto& k = b.k[static_cast<std::size_t>(i)].*rm;
-      if (!started) acc = wi == 1.0 ? k : (wi * k).eval();
-      else if (wi == 1.0) acc += k;
-      else acc += wi * k;
-      started = true;
-    }
-    if (started) s.*sm += w * acc;
+    using M = std::remove_reference_t<decltype(s.*sm)>;
+    std::array<const M*, kMaxStages> k{};
+    for (int i = 0; i < t.stages; ++i) k[static_cast<std::size_t>(i)] = &(b.k[static_cast<std::size_t>(i)].*rm);
+    add_weighted(s.*sm, w, t, k);
   });
 }
 

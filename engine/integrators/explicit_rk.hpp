@@ -33,7 +33,6 @@ inline constexpr ButcherTableau kRK4Tableau{4, {{{}, {0.5}, {0.0, 0.5}, {0.0, 0.
 // The stages' rates and the stage state, reused across steps.
 struct RkBuffers {
   std::array<Rate, kMaxStages> k;
-  Rate sum;
   State stage;
   ForceBuffers forces;
 };
