@@ -43,8 +43,6 @@ void form_stage(const std::array<double, kMaxStages>& a, int terms, const State&
 // entry the sum left to right over the nonzero weights, then the update.
 template <typename M>
 void add_weighted(M& s, double w, const ButcherTableau& t, const std::array<const M*, kMaxStages>& k) {
-  double* out = s.data();
-  const Eigen::Index n = s.size();
   std::array<const double*, kMaxStages> kd{};
   std::array<double, kMaxStages> wt{};
   int terms = 0;
@@ -55,10 +53,15 @@ void add_weighted(M& s, double w, const ButcherTableau& t, const std::array<cons
     wt[static_cast<std::size_t>(terms)] = wi;
     ++terms;
   }
-  for (Eigen::Index e = 0; e < n; ++e) {
-    double acc = wt[0] * kd[0][e];
-    for (int i = 1; i < terms; ++i) acc += wt[static_cast<std::size_t>(i)] * kd[static_cast<std::size_t>(i)][e];
-    out[e] += w * acc;
+  // Eigen's expressions, so that the pass is vectorised (as the sums were
+  // before the tableau): a weight of 1 multiplies exactly.
+  const auto K = [&](int i) { return Eigen::Map<const M>(kd[static_cast<std::size_t>(i)], s.rows(), s.cols()); };
+  switch (terms) {
+    case 1: s += w * (wt[0] * K(0)); break;
+    case 2: s += w * (wt[0] * K(0) + wt[1] * K(1)); break;
+    case 3: s += w * (wt[0] * K(0) + wt[1] * K(1) + wt[2] * K(2)); break;
+    case 4: s += w * (wt[0] * K(0) + wt[1] * K(1) + wt[2] * K(2) + wt[3] * K(3)); break;
+    default: break;
   }
 }
 
