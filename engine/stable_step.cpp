@@ -158,8 +158,18 @@ std::complex<double> amplification(const std::vector<double>& r, std::complex<do
 
 }  // namespace
 
-bool rk_mode_stable(const std::vector<double>& r, double h, double w2, double g) {
-  if (g == 0.0 && w2 > 0.0 && grows_on_imaginary_axis(r)) return false;
+namespace {
+
+// An explicit method's stability: its polynomial, and whether it grows on
+// the imaginary axis, found once per method.
+struct RkRegion {
+  std::vector<double> r;
+  bool grows_on_axis = false;
+};
+
+bool in_region(const RkRegion& region, double h, double w2, double g) {
+  const std::vector<double>& r = region.r;
+  if (g == 0.0 && w2 > 0.0 && region.grows_on_axis) return false;
   const std::complex<double> disc = std::sqrt(std::complex<double>(g * g / 4.0 - w2, 0.0));
   for (int sign = -1; sign <= 1; sign += 2) {
     const std::complex<double> z = h * (-g / 2.0 + double(sign) * disc);
@@ -168,31 +178,43 @@ bool rk_mode_stable(const std::vector<double>& r, double h, double w2, double g)
   return true;
 }
 
+}  // namespace
+
+bool rk_mode_stable(const std::vector<double>& r, double h, double w2, double g) {
+  return in_region({r, grows_on_imaginary_axis(r)}, h, w2, g);
+}
+
 namespace {
 
 // Is the linear mode x'' = -w2 x - g x' stable under `integ` at step h? Each
 // kind of integrator from its own definition; an explicit Runge-Kutta
-// method from its tableau's stability polynomial.
-bool mode_stable(Integrator integ, double h, double w2, double g) {
-  const IntegratorInfo info = integrator_info(integ);
-  switch (info.kind) {
+// method from its tableau's stability polynomial (`region`).
+bool mode_stable(Integrator integ, const RkRegion& region, double h, double w2, double g) {
+  switch (integrator_info(integ).kind) {
     case IntegratorKind::kImplicitEuler: return true;
     case IntegratorKind::kSymplecticEuler: return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
     case IntegratorKind::kExplicitRK: break;
   }
-  return rk_mode_stable(stability_polynomial(*info.tableau), h, w2, g);
+  return in_region(region, h, w2, g);
 }
 
 double max_stable_dt(Integrator integ, const StabilityEstimate& e, double drag_rate) {
-  if (integrator_info(integ).kind == IntegratorKind::kImplicitEuler) return std::numeric_limits<double>::infinity();
+  const IntegratorInfo info = integrator_info(integ);
+  if (info.kind == IntegratorKind::kImplicitEuler) return std::numeric_limits<double>::infinity();
+  RkRegion region;
+  if (info.kind == IntegratorKind::kExplicitRK) {
+    region.r = stability_polynomial(*info.tableau);
+    region.grows_on_axis = grows_on_imaginary_axis(region.r);
+  }
+  const auto mode_stable_at = [&](double h, double w2, double g) { return mode_stable(integ, region, h, w2, g); };
   // The top mode and softer modes down six decades, damping proportional to w2.
   auto stable = [&](double h) {
-    if (e.omega2_max == 0.0) return mode_stable(integ, h, 0.0, e.gamma_max + drag_rate);
+    if (e.omega2_max == 0.0) return mode_stable_at(h, 0.0, e.gamma_max + drag_rate);
     for (int k = 0; k <= 120; ++k) {
       const double w2 = e.omega2_max * std::pow(10.0, -k / 20.0);
-      if (!mode_stable(integ, h, w2, e.gamma_max * w2 / e.omega2_max + drag_rate)) return false;
+      if (!mode_stable_at(h, w2, e.gamma_max * w2 / e.omega2_max + drag_rate)) return false;
     }
-    return e.gamma_top == 0.0 || mode_stable(integ, h, e.omega2_at_gamma_top, e.gamma_top + drag_rate);
+    return e.gamma_top == 0.0 || mode_stable_at(h, e.omega2_at_gamma_top, e.gamma_top + drag_rate);
   };
   if (e.omega2_max == 0.0 && e.gamma_max + drag_rate == 0.0) return std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = 0.0;

@@ -48,17 +48,16 @@ void net_ground(const Model& m, State& s, Profile& profile) {
   profile.count(Effect::kNetGround, s.x.cols());
 }
 
-// The force pressing a ball on the ground, which the derivative cancels
-// while it rests there (the vertical sum of the force effects on it but the
-// ground's own), N.
-double ground_load(const Model& m, const State& s, Eigen::Index b) {
-  ForceBuffers buf;
+// The forces on the balls of every force effect but the ground's own, into
+// buf.bf: what presses each ball on the ground while the derivative cancels
+// it. A ball's force depends on its own state only, so taken once for all
+// balls before the stage moves any, each ball's is what it was before its turn.
+void ball_loads(const Model& m, const State& s, ForceBuffers& buf) {
   buf.bf.setZero(3, s.bx.cols());
   buf.btau.setZero(3, s.bx.cols());
   Profile scratch;
   for (const auto& effect : m.forces)
     if (effect->id() != Effect::kBallGround) effect->add_ball_forces(m, s, buf, scratch);
-  return std::max(0.0, -buf.bf(1, b));
 }
 
 // A ball within epsilon of the ground: a bounce (or a stop, below the rest
@@ -70,12 +69,18 @@ double ground_load(const Model& m, const State& s, Eigen::Index b) {
 void ball_ground(const Model& m, State& s, Profile& profile) {
   const bool spin = m.has(Effect::kBallSpin);
   const Vec3 n(0.0, 1.0, 0.0);
+  ForceBuffers loads;  // taken when the first ball rests on the ground
+  bool have_loads = false;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
     const double gap = s.bx(1, b) - ball.radius - m.ground_y_m;
     if (gap >= m.epsilon_m) continue;
     const double vn = s.bv(1, b);
-    double support = vn <= 0.0 ? m.dt_s * ground_load(m, s, b) : 0.0;
+    if (vn <= 0.0 && !have_loads) {
+      ball_loads(m, s, loads);
+      have_loads = true;
+    }
+    double support = vn <= 0.0 ? m.dt_s * std::max(0.0, -loads.bf(1, b)) : 0.0;
     if (vn < 0.0) {
       const double jn = normal_impulse(vn, ball.w, m.ball_restitution, m.rest_speed_m_s);
       apply_ball_impulse(s, ball, n, jn * n);
