@@ -20,7 +20,7 @@ option(SWISH_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 # compiler decides about fused multiply-adds: determinism is a feature.
 add_library(swish_flags INTERFACE)
 target_compile_options(swish_flags INTERFACE
-  -Wall -Wextra -Wpedantic -Werror=switch -Wshadow -Wconversion -Wno-sign-conversion
+  -Wall -Wextra -Wpedantic -Werror=switch -Wmissing-declarations -Wshadow -Wconversion -Wno-sign-conversion
   -ffp-contract=off -fno-math-errno
   $<$<CONFIG:Release>:-O2>)
 

@@ -9,6 +9,9 @@
 #include "engine/limits.hpp"
 #include "scene/scene_loader.hpp"
 
+// libFuzzer calls this; declared here because no header declares it.
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // A small budget: a net the fuzzer asks for is refused, not built.
   swish::set_memory_budget_bytes(std::uint64_t{64} << 20);

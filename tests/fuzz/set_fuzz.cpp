@@ -24,6 +24,9 @@ const std::string& basket() {
 }
 }  // namespace
 
+// libFuzzer calls this; declared here because no header declares it.
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   swish::set_memory_budget_bytes(std::uint64_t{64} << 20);
   std::vector<std::string> sets;

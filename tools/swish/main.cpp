@@ -34,7 +34,7 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args) {
       ->type_name("SIZE");
 }
 
-std::uint64_t parse_memory_size(const std::string& what, const std::string& text) {
+static std::uint64_t parse_memory_size(const std::string& what, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   std::string unit(end ? end : "");
