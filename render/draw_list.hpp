@@ -12,13 +12,26 @@ struct Camera {
   float fov_deg = 45.0f;  // vertical field of view
 };
 
-// A mesh drawn with a transform: a ball (textured) or a frame part.
+// A mesh drawn with a transform: a ball or a frame part.
 enum class MeshKind { kBall, kCylinder };
+
+// The textures a material can use.
+enum class Texture { kNone, kBall };
+
+// How a mesh's surface looks.
+struct Material {
+  Eigen::Vector3f tint{1.0f, 1.0f, 1.0f};  // sRGB; multiplies the texture, or is the colour
+  Texture texture = Texture::kNone;
+  float shininess = 64.0f;  // the highlight's Blinn-Phong exponent
+};
+
 struct MeshInstance {
   MeshKind mesh;
-  Eigen::Matrix4f model;               // object to world
-  Eigen::Vector3f tint{1.0f, 1.0f, 1.0f};  // sRGB; multiplies the texture (balls) or is the colour
-  bool textured = false;
+  Eigen::Matrix4f model;  // object to world
+  Material material;
+  // A body that moves apart from the net (a ball): its shadow gets a screen
+  // rectangle of its own (render/shadow_rects.hpp).
+  bool own_shadow_rect = false;
 };
 
 // A string of the net, drawn as a tube.

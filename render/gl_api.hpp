@@ -21,7 +21,6 @@ namespace swish::render {
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                                     \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                                                     \
   X(PFNGLCULLFACEPROC, CullFace)                                                                       \
-  X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                                             \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                                         \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                                         \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                                   \
@@ -31,7 +30,6 @@ namespace swish::render {
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                                             \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                                                 \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                                         \
-  X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)                                                 \
   X(PFNGLCREATESHADERPROC, CreateShader)                                                               \
   X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                               \
   X(PFNGLCOMPILESHADERPROC, CompileShader)                                                             \
@@ -54,7 +52,6 @@ namespace swish::render {
   X(PFNGLBINDTEXTUREPROC, BindTexture)                                                                 \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                                                   \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                                             \
-  X(PFNGLTEXPARAMETERFVPROC, TexParameterfv)                                                           \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                                                           \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                                             \
   X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                                           \
@@ -72,7 +69,6 @@ namespace swish::render {
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                                                 \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                                   \
   X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                                             \
-  X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                                                 \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                                                   \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                                                 \
   X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                                                   \

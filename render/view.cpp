@@ -63,7 +63,7 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
   std::vector<std::pair<Eigen::Vector3f, float>> joints;
   for (const Capsule& c : model.capsules) {
     const float r = static_cast<float>(c.radius_m);
-    d.meshes.push_back({MeshKind::kCylinder, cylinder(f(c.a), f(c.b), r), f(v.frame_color), false});
+    d.meshes.push_back({MeshKind::kCylinder, cylinder(f(c.a), f(c.b), r), {f(v.frame_color), Texture::kNone, 64.0f}, false});
     for (const Eigen::Vector3d& end : {c.a, c.b}) {
       const Eigen::Vector3f e = f(end);
       const bool seen = std::any_of(joints.begin(), joints.end(), [&](const auto& j) { return j.first == e && j.second == r; });
@@ -81,7 +81,7 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
     const float r = static_cast<float>(model.throws[static_cast<std::size_t>(b)].radius_m);
     const Eigen::Vector4d q = s.bq.col(b);
     const Eigen::Matrix3f rot = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix().cast<float>();
-    d.meshes.push_back({MeshKind::kBall, sphere(f(s.bx.col(b)), r, rot), Eigen::Vector3f(1, 1, 1), true});
+    d.meshes.push_back({MeshKind::kBall, sphere(f(s.bx.col(b)), r, rot), {Eigen::Vector3f(1, 1, 1), Texture::kBall, 40.0f}, true});
     grow(f(s.bx.col(b)), r);
   }
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector3f::Zero();

@@ -6,37 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <set>
 
-#include "render/asset_import.hpp"
-#include "io/png_io.hpp"
+#include "tests/render/render_test_support.hpp"
 
 namespace swish::render {
 namespace {
 
-const std::string kAssets = std::string(SWISH_SOURCE_DIR) + "/assets/";
-
-RenderAssets assets() {
-  return {load_mesh(kAssets + "ball.obj"), load_mesh(kAssets + "cylinder.obj"), io::read_png(kAssets + "ball.png"),
-          io::read_png(kAssets + "ground.png")};
-}
-
-struct Rgb {
-  int r, g, b;
-  int luma() const { return (299 * r + 587 * g + 114 * b) / 1000; }
-};
-Rgb at(const Image& img, int x, int y) {
-  const std::uint8_t* p = img.row(y) + 4 * x;
-  return {p[0], p[1], p[2]};
-}
-
-Image draw(const DrawList& list, GlBackend backend = GlBackend::kOsmesa, int samples = 4, int w = 160, int h = 120) {
-  auto ctx = make_gl_context(backend);
-  Renderer r(*ctx, assets(), {w, h, samples, 1024});
-  return r.draw(list);
-}
+using namespace testing_support;
 
 DrawList level_view() {
   DrawList d;
@@ -50,7 +27,7 @@ MeshInstance ball_at(const Eigen::Vector3f& c, float r) {
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
   m.block<3, 3>(0, 0) *= r;
   m.block<3, 1>(0, 3) = c;
-  return {MeshKind::kBall, m, Eigen::Vector3f(1, 1, 1), true};
+  return {MeshKind::kBall, m, {Eigen::Vector3f(1, 1, 1), Texture::kBall, 40.0f}, true};
 }
 
 TEST(Renderer, SkyAboveGroundBelow) {
@@ -149,105 +126,6 @@ TEST(Renderer, MultisamplingAddsEdgeShades) {
     return s.size();
   };
   EXPECT_GT(shades(draw(d, GlBackend::kOsmesa, 4)), shades(draw(d, GlBackend::kOsmesa, 1)));
-}
-
-TEST(PngIo, RoundTripIsExactAndLeavesNoPartFile) {
-  Image img;
-  img.width = 37;
-  img.height = 11;
-  img.rgba.resize(37 * 11 * 4);
-  // Frames are opaque: alpha is not stored, and reads back as 255.
-  for (std::size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = k % 4 == 3 ? 255 : static_cast<std::uint8_t>((k * 7919) % 256);
-  const std::string path = testing::TempDir() + "/swish_roundtrip.png";
-  io::write_png(path, img);
-  EXPECT_FALSE(std::filesystem::exists(path + ".part"));
-  const Image back = io::read_png(path);
-  EXPECT_EQ(back.width, 37);
-  EXPECT_EQ(back.height, 11);
-  EXPECT_TRUE(back.rgba == img.rgba);
-  std::filesystem::remove(path);
-}
-
-// Noise does not compress: its 1.5 MB go into more than one IDAT chunk,
-// and libpng must read them back as they were.
-TEST(PngIo, ImagesOverOneIdatChunkRoundTrip) {
-  Image img;
-  img.width = 1024;
-  img.height = 512;
-  img.rgba.resize(std::size_t(1024) * 512 * 4);
-  std::uint32_t x = 12345;
-  for (std::size_t k = 0; k < img.rgba.size(); ++k) {
-    x = x * 1664525u + 1013904223u;
-    img.rgba[k] = k % 4 == 3 ? 255 : static_cast<std::uint8_t>(x >> 24);
-  }
-  const std::vector<std::uint8_t> bytes = encode_png(img);
-  EXPECT_GT(bytes.size(), std::size_t(1) << 20);
-  const std::string path = testing::TempDir() + "/swish_noise.png";
-  io::write_png(path, img);
-  EXPECT_EQ(std::filesystem::file_size(path), bytes.size());
-  EXPECT_TRUE(io::read_png(path).rgba == img.rgba);
-  std::filesystem::remove(path);
-}
-
-TEST(AssetImport, MissingAndBrokenMeshesAreClearErrors) {
-  EXPECT_THROW(load_mesh("/nonexistent/ball.obj"), std::runtime_error);
-  const std::string bad = testing::TempDir() + "/swish_bad.obj";
-  { std::ofstream(bad) << "this is not a mesh\n"; }
-  try {
-    load_mesh(bad);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos);
-  }
-  const Mesh ball = load_mesh(kAssets + "ball.obj");
-  EXPECT_GT(ball.index.size(), 3000u);
-  EXPECT_EQ(ball.uv.size() / 2, ball.vertices());
-}
-
-}  // namespace
-}  // namespace swish::render
-
-#include "render/image_compare.hpp"
-
-namespace swish::render {
-namespace {
-
-// A close-up of a patch of net: the snapshot comparison must notice one
-// string fewer, and must not notice a frame drawn again.
-TEST(ImageCompare, OneMissingStringIsReported) {
-  DrawList d;
-  d.camera.eye = {0, 0.4f, 3};
-  d.camera.target = {0, 0, 0};
-  for (int i = -5; i <= 5; ++i) {
-    const float c = 0.22f * static_cast<float>(i);
-    d.segments.push_back({{-1.1f, c, 0}, {1.1f, c, 0}, 0.012f, {0.93f, 0.93f, 0.88f}});
-    d.segments.push_back({{c, -1.1f, 0}, {c, 1.1f, 0}, 0.012f, {0.93f, 0.93f, 0.88f}});
-  }
-  DrawList missing = d;
-  missing.segments.erase(missing.segments.begin() + 7);
-  const Image a = draw(d, GlBackend::kOsmesa, 4, 320, 180), again = draw(d, GlBackend::kOsmesa, 4, 320, 180);
-  const Image b = draw(missing, GlBackend::kOsmesa, 4, 320, 180);
-  const Comparison same = compare(a, again, Tolerance{}), diff = compare(a, b, Tolerance{});
-  EXPECT_TRUE(same.pass);
-  EXPECT_EQ(same.fraction_beyond, 0.0);
-  EXPECT_FALSE(diff.pass) << diff.fraction_beyond;
-  // The report image shows expected | actual | difference, with red where they differ.
-  const Image report = side_by_side(a, b, Tolerance{});
-  EXPECT_EQ(report.width, 3 * 320);
-  int red = 0;
-  for (int y = 0; y < report.height; ++y)
-    for (int x = 640; x < 960; ++x) red += report.row(y)[4 * x] == 255 && report.row(y)[4 * x + 1] == 0;
-  EXPECT_GT(red, 20);
-}
-
-TEST(ImageCompare, DifferentSizesNeverPass) {
-  Image a, b;
-  a.width = a.height = 4;
-  a.rgba.assign(64, 0);
-  b.width = 4;
-  b.height = 5;
-  b.rgba.assign(80, 0);
-  EXPECT_FALSE(compare(a, b, Tolerance{}).pass);
 }
 
 }  // namespace

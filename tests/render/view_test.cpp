@@ -23,7 +23,8 @@ TEST(View, DrawsTheChosenSpringKindsKnotsFrameAndBalls) {
   EXPECT_EQ(d.knots.front().color, Eigen::Vector3f(sc.view.frame_color.cast<float>()));
   // Each capsule is a cylinder; then the ball.
   EXPECT_EQ(d.meshes.size(), sc.model.capsules.size() + 1);
-  EXPECT_TRUE(d.meshes.back().textured);
+  EXPECT_EQ(d.meshes.back().material.texture, Texture::kBall);
+  EXPECT_TRUE(d.meshes.back().own_shadow_rect);
   // The shadow bounds hold the net and the ball.
   EXPECT_LE(d.bounds_min.y(), -1.0f);
   EXPECT_GE(d.bounds_max.x(), static_cast<float>(s.bx(0, 0)));
