@@ -18,6 +18,9 @@ option(SWISH_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 # Warnings and flags for every swish target, in one place.
 # -ffp-contract=off keeps floating-point results identical whatever the
 # compiler decides about fused multiply-adds: determinism is a feature.
+# compile_commands.json, for clang-tidy (.ci/run lint).
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
 add_library(swish_flags INTERFACE)
 target_compile_options(swish_flags INTERFACE
   -Wall -Wextra -Wpedantic -Werror=switch -Wmissing-declarations -Wshadow -Wconversion -Wno-sign-conversion

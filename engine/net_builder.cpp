@@ -153,6 +153,34 @@ class BoxIds {
   std::int64_t count_ = 0;
 };
 
+// The frame of a box: a capsule along each of its 12 edges whose points all
+// exist and are pinned; vertical edges reach down by the leg extension.
+void add_box_frame(const NetSpec& spec, const BoxIds& at, NetGeometry& g) {
+  const int N[3] = {spec.points[0], spec.points[1], spec.points[2]};
+  for (int axis = 0; axis < 3; ++axis) {
+    const int oa = (axis + 1) % 3, ob = (axis + 2) % 3;
+    for (int ea = 0; ea < 2; ++ea)
+      for (int eb = 0; eb < 2; ++eb) {
+        bool all = true;
+        int first = -1, last = -1;
+        for (int t = 0; t < N[axis]; ++t) {
+          int idx[3];
+          idx[axis] = t;
+          idx[oa] = ea ? N[oa] - 1 : 0;
+          idx[ob] = eb ? N[ob] - 1 : 0;
+          const int p = at(idx[0], idx[1], idx[2]);
+          if (p < 0 || !g.pinned[static_cast<std::size_t>(p)]) { all = false; break; }
+          if (first < 0) first = p;
+          last = p;
+        }
+        if (!all) continue;
+        Capsule cap{g.x.col(first), g.x.col(last), spec.frame_radius_m};
+        if (axis == 1) cap.a.y() -= spec.frame_leg_extension_m;
+        g.capsules.push_back(cap);
+      }
+  }
+}
+
 NetGeometry build_box(const NetSpec& spec) {
   const int nx = spec.points[0], ny = spec.points[1], nz = spec.points[2];
   const int N[3] = {nx, ny, nz};
@@ -212,32 +240,7 @@ NetGeometry build_box(const NetSpec& spec) {
   g.springs = c.take();
   g.cells = c.take_cells();
 
-  // Frame: a capsule along each of the 12 box edges whose points all exist and
-  // are pinned; vertical edges reach down by the leg extension.
-  if (spec.frame_radius_m > 0.0) {
-    for (int axis = 0; axis < 3; ++axis) {
-      const int oa = (axis + 1) % 3, ob = (axis + 2) % 3;
-      for (int ea = 0; ea < 2; ++ea)
-        for (int eb = 0; eb < 2; ++eb) {
-          bool all = true;
-          int first = -1, last = -1;
-          for (int t = 0; t < N[axis]; ++t) {
-            int idx[3];
-            idx[axis] = t;
-            idx[oa] = ea ? N[oa] - 1 : 0;
-            idx[ob] = eb ? N[ob] - 1 : 0;
-            const int p = at(idx[0], idx[1], idx[2]);
-            if (p < 0 || !g.pinned[static_cast<std::size_t>(p)]) { all = false; break; }
-            if (first < 0) first = p;
-            last = p;
-          }
-          if (!all) continue;
-          Capsule cap{g.x.col(first), g.x.col(last), spec.frame_radius_m};
-          if (axis == 1) cap.a.y() -= spec.frame_leg_extension_m;
-          g.capsules.push_back(cap);
-        }
-    }
-  }
+  if (spec.frame_radius_m > 0.0) add_box_frame(spec, at, g);
   return g;
 }
 

@@ -7,15 +7,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "io/frame_files.hpp"
 #include "io/png_io.hpp"
 
 namespace swish::io {
-
-std::string frame_path(const std::string& dir, int index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%05d.png", index);
-  return dir + "/" + name;
-}
 
 FrameWriter::FrameWriter(std::string dir, int threads, int queue) : dir_(std::move(dir)), queue_limit_(queue) {
   for (int k = 0; k < std::max(1, threads); ++k) threads_.emplace_back([this] { work(); });

@@ -10,12 +10,10 @@
 #include <thread>
 #include <vector>
 
+#include "io/frame_files.hpp"
 #include "io/image.hpp"
 
 namespace swish::io {
-
-// "DIR/frame_00042.png"
-std::string frame_path(const std::string& dir, int index);
 
 class FrameWriter {
  public:

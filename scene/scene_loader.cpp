@@ -97,60 +97,52 @@ void read_springs(TableReader& net, const char* kind, SpringParams& p) {
   t->finish();
 }
 
-void read_net(TableReader& root, Scene& scene) {
-  NetSpec& n = scene.net;
-  auto t = root.table("net");
-  if (!t) root.fail("net", "a scene needs a [net] table");
-  const std::string shape = t->choice("shape", "box", {"box", "flat"});
+// The net's shape: box or flat, where, how large, how many knots, which
+// faces and pins.
+void read_net_shape(TableReader& t, NetSpec& n) {
+  const std::string shape = t.choice("shape", "box", {"box", "flat"});
   n.shape = shape == "box" ? NetShape::kBox : NetShape::kFlat;
   const std::size_t dims = n.shape == NetShape::kBox ? 3 : 2;
   const char* dims_note = n.shape == NetShape::kBox ? "(x, y, z)" : "(x, z)";
-  n.origin_m = t->vec3("origin_m", n.origin_m);
+  n.origin_m = t.vec3("origin_m", n.origin_m);
   if (n.shape == NetShape::kFlat) {
     n.faces.clear();
     n.pins = {"corners"};
   }
-  const std::vector<double> size = t->numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, dims, dims,
+  const std::vector<double> size = t.numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, dims, dims,
                                               Range::positive());
   if (dims == 3) n.size_m = {size[0], size[1], size[2]};
   else n.size_m = {size[0], 0.0, size[1]};
-  if (t->has("points")) {
-    const std::vector<double> pts = t->numbers("points", {}, dims, dims, Range{2.0, 4096.0});
+  if (t.has("points")) {
+    const std::vector<double> pts = t.numbers("points", {}, dims, dims, Range{2.0, 4096.0});
     for (double p : pts)
-      if (p != static_cast<int>(p)) t->fail("points", std::string("grid points ") + dims_note + " must be integers");
+      if (p != static_cast<int>(p)) t.fail("points", std::string("grid points ") + dims_note + " must be integers");
     if (dims == 3) n.points = {int(pts[0]), int(pts[1]), int(pts[2])};
     else n.points = {int(pts[0]), 1, int(pts[1])};
   } else if (dims == 2) {
-    t->fail("points", "a flat net needs points = [nx, nz]");
+    t.fail("points", "a flat net needs points = [nx, nz]");
   }
   if (n.shape == NetShape::kBox) {
-    n.faces = t->strings("faces", n.faces, face_names());
-    if (n.faces.empty()) t->fail("faces", "a box net needs at least one face");
-  } else if (t->has("faces")) {
-    t->fail("faces", "only a box net has faces");
+    n.faces = t.strings("faces", n.faces, face_names());
+    if (n.faces.empty()) t.fail("faces", "a box net needs at least one face");
+  } else if (t.has("faces")) {
+    t.fail("faces", "only a box net has faces");
   }
-  n.pins = t->strings("pins", n.pins, pin_names(n.shape));
-  n.particle_mass_kg = t->number("particle_mass_kg", n.particle_mass_kg, Range::positive());
-  n.total_mass_kg = t->number("total_mass_kg", 0.0, Range::positive());
-  if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
-    t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
-  const bool cells = t->boolean("cells_collide", true);
-  scene.model.max_stretch = t->number("max_stretch", scene.model.max_stretch, Range::positive());
-  scene.model.net_rolling_resistance =
-      t->number("rolling_resistance", scene.model.net_rolling_resistance, Range::non_negative());
-  read_springs(*t, "structural", n.springs[0]);
-  read_springs(*t, "shear", n.springs[1]);
-  read_springs(*t, "bending", n.springs[2]);
-  // Extra springs between two knots: [[net.ties]] knots = [a, b], rest_m
-  // (default: their distance at the start), kind (whose coefficients).
-  struct Tie {
-    TableReader where;
-    std::int32_t a, b;
-    double rest_m;
-    int kind;
-  };
+  n.pins = t.strings("pins", n.pins, pin_names(n.shape));
+}
+
+// Extra springs between two knots: [[net.ties]] knots = [a, b], rest_m
+// (default: their distance at the start), kind (whose coefficients).
+struct Tie {
+  TableReader where;
+  std::int32_t a, b;
+  double rest_m;
+  int kind;
+};
+
+std::vector<Tie> read_ties(TableReader& t) {
   std::vector<Tie> ties;
-  for (TableReader& tie : t->tables("ties")) {
+  for (TableReader& tie : t.tables("ties")) {
     const std::vector<double> knots = tie.numbers("knots", {}, 2, 2, Range{0.0, 2147483647.0});
     for (double k : knots)
       if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
@@ -162,19 +154,17 @@ void read_net(TableReader& root, Scene& scene) {
     ties.push_back({tie, static_cast<std::int32_t>(knots[0]), static_cast<std::int32_t>(knots[1]),
                     tie.has("rest_m") ? rest : -1.0, kind_index});
   }
-  t->finish();
+  return ties;
+}
 
-  if (auto f = root.table("frame")) {
-    n.frame_radius_m = f->number("radius_m", n.frame_radius_m, Range::non_negative());
-    n.frame_leg_extension_m = f->number("leg_extension_m", n.frame_leg_extension_m, Range::non_negative());
-    f->finish();
-  }
-
+// The net built, once its size is known to fit the memory budget, with its
+// ties added.
+NetGeometry build_checked(TableReader& t, const NetSpec& n, std::vector<Tie>& ties) {
   // The net's size, from its counts, before a byte of it is allocated.
   const NetCounts counts = count_net(n);
   const double need = net_memory_bytes(counts);
   if (need > static_cast<double>(memory_budget_bytes()))
-    t->fail("points", "a net of " + std::to_string(counts.knots) + " knots and up to " + std::to_string(counts.springs) +
+    t.fail("points", "a net of " + std::to_string(counts.knots) + " knots and up to " + std::to_string(counts.springs) +
                           " springs needs about " + bytes_text(need) + " of memory, beyond the memory budget of " +
                           bytes_text(static_cast<double>(memory_budget_bytes())) +
                           " (set with --memory-budget or SWISH_MEMORY_BUDGET)");
@@ -182,7 +172,7 @@ void read_net(TableReader& root, Scene& scene) {
   try {
     g = build_net(n);
   } catch (const std::invalid_argument& e) {
-    throw SceneError(t->where_table() + "net: " + e.what());
+    throw SceneError(t.where_table() + "net: " + e.what());
   }
   for (Tie& tie : ties) {
     const auto n_knots = static_cast<std::int32_t>(g.x.cols());
@@ -195,6 +185,35 @@ void read_net(TableReader& root, Scene& scene) {
     set.j.push_back(tie.b);
     set.rest_m.push_back(tie.rest_m >= 0.0 ? tie.rest_m : (g.x.col(tie.a) - g.x.col(tie.b)).norm());
   }
+  return g;
+}
+
+void read_net(TableReader& root, Scene& scene) {
+  NetSpec& n = scene.net;
+  auto t = root.table("net");
+  if (!t) root.fail("net", "a scene needs a [net] table");
+  read_net_shape(*t, n);
+  n.particle_mass_kg = t->number("particle_mass_kg", n.particle_mass_kg, Range::positive());
+  n.total_mass_kg = t->number("total_mass_kg", 0.0, Range::positive());
+  if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
+    t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
+  const bool cells = t->boolean("cells_collide", true);
+  scene.model.max_stretch = t->number("max_stretch", scene.model.max_stretch, Range::positive());
+  scene.model.net_rolling_resistance =
+      t->number("rolling_resistance", scene.model.net_rolling_resistance, Range::non_negative());
+  read_springs(*t, "structural", n.springs[0]);
+  read_springs(*t, "shear", n.springs[1]);
+  read_springs(*t, "bending", n.springs[2]);
+  std::vector<Tie> ties = read_ties(*t);
+  t->finish();
+
+  if (auto f = root.table("frame")) {
+    n.frame_radius_m = f->number("radius_m", n.frame_radius_m, Range::non_negative());
+    n.frame_leg_extension_m = f->number("leg_extension_m", n.frame_leg_extension_m, Range::non_negative());
+    f->finish();
+  }
+
+  NetGeometry g = build_checked(*t, n, ties);
   Model& m = scene.model;
   m.rest_position_m = std::move(g.x);
   m.mass_kg = std::move(g.mass_kg);

@@ -7,14 +7,19 @@ add_executable(swish_engine_tests
   engine/integrators/explicit_rk_test.cpp
   engine/contacts/collisions_test.cpp
   engine/net_builder_test.cpp
-  engine/stability_test.cpp
+  engine/stable_step_test.cpp
+  engine/monitor_test.cpp
   engine/simulation_test.cpp
   engine/strain_limit_test.cpp
-  engine/wind_test.cpp
   engine/parallel_test.cpp
   engine/rest_test.cpp
-  engine/implicit_split_test.cpp
+  engine/derivative_test.cpp
+  engine/energy_test.cpp
+  engine/model_test.cpp
+  engine/state_test.cpp
+  engine/integrators/implicit_euler_test.cpp
   engine/thrower_test.cpp
+  engine/effects/wind_test.cpp
   engine/effects/magnus_test.cpp
   engine/effects/cell_wind_test.cpp
   scene/scene_loader_test.cpp

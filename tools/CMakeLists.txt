@@ -4,12 +4,13 @@ target_link_libraries(swish_accuracy PUBLIC swish_engine PRIVATE swish_flags)
 
 # The comparison's plan, layout and tiling: a library for the same reason.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(swish_compare STATIC compare/compare.cpp)
-target_link_libraries(swish_compare PUBLIC swish_scene PRIVATE swish_render swish_io nlohmann_json::nlohmann_json swish_flags)
+add_library(swish_compare STATIC
+  compare/labels.cpp compare/plan.cpp compare/results.cpp compare/layout.cpp compare/tables.cpp compare/tiling.cpp)
+target_link_libraries(swish_compare PUBLIC swish_scene swish_frame_loop PRIVATE swish_io swish_flags)
 
 # The loop that simulates a scene and draws its frames (render and snapshot).
-add_library(swish_frame_loop STATIC frame_loop/frame_loop.cpp)
-target_link_libraries(swish_frame_loop PUBLIC swish_render swish_scene PRIVATE swish_flags)
+add_library(swish_frame_loop STATIC frame_loop/frame_loop.cpp frame_loop/render_summary.cpp)
+target_link_libraries(swish_frame_loop PUBLIC swish_render swish_scene PRIVATE swish_io nlohmann_json::nlohmann_json swish_flags)
 
 add_executable(swish
   swish/main.cpp

@@ -310,6 +310,23 @@ double longest_string(const Model& m, CollisionBuffers& buf) {
 }
 
 
+// The knots that may come within `reach` (plus their own travel) of the
+// ball's path c0-c1 anywhere along it, into buf.near; returns the farthest
+// any of them moved in the step.
+double gather_near(const State& s, CollisionBuffers& buf, const Vec3& c0, const Vec3& c1,
+                   double reach) {
+  buf.near.clear();
+  double knot_travel = 0.0;
+  for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
+    const double moved = (s.x.col(p) - buf.x0.col(p)).norm();
+    if (segment_distance(c0, c1, s.x.col(p)) < reach + moved) {
+      buf.near.push_back(static_cast<std::int32_t>(p));
+      knot_travel = std::max(knot_travel, moved);
+    }
+  }
+  return knot_travel;
+}
+
 // Continuous detection for each ball that moved far in the step: the first
 // sub-position of its path (knots interpolated alike) where it touches a
 // knot, string, cell or frame capsule; the ball goes back there.
@@ -329,16 +346,8 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
     const double sub = 0.5 * ball.radius;
     if (travel <= sub) continue;  // the end-of-step tests cannot miss what it crossed
     // Knots that may come within reach anywhere along the path.
-    near.clear();
-    double knot_travel = 0.0;
-    if (net)
-      for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
-        const double moved = (s.x.col(p) - buf.x0.col(p)).norm();
-        if (segment_distance(c0, c1, s.x.col(p)) < ball.radius + m.epsilon_m + 2.0 * longest + moved) {
-          near.push_back(static_cast<std::int32_t>(p));
-          knot_travel = std::max(knot_travel, moved);
-        }
-      }
+    const double knot_travel = net ? gather_near(s, buf, c0, c1, ball.radius + m.epsilon_m + 2.0 * longest) : 0.0;
+    if (!net) near.clear();
     tests += s.x.cols();
     if (near.empty() && (!frame || m.capsules.empty())) continue;
     const int steps = static_cast<int>(std::ceil((travel + knot_travel) / sub));
@@ -397,6 +406,39 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
   profile.count(Effect::kBallNet, tests);
 }
 
+// Where a ball's centre first crossed a cell in the step: at u of the way
+// (2 when it crossed none), from the side `side` of the cell's normal, at
+// the cell's barycentric weights.
+struct Crossing {
+  double u = 2.0, side = 0.0;
+  Vec3 weights = Vec3::Zero();
+  std::size_t cell = 0;
+};
+
+// The first crossing of the centre's path c0-c1 among the cells whose three
+// knots are marked in buf.is_near.
+Crossing first_crossing(const Model& m, const State& s, const CollisionBuffers& buf, const Vec3& c0, const Vec3& c1) {
+  const std::vector<std::uint8_t>& near = buf.is_near;
+  Crossing x;
+  for (std::size_t q = 0; q < m.cells.size(); ++q) {
+    const auto& t = m.cells[q];
+    if (!near[static_cast<std::size_t>(t[0])] || !near[static_cast<std::size_t>(t[1])] ||
+        !near[static_cast<std::size_t>(t[2])])
+      continue;
+    double u, sd;
+    Vec3 w;
+    if (centre_crossing(buf.x0.col(t[0]), buf.x0.col(t[1]), buf.x0.col(t[2]), s.x.col(t[0]), s.x.col(t[1]),
+                        s.x.col(t[2]), c0, c1, &u, &sd, &w) &&
+        u < x.u) {
+      x.u = u;
+      x.side = sd;
+      x.weights = w;
+      x.cell = q;
+    }
+  }
+  return x;
+}
+
 // The last line of defence: a ball whose centre crossed one of the net's
 // cells in the step (contact failed to hold it: a step too large for the
 // net's motion, a pocket folding round the ball) is put back a radius off the
@@ -445,27 +487,11 @@ void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profil
     // only just off the cell it crossed (the contacts then push it out).
     for (int round = 0; round < 8; ++round) {
       const Vec3 c1 = s.bx.col(b);
-      double first = 2.0, side = 0.0;
-      Vec3 weights;
-      std::size_t cell = 0;
-      for (std::size_t q = 0; q < m.cells.size(); ++q) {
-        const auto& t = m.cells[q];
-        if (!near[static_cast<std::size_t>(t[0])] || !near[static_cast<std::size_t>(t[1])] ||
-            !near[static_cast<std::size_t>(t[2])])
-          continue;
-        double u, sd;
-        Vec3 w;
-        if (centre_crossing(buf.x0.col(t[0]), buf.x0.col(t[1]), buf.x0.col(t[2]), s.x.col(t[0]), s.x.col(t[1]),
-                            s.x.col(t[2]), c0, c1, &u, &sd, &w) &&
-            u < first) {
-          first = u;
-          side = sd;
-          weights = w;
-          cell = q;
-        }
-      }
-      if (first > 1.0) break;
-      const auto& t = m.cells[cell];
+      const Crossing x = first_crossing(m, s, buf, c0, c1);
+      if (x.u > 1.0) break;
+      const double side = x.side;
+      const Vec3& weights = x.weights;
+      const auto& t = m.cells[x.cell];
       const Vec3 a = s.x.col(t[0]), bb = s.x.col(t[1]), e = s.x.col(t[2]);
       const Vec3 area = (bb - a).cross(e - a);
       const double len = area.norm();

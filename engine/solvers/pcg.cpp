@@ -122,19 +122,21 @@ void build_preconditioner(const Model& m, const ImplicitSystem& b, PcgWorkspace&
   }
 }
 
-// Baraff & Witkin's modified PCG with pinned knots filtered out, started
-// from the last solution scaled (below). The iterations run as one team of
-// threads, each owning a fixed range of particle blocks (the first also the
-// balls), in two passes between barriers: the new direction p = z + beta p'
-// (formed where it is read, for the particle and its spring and contact
-// neighbours, so it needs no pass of its own) with q = A p and p.q; then the
-// updates of dv, r and z = S P r with r.z and r.r. Every thread sums the
-// blocks' partial dot products in block order, so all take the same decisions
-// and the result does not depend on the thread count.
-void solve_filtered(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double drag, Profile& prof) {
+namespace {
+
+// Where the iterations start from: r.z and r.r of the first residual, and
+// the r.r at which they stop.
+struct PcgStart {
+  double rz, rr, target;
+};
+
+// The start: the last solution y (filtered) scaled by the s that minimises
+// the solve's energy 1/2 x.Ax - b.x along it, and never below zero. A plain
+// warm start lets a truncated solve (a few iterations) feed energy into the
+// net step after step; the scaled one starts no worse than zero, and as
+// close as the plain one when the answer changes slowly.
+PcgStart warm_start(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double drag) {
   const Eigen::Index n_all = b.rhs.cols();
-  const auto np = static_cast<std::size_t>(m.n_particles());
-  const auto n_cols = static_cast<std::size_t>(n_all);
   w.r.resize(3, n_all);
   w.q.resize(3, n_all);
   w.z.resize(3, n_all);
@@ -142,11 +144,6 @@ void solve_filtered(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double d
   w.z = b.rhs;
   filter(m, w.z);
   const double norm_b = w.z.squaredNorm();
-  // The start: the last solution y (filtered) scaled by the s that
-  // minimises the solve's energy 1/2 x.Ax - b.x along it, and never below
-  // zero. A plain warm start lets a truncated solve (a few iterations) feed
-  // energy into the net step after step; the scaled one starts no worse than
-  // zero, and as close as the plain one when the answer changes slowly.
   filter(m, b.dv);
   w.r = b.rhs;
   filter(m, w.r);
@@ -158,91 +155,130 @@ void solve_filtered(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double d
   w.r -= scale * w.q;
   precondition(w, w.r, w.z);
   filter(m, w.z);
-  const double rz0 = (w.r.array() * w.z.array()).sum();
-  const double rr0 = w.r.squaredNorm();
-  const double target = m.cg_tolerance * m.cg_tolerance * std::max(norm_b, 1e-300);
+  return {(w.r.array() * w.z.array()).sum(), w.r.squaredNorm(),
+          m.cg_tolerance * m.cg_tolerance * std::max(norm_b, 1e-300)};
+}
+
+// One thread's share of the iterations: a fixed range of particle blocks,
+// and for the team's first thread the balls too (as one more block).
+class PcgThread {
+ public:
+  PcgThread(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double drag, const Team& team, std::size_t blocks)
+      : m_(m), b_(b), w_(w), drag_(drag), np_(static_cast<std::size_t>(m.n_particles())),
+        n_cols_(static_cast<std::size_t>(b.rhs.cols())), nc_(b.contacts.size()), blocks_(blocks),
+        b0_(team.begin(blocks)), b1_(team.end(blocks)), first_(team.part() == 0),
+        sv_(w.contact_s.data() + nc_ * static_cast<std::size_t>(team.part())) {}
+
+  bool first() const { return first_; }
+
+  // Pass 1: iteration `it`'s direction p = z + beta p' (formed where it is
+  // read, for the particle and its spring and contact neighbours, so it
+  // needs no pass of its own), q = A p, and p.q per block.
+  void direction_and_product(int it, double beta) {
+    const double* last = (it % 2 == 0 ? w_.p : w_.p_next).data();
+    double* next = (it % 2 == 0 ? w_.p_next : w_.p).data();
+    const double* Z = w_.z.data();
+    const auto direction = [&](std::size_t o, double* d) {
+      d[0] = Z[3 * o] + beta * last[3 * o];
+      d[1] = Z[3 * o + 1] + beta * last[3 * o + 1];
+      d[2] = Z[3 * o + 2] + beta * last[3 * o + 2];
+    };
+    // Every thread forms J_c p for every contact (a few), from z and p'.
+    for (std::size_t c = 0; c < nc_; ++c) sv_[c] = b_.contact_on[c] ? contact_j(b_, c, np_, direction) : 0.0;
+    auto row_pq = [&](std::size_t p, double diag, bool knot) {
+      double* d = next + 3 * p;
+      direction(p, d);
+      double* q = w_.q.data() + 3 * p;
+      if (knot) apply_row(m_, b_, diag, p, d, direction, q);
+      else
+        for (int c = 0; c < 3; ++c) q[c] = diag * d[c];
+      if (nc_ > 0) add_contact_rows(b_, p, sv_, q);
+      if (knot) filter_one(m_, p, q);
+      return d[0] * q[0] + d[1] * q[1] + d[2] * q[2];
+    };
+    for (std::size_t blk = b0_; blk < b1_; ++blk) {
+      double acc = 0.0;
+      for (std::size_t p = blk * kBlock, pe = std::min(np_, p + kBlock); p < pe; ++p)
+        acc += row_pq(p, m_.mass_kg[static_cast<Eigen::Index>(p)] + drag_, true);
+      w_.partial_pq[blk] = acc;
+    }
+    if (first_) {
+      double acc = 0.0;
+      for (std::size_t p = np_; p < n_cols_; ++p) acc += row_pq(p, ball_diag(m_, p - np_, drag_), false);
+      w_.partial_pq[blocks_] = acc;
+    }
+  }
+
+  // Pass 2: dv += alpha p, r -= alpha q, z = S P r, and r.z, r.r per block.
+  void update(int it, double alpha) {
+    const double* next = (it % 2 == 0 ? w_.p_next : w_.p).data();
+    auto row_update = [&](std::size_t p, bool knot, double& acc_rz, double& acc_rr) {
+      double* r = w_.r.data() + 3 * p;
+      const double* q = w_.q.data() + 3 * p;
+      const double* d = next + 3 * p;
+      for (int c = 0; c < 3; ++c) {
+        b_.dv.data()[3 * p + c] += alpha * d[c];
+        r[c] -= alpha * q[c];
+      }
+      double* z = w_.z.data() + 3 * p;
+      apply_block(w_.precond[p], r, z);
+      if (knot) filter_one(m_, p, z);
+      for (int c = 0; c < 3; ++c) {
+        acc_rz += r[c] * z[c];
+        acc_rr += r[c] * r[c];
+      }
+    };
+    for (std::size_t blk = b0_; blk < b1_; ++blk) {
+      double acc_rz = 0.0, acc_rr = 0.0;
+      for (std::size_t p = blk * kBlock, pe = std::min(np_, p + kBlock); p < pe; ++p) row_update(p, true, acc_rz, acc_rr);
+      w_.partial[blk] = {acc_rz, acc_rr};
+    }
+    if (first_) {
+      double acc_rz = 0.0, acc_rr = 0.0;
+      for (std::size_t p = np_; p < n_cols_; ++p) row_update(p, false, acc_rz, acc_rr);
+      w_.partial[blocks_] = {acc_rz, acc_rr};
+    }
+  }
+
+ private:
+  const Model& m_;
+  ImplicitSystem& b_;
+  PcgWorkspace& w_;
+  const double drag_;
+  const std::size_t np_, n_cols_, nc_, blocks_, b0_, b1_;
+  const bool first_;
+  double* const sv_;  // this thread's J_c p per contact
+};
+
+}  // namespace
+
+// Baraff & Witkin's modified PCG with pinned knots filtered out, started
+// from the last solution scaled (warm_start). The iterations run as one
+// team of threads, each owning a fixed range of particle blocks (the first
+// also the balls), in two passes between barriers (PcgThread). Every thread
+// sums the blocks' partial dot products in block order, so all take the
+// same decisions and the result does not depend on the thread count.
+void solve_filtered(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double drag, Profile& prof) {
+  const PcgStart start = warm_start(m, b, w, drag);
+  const auto np = static_cast<std::size_t>(m.n_particles());
   const std::size_t blocks = (np + kBlock - 1) / kBlock;
-  const std::size_t nc = b.contacts.size();
-  w.p.setZero(3, n_all);
-  w.p_next.resize(3, n_all);
+  w.p.setZero(3, b.rhs.cols());
+  w.p_next.resize(3, b.rhs.cols());
   w.partial_pq.assign(blocks + 1, 0.0);
   w.partial.assign(blocks + 1, {0.0, 0.0});
-  w.contact_s.assign(nc * static_cast<std::size_t>(std::max(1, thread_count())), 0.0);
+  w.contact_s.assign(b.contacts.size() * static_cast<std::size_t>(std::max(1, thread_count())), 0.0);
   int iterations = 0;
   parallel_team(np >= 2048, [&](Team& team) {
-    const std::size_t b0 = team.begin(blocks), b1 = team.end(blocks);
-    const bool first = team.part() == 0;
-    double* Q = w.q.data();
-    double* R = w.r.data();
-    double* Z = w.z.data();
-    double* DV = b.dv.data();
-    double* sv = w.contact_s.data() + nc * static_cast<std::size_t>(team.part());
-    double rz = rz0, rr = rr0, beta = 0.0;
+    PcgThread thread(m, b, w, drag, team, blocks);
+    double rz = start.rz, rr = start.rr, beta = 0.0;
     int it = 0;
-    for (; it < m.cg_max_iterations && rr > target; ++it) {
-      // This iteration's direction goes to `next`, from `last` (p').
-      const double* last = (it % 2 == 0 ? w.p : w.p_next).data();
-      double* next = (it % 2 == 0 ? w.p_next : w.p).data();
-      const auto direction = [&](std::size_t o, double* d) {
-        d[0] = Z[3 * o] + beta * last[3 * o];
-        d[1] = Z[3 * o + 1] + beta * last[3 * o + 1];
-        d[2] = Z[3 * o + 2] + beta * last[3 * o + 2];
-      };
-      // Every thread forms J_c p for every contact (a few), from z and p'.
-      for (std::size_t c = 0; c < nc; ++c) sv[c] = b.contact_on[c] ? contact_j(b, c, np, direction) : 0.0;
-      auto row_pq = [&](std::size_t p, double diag, bool knot) {
-        double* d = next + 3 * p;
-        direction(p, d);
-        double* q = Q + 3 * p;
-        if (knot) apply_row(m, b, diag, p, d, direction, q);
-        else
-          for (int c = 0; c < 3; ++c) q[c] = diag * d[c];
-        if (nc > 0) add_contact_rows(b, p, sv, q);
-        if (knot) filter_one(m, p, q);
-        return d[0] * q[0] + d[1] * q[1] + d[2] * q[2];
-      };
-      for (std::size_t blk = b0; blk < b1; ++blk) {
-        double acc = 0.0;
-        for (std::size_t p = blk * kBlock, pe = std::min(np, p + kBlock); p < pe; ++p)
-          acc += row_pq(p, m.mass_kg[static_cast<Eigen::Index>(p)] + drag, true);
-        w.partial_pq[blk] = acc;
-      }
-      if (first) {
-        double acc = 0.0;
-        for (std::size_t p = np; p < n_cols; ++p) acc += row_pq(p, ball_diag(m, p - np, drag), false);
-        w.partial_pq[blocks] = acc;
-      }
+    for (; it < m.cg_max_iterations && rr > start.target; ++it) {
+      thread.direction_and_product(it, beta);
       team.barrier();
       double pq = 0.0;
       for (const double part : w.partial_pq) pq += part;
       if (!(pq > 0.0)) break;
-      const double alpha = rz / pq;
-      auto row_update = [&](std::size_t p, bool knot, double& acc_rz, double& acc_rr) {
-        double* r = R + 3 * p;
-        const double* q = Q + 3 * p;
-        const double* d = next + 3 * p;
-        for (int c = 0; c < 3; ++c) {
-          DV[3 * p + c] += alpha * d[c];
-          r[c] -= alpha * q[c];
-        }
-        double* z = Z + 3 * p;
-        apply_block(w.precond[p], r, z);
-        if (knot) filter_one(m, p, z);
-        for (int c = 0; c < 3; ++c) {
-          acc_rz += r[c] * z[c];
-          acc_rr += r[c] * r[c];
-        }
-      };
-      for (std::size_t blk = b0; blk < b1; ++blk) {
-        double acc_rz = 0.0, acc_rr = 0.0;
-        for (std::size_t p = blk * kBlock, pe = std::min(np, p + kBlock); p < pe; ++p) row_update(p, true, acc_rz, acc_rr);
-        w.partial[blk] = {acc_rz, acc_rr};
-      }
-      if (first) {
-        double acc_rz = 0.0, acc_rr = 0.0;
-        for (std::size_t p = np; p < n_cols; ++p) row_update(p, false, acc_rz, acc_rr);
-        w.partial[blocks] = {acc_rz, acc_rr};
-      }
+      thread.update(it, rz / pq);
       team.barrier();
       double sum_rz = 0.0, sum_rr = 0.0;
       for (const auto& part : w.partial) {
@@ -253,7 +289,7 @@ void solve_filtered(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double d
       rz = sum_rz;
       rr = sum_rr;
     }
-    if (first) iterations = it;
+    if (thread.first()) iterations = it;
   });
   prof.cg_iterations += iterations;
 }

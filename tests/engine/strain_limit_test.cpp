@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "engine/simulation.hpp"
 #include "tests/engine/test_models.hpp"
 
@@ -44,12 +46,29 @@ TEST(StrainLimit, BoundsTheStretch) {
   EXPECT_GT(limited, 1.09);  // it reached the bound, so the test means something
 }
 
-TEST(StrainLimit, AbsentCostsNothing) {
-  const Model m = pulled_spring(false);
-  State s = initial_state(m);
-  Simulation sim(m, s);
-  sim.run_until(s, 0.1);
-  EXPECT_EQ(sim.profile().of(Effect::kStrainLimit), 0);
+// Without the effect the string overshoots as an undamped oscillator does,
+// to 1 + v / sqrt(k/m); with a limit the string never reaches, the run is
+// the same bit for bit as the run without the effect: it touches nothing it
+// does not limit.
+TEST(StrainLimit, AbsentTheStringOvershootsAsTheClosedFormSays) {
+  EXPECT_NEAR(worst_stretch(pulled_spring(false), 1.0), 1.0 + 5.0 / std::sqrt(20.0), 0.01);
+}
+
+TEST(StrainLimit, ALimitNeverReachedChangesNothing) {
+  const Model without = pulled_spring(false);
+  Model with = pulled_spring(true);
+  with.max_stretch = 2.0;  // the overshoot reaches 2.12 rest lengths, short of 3
+  State a = initial_state(without), b = initial_state(with);
+  a.v(0, 1) = b.v(0, 1) = 5.0;
+  Simulation run_a(without, a), run_b(with, b);
+  double worst = 0.0;
+  for (int n = 0; n < 1000; ++n) {
+    run_a.step(a);
+    run_b.step(b);
+    ASSERT_EQ(state_hash(a), state_hash(b)) << "step " << n;
+    worst = std::max(worst, max_string_stretch(with, b));
+  }
+  EXPECT_GT(worst, 2.0);  // far past the 10 % the other tests limit it to
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 // variants and their labels, the commands as shell lines, and how
 // --assemble places folders it is given.
 
-#include "tools/compare/compare.hpp"
+#include "tools/compare/layout.hpp"
+#include "tools/compare/plan.hpp"
+#include "tools/compare/results.hpp"
+#include "tools/compare/tables.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,8 +76,8 @@ TEST(RenderCommand, WritesFramesAndSummaryIntoTheVariantsFolder) {
 Result result(const std::string& dir, std::vector<std::pair<std::string, std::string>> set, std::string label = "") {
   Result r;
   r.dir = dir;
-  r.set = std::move(set);
-  r.given_label = std::move(label);
+  r.settings = std::move(set);
+  r.run.label = std::move(label);
   return r;
 }
 

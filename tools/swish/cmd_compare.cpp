@@ -15,7 +15,12 @@
 #include <utility>
 
 #include "tools/swish/commands.hpp"
-#include "tools/compare/compare.hpp"
+#include "io/frame_files.hpp"
+#include "tools/compare/layout.hpp"
+#include "tools/compare/plan.hpp"
+#include "tools/compare/results.hpp"
+#include "tools/compare/tables.hpp"
+#include "tools/compare/tiling.hpp"
 #include "tools/swish/outputs.hpp"
 #include "io/process.hpp"
 #include "tools/swish/report.hpp"
@@ -31,11 +36,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CompareArgs {
-  std::string scene, out, gif, keep, size = "640x360", gl = "osmesa";
+struct CompareArgs : FrameArgs {
+  std::string scene, out, gif, keep;
   std::vector<std::string> vary, set, assemble;
   double seconds = -1.0;
-  int fps = 30, samples = 4, jobs = 0;
+  int jobs = 0;
   bool plan = false, force = false, quiet = false, no_cost = false;
 };
 
@@ -93,8 +98,8 @@ int assemble_and_report(std::vector<compare::Result> results, const CompareArgs&
   }
   compare::write_tables(results, beside(a.out, ".csv"), beside(a.out, ".md"));
   std::cout << compare::markdown_table(results);
-  std::cout << "video       " << a.out << " (" << rows << " x " << columns << " tiles of " << results[0].width << " x "
-            << results[0].height << ", H.264, " << results[0].fps << " fps)\n";
+  std::cout << "video       " << a.out << " (" << rows << " x " << columns << " tiles of " << results[0].run.width << " x "
+            << results[0].run.height << ", H.264, " << results[0].run.fps << " fps)\n";
   if (!a.gif.empty()) std::cout << "gif         " << a.gif << "\n";
   std::cout << "tables      " << beside(a.out, ".csv") << ", " << beside(a.out, ".md") << "\n";
   return kExitOk;
@@ -172,7 +177,7 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
     }
     double frames = 0;
     for (std::size_t k = 0; k < n; ++k)
-      frames += done[k] ? frames_each : (k < next ? compare::count_frames(plan.dirs[k]) : 0);
+      frames += done[k] ? frames_each : (k < next ? io::count_frame_files(plan.dirs[k]) : 0);
     if (!a.quiet) progress.update(frames);
   }
   progress.finish();
@@ -184,6 +189,109 @@ int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, in
   if (!failure.empty()) throw std::runtime_error(failure);
   for (std::size_t k = 0; k < n; ++k) fs::remove(log_of(k));
   return kExitOk;
+}
+
+// --assemble DIRS: tiles folders --plan's commands wrote.
+int run_assemble(const CompareArgs& a) {
+  if (!a.scene.empty() || !a.vary.empty()) throw SceneError("--assemble takes variant folders, not a SCENE or --vary");
+  std::vector<compare::Result> results;
+  for (const std::string& dir : a.assemble) results.push_back(compare::read_result(dir));
+  make_parent("-o", a.out);
+  make_parent("--gif", a.gif);
+  return assemble_and_report(std::move(results), a);
+}
+
+// The --vary lists, each key once.
+std::vector<compare::Vary> parse_varies(const CompareArgs& a) {
+  std::vector<compare::Vary> varies;
+  for (const std::string& spec : a.vary) varies.push_back(compare::parse_vary(spec));
+  for (std::size_t i = 0; i < varies.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (varies[i].key == varies[j].key) throw SceneError("--vary " + a.vary[i] + ": " + varies[i].key + " varies twice");
+  return varies;
+}
+
+// What every variant's render command shares.
+compare::RenderSpec spec_of(const CompareArgs& a, double seconds) {
+  compare::RenderSpec spec;
+  spec.swish = self_path();
+  spec.scene = fs::absolute(a.scene).string();
+  spec.seconds = seconds;
+  spec.fps = a.fps;
+  spec.samples = a.samples;
+  spec.size = a.size;
+  spec.gl = a.gl;
+  return spec;
+}
+
+// --plan: the commands on stdout, and how to assemble after them.
+int print_plan(const Plan& plan, const CompareArgs& a) {
+  for (const auto& c : plan.commands) std::cout << compare::shell_line(c) << "\n";
+  std::string assemble = "swish compare --assemble";
+  for (const std::string& d : plan.dirs) assemble += " " + compare::shell_line({d});
+  std::cerr << "swish compare: " << plan.commands.size()
+            << " commands, one per variant; run them (e.g. parallel < plan.txt), then:\n  " << assemble << " -o "
+            << compare::shell_line({a.out}) << "\n";
+  return kExitOk;
+}
+
+int run_compare(const CompareArgs& a) {
+  // Everything that can be wrong with the input is found before any work.
+  if (!a.gif.empty() && fs::path(a.gif).extension() != ".gif")
+    throw SceneError("--gif " + a.gif + ": expected a file name ending in .gif");
+  if (io::find_program("ffmpeg").empty() && !a.plan)
+    throw SceneError("swish compare needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+  if (!a.assemble.empty()) return run_assemble(a);
+  if (a.scene.empty()) throw SceneError("compare: a SCENE is needed (or --assemble DIRS...)");
+  if (a.vary.empty()) throw SceneError("compare: give at least one --vary key.path=value1,value2,...");
+  const std::vector<compare::Vary> varies = parse_varies(a);
+  const std::vector<compare::Variant> variants = compare::variants(a.set, varies);
+  const double seconds = check_variants(a, varies, variants);
+  const auto [width, height] = parse_size(a.size);
+  check_frame_memory(width, height, a.samples, "--size " + a.size);
+  if (!a.plan) check_gl_options(*render::make_gl_context(render::parse_gl_backend(a.gl)), width, height, a.samples);
+  if (a.plan && a.keep.empty())
+    throw SceneError("--plan needs --keep-frames DIR: the folder the variants' commands write their frames to");
+
+  const compare::RenderSpec spec = spec_of(a, seconds);
+
+  // The variants' folders: --keep-frames, or a temporary one beside the video.
+  std::string root;
+  struct Cleanup {
+    std::string dir;
+    ~Cleanup() {
+      std::error_code ec;
+      if (!dir.empty()) fs::remove_all(dir, ec);
+    }
+  } cleanup;
+  if (!a.plan) {
+    make_parent("-o", a.out);
+    make_parent("--gif", a.gif);
+  }
+  std::unique_ptr<OutputFolder> keep;
+  if (!a.keep.empty()) {
+    keep = std::make_unique<OutputFolder>("--keep-frames", a.keep, a.force);
+    keep->keep();
+    root = fs::absolute(a.keep).string();
+  } else {
+    const fs::path parent = fs::absolute(a.out).parent_path();
+    std::string t = (parent / ("." + fs::path(a.out).filename().string() + ".frames-XXXXXX")).string();
+    if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + parent.string());
+    root = cleanup.dir = t;
+  }
+  Plan plan;
+  for (const compare::Variant& v : variants) {
+    plan.names.push_back(v.name);
+    plan.dirs.push_back(root + "/" + v.name);
+    plan.commands.push_back(compare::render_command(spec, v, plan.dirs.back()));
+  }
+
+  if (a.plan) return print_plan(plan, a);
+  const int frames_each = frame_count(seconds, a.fps, "--seconds");
+  if (const int code = run_plan(plan, a, root, frames_each); code != kExitOk) return code;
+  std::vector<compare::Result> results;
+  for (const std::string& dir : plan.dirs) results.push_back(compare::read_result(dir));
+  return assemble_and_report(std::move(results), a);
 }
 
 }  // namespace
@@ -203,12 +311,8 @@ Runner add_compare(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("-o,--output", a->out, "The video (H.264 .mp4); the tables go beside it as .csv and .md")
       ->required();
-  cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
-      ->check(finite_number(0.0, 1e9));
-  cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
-  cmd->add_option("--size", a->size, "Each tile's size WIDTHxHEIGHT")->default_val("640x360");
-  cmd->add_option("--samples", a->samples, "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")->check(CLI::Range(1, 16))->default_val(4);
-  cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
+  add_seconds_arg(*cmd, a->seconds);
+  add_frame_args(*cmd, *a, "640x360", "Each tile's size WIDTHxHEIGHT", WithSamples::kYes);
   cmd->add_option("--jobs", a->jobs, "Variants rendered at once (default: one per core)")->check(CLI::PositiveNumber);
   cmd->add_option("--gif", a->gif, "Also write the comparison as a GIF (palettegen/paletteuse)");
   cmd->add_option("--keep-frames", a->keep, "Keep each variant's frames and summary.json in a folder of this one");
@@ -227,91 +331,7 @@ Runner add_compare(CLI::App& app) {
   cmd->footer(
       "A variant the stability monitor stops keeps its last good frame, marked UNSTABLE; the others play on, and "
       "swish compare still exits 0.");
-  return [a]() -> int {
-    // Everything that can be wrong with the input is found before any work.
-    if (!a->gif.empty() && fs::path(a->gif).extension() != ".gif")
-      throw SceneError("--gif " + a->gif + ": expected a file name ending in .gif");
-    if (io::find_program("ffmpeg").empty() && !a->plan)
-      throw SceneError("swish compare needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
-    if (!a->assemble.empty()) {
-      if (!a->scene.empty() || !a->vary.empty())
-        throw SceneError("--assemble takes variant folders, not a SCENE or --vary");
-      std::vector<compare::Result> results;
-      for (const std::string& dir : a->assemble) results.push_back(compare::read_result(dir));
-      make_parent("-o", a->out);
-      make_parent("--gif", a->gif);
-      return assemble_and_report(std::move(results), *a);
-    }
-    if (a->scene.empty()) throw SceneError("compare: a SCENE is needed (or --assemble DIRS...)");
-    if (a->vary.empty()) throw SceneError("compare: give at least one --vary key.path=value1,value2,...");
-    std::vector<compare::Vary> varies;
-    for (const std::string& spec : a->vary) varies.push_back(compare::parse_vary(spec));
-    for (std::size_t i = 0; i < varies.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
-        if (varies[i].key == varies[j].key) throw SceneError("--vary " + a->vary[i] + ": " + varies[i].key + " varies twice");
-    const std::vector<compare::Variant> variants = compare::variants(a->set, varies);
-    const double seconds = check_variants(*a, varies, variants);
-    const auto [width, height] = parse_size(a->size);
-    check_frame_memory(width, height, a->samples, "--size " + a->size);
-    if (!a->plan) check_gl_options(*render::make_gl_context(render::parse_gl_backend(a->gl)), width, height, a->samples);
-    if (a->plan && a->keep.empty())
-      throw SceneError("--plan needs --keep-frames DIR: the folder the variants' commands write their frames to");
-
-    compare::RenderSpec spec;
-    spec.swish = self_path();
-    spec.scene = fs::absolute(a->scene).string();
-    spec.seconds = seconds;
-    spec.fps = a->fps;
-    spec.samples = a->samples;
-    spec.size = a->size;
-    spec.gl = a->gl;
-
-    // The variants' folders: --keep-frames, or a temporary one beside the video.
-    std::string root;
-    struct Cleanup {
-      std::string dir;
-      ~Cleanup() {
-        std::error_code ec;
-        if (!dir.empty()) fs::remove_all(dir, ec);
-      }
-    } cleanup;
-    if (!a->plan) {
-      make_parent("-o", a->out);
-      make_parent("--gif", a->gif);
-    }
-    std::unique_ptr<OutputFolder> keep;
-    if (!a->keep.empty()) {
-      keep = std::make_unique<OutputFolder>("--keep-frames", a->keep, a->force);
-      keep->keep();
-      root = fs::absolute(a->keep).string();
-    } else {
-      const fs::path parent = fs::absolute(a->out).parent_path();
-      std::string t = (parent / ("." + fs::path(a->out).filename().string() + ".frames-XXXXXX")).string();
-      if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + parent.string());
-      root = cleanup.dir = t;
-    }
-    Plan plan;
-    for (const compare::Variant& v : variants) {
-      plan.names.push_back(v.name);
-      plan.dirs.push_back(root + "/" + v.name);
-      plan.commands.push_back(compare::render_command(spec, v, plan.dirs.back()));
-    }
-
-    if (a->plan) {
-      for (const auto& c : plan.commands) std::cout << compare::shell_line(c) << "\n";
-      std::string assemble = "swish compare --assemble";
-      for (const std::string& d : plan.dirs) assemble += " " + compare::shell_line({d});
-      std::cerr << "swish compare: " << plan.commands.size()
-                << " commands, one per variant; run them (e.g. parallel < plan.txt), then:\n  " << assemble << " -o "
-                << compare::shell_line({a->out}) << "\n";
-      return kExitOk;
-    }
-    const int frames_each = static_cast<int>(std::floor(seconds * a->fps + 1e-9)) + 1;
-    if (const int code = run_plan(plan, *a, root, frames_each); code != kExitOk) return code;
-    std::vector<compare::Result> results;
-    for (const std::string& dir : plan.dirs) results.push_back(compare::read_result(dir));
-    return assemble_and_report(std::move(results), *a);
-  };
+  return [a] { return run_compare(*a); };
 }
 
 }  // namespace swish::cli

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "tools/swish/commands.hpp"
 #include "tools/frame_loop/frame_loop.hpp"
+#include "tools/frame_loop/render_summary.hpp"
 #include "io/frame_writer.hpp"
 #include "engine/limits.hpp"
 #include "tools/swish/progress.hpp"
@@ -25,10 +26,9 @@ namespace swish::cli {
 
 namespace {
 
-struct RenderArgs : SceneArgs {
-  std::string out, size = "1280x720", frames, video, gl = "osmesa", summary, label;
+struct RenderArgs : SceneArgs, FrameArgs {
+  std::string out, frames, video, summary, label;
   double seconds = -1.0;
-  int fps = 30, samples = 4;
   bool force = false, quiet = false;
 };
 
@@ -57,38 +57,126 @@ std::string frames_text(int first, int written) {
          std::to_string(first + written - 1) + ")";
 }
 
-// The run in a few numbers, for scripts and comparison videos: what was
-// rendered, how far the simulation got, what it cost (all of it, and the
-// simulation alone per simulated second), and how it ended.
-struct Summary {
-  std::string status = "ok";  // ok | unstable | interrupted
-  int first = 0, expected = 0, written = 0, width = 0, height = 0;
-  double wall_s = 0.0;
-  frames::RunStats stats;
-  std::string message;  // the stability monitor's, when unstable
+// Everything a run needs, found before any work and before anything is
+// written: what can be wrong with the input is reported first.
+struct RenderInputs {
+  Scene scene;
+  int width = 0, height = 0, first = 0, last = 0;
+  std::unique_ptr<render::GlContext> ctx;
+  render::RenderAssets assets;
 };
 
-void write_summary(const RenderArgs& a, const Summary& r) {
-  if (a.summary.empty()) return;
-  nlohmann::ordered_json j;
-  j["scene"] = a.scene;
-  j["set"] = a.set;
-  j["label"] = a.label;
-  j["status"] = r.status;
-  j["fps"] = a.fps;
-  j["width"] = r.width;
-  j["height"] = r.height;
-  j["first_frame"] = r.first;
-  j["frames_expected"] = r.expected;
-  j["frames_written"] = r.written;
-  j["steps"] = r.stats.steps;
-  j["simulated_s"] = r.stats.t_s;
-  j["wall_s"] = r.wall_s;
-  j["simulation_wall_s"] = r.stats.simulation_wall_s;
-  j["simulation_ms_per_simulated_s"] = r.stats.t_s > 0.0 ? 1000.0 * r.stats.simulation_wall_s / r.stats.t_s : 0.0;
-  j["final_energy_j"] = r.stats.energy_j;
-  j["message"] = r.message;
-  io::write_text_whole(a.summary, j.dump(2) + "\n");
+RenderInputs check_inputs(const RenderArgs& a) {
+  RenderInputs in;
+  in.scene = load_scene(a.scene, a.set);
+  const Scene& scene = in.scene;
+  std::tie(in.width, in.height) = parse_size(a.size);
+  const int width = in.width, height = in.height;
+  const double seconds = a.seconds >= 0 ? a.seconds : scene.duration_s;
+  const std::string seconds_option = a.seconds >= 0 ? "--seconds " + num(a.seconds) : "";
+  check_run_size(scene, seconds, seconds_option);
+  const int total = frame_count(seconds, a.fps, a.seconds >= 0 ? seconds_option : "simulation.duration_s");
+  std::tie(in.first, in.last) = parse_frames(a.frames, total);
+  if (!a.video.empty() && io::find_ffmpeg().empty())
+    throw SceneError("--video " + a.video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+  check_frame_memory(width, height, a.samples, "--size " + a.size);
+  in.ctx = render::make_gl_context(render::parse_gl_backend(a.gl));
+  const GlLimitsSeen gl = check_gl_options(*in.ctx, width, height, a.samples);
+  in.assets = render::load_scene_assets(scene, gl.max_texture);
+  return in;
+}
+
+// The summary's fields the run knows before it starts.
+frames::RenderSummary summary_of(const RenderArgs& a, const RenderInputs& in) {
+  frames::RenderSummary summary;
+  summary.scene = a.scene;
+  summary.set = a.set;
+  summary.label = a.label;
+  summary.fps = a.fps;
+  summary.width = in.width;
+  summary.height = in.height;
+  summary.first_frame = in.first;
+  summary.frames_expected = in.last - in.first + 1;
+  return summary;
+}
+
+// After the frames: the video, when asked for.
+int encode_if_asked(const RenderArgs& a, int first, int written) {
+  if (a.video.empty()) return kExitOk;
+  try {
+    io::encode_video(a.out, first, written, a.fps, a.video, [] { return stop_requested() != 0; });
+  } catch (const io::Stopped&) {
+    std::cerr << "swish render: " << caught_what() << " while encoding; no video written (the frames are in " << a.out
+              << ")\n";
+    return 128 + caught_signal();
+  }
+  std::cout << "video       " << a.video << " (H.264, " << a.fps << " fps)\n";
+  return kExitOk;
+}
+
+int run_render(const RenderArgs& a) {
+  a.apply();
+  RenderInputs in = check_inputs(a);
+  const Scene& scene = in.scene;
+  const int width = in.width, height = in.height, first = in.first, last = in.last;
+  OutputFolder folder("-o", a.out, a.force);
+  // After the folder, which they may be in (swish compare puts the summary there).
+  if (!a.video.empty()) check_output_file("--video", a.video, {".mp4"});
+  if (!a.summary.empty()) check_output_file("--summary", a.summary);
+  folder.clear_earlier_run({a.summary});
+
+  render::Renderer renderer(*in.ctx, in.assets, {width, height, a.samples, 2048});
+  io::FrameWriter writer(a.out, 2, 4);
+  Progress progress("render", last - first + 1, "frames");
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<int> frames;
+  for (int k = first; k <= last; ++k) frames.push_back(k);
+  int rendered = 0;
+  frames::RenderSummary summary = summary_of(a, in);
+  frames::RunStats stats;
+  // Ends the run: every queued frame on disk, the summary written.
+  auto conclude = [&](const std::string& status, const std::string& message) {
+    progress.finish();
+    writer.finish();
+    summary.status = status;
+    summary.message = message;
+    summary.frames_written = writer.written();
+    summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.steps = stats.steps;
+    summary.simulated_s = stats.t_s;
+    summary.simulation_wall_s = stats.simulation_wall_s;
+    summary.final_energy_j = stats.energy_j;
+    if (summary.frames_written > 0) folder.keep();
+    if (!a.summary.empty()) frames::write_render_summary(a.summary, summary);
+  };
+  try {
+    frames::render_frames(
+        scene, renderer, a.fps, frames,
+        [&](int k, io::Image img) {
+          writer.submit(k, std::move(img));
+          ++rendered;
+          if (!a.quiet) progress.update(rendered);
+        },
+        [&] { return caught_signal() == 0; }, &stats);
+  } catch (const InstabilityError& e) {
+    conclude("unstable", e.what());
+    std::cerr << "swish render: wrote " << frames_text(first, writer.written()) << " up to the last good state\n";
+    throw;
+  } catch (const StopRequested&) {
+  }
+  if (caught_signal() != 0) {
+    conclude("interrupted", "");
+    std::cerr << "swish render: " << caught_what() << "; wrote " << frames_text(first, writer.written()) << " in "
+              << a.out << "\n";
+    return 128 + caught_signal();
+  }
+  conclude("ok", "");
+  const double wall = summary.wall_s;
+  std::cout << "frames      " << writer.written() << " (" << first << " to " << last << ") of " << width << " x "
+            << height << " in " << a.out << "\n";
+  std::cout << "wall        " << wall << " s (" << (wall > 0 ? rendered / wall : 0.0) << " frames/s)\n";
+  std::cout << "gl          " << renderer.gl_renderer() << ", " << renderer.gl_version() << "\n";
+  return encode_if_asked(a, first, writer.written());
 }
 
 }  // namespace
@@ -98,14 +186,10 @@ Runner add_render(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render PNG frames of a scene headless (OpenGL under OSMesa), optionally a video");
   add_scene_args(*cmd, *a);
   cmd->add_option("-o,--output", a->out, "Folder for frame_00000.png, ...")->required();
-  cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
-      ->check(finite_number(0.0, 1e9));
-  cmd->add_option("--fps", a->fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
-  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and within the memory budget")->default_val("1280x720");
+  add_seconds_arg(*cmd, a->seconds);
+  add_frame_args(*cmd, *a, "1280x720", "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and within the memory budget", WithSamples::kYes);
   cmd->add_option("--frames", a->frames, "Render only frames FIRST:LAST (inclusive; the simulation still runs from 0)");
   cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
-  cmd->add_option("--gl", a->gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
-  cmd->add_option("--samples", a->samples, "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")->check(CLI::Range(1, 16))->default_val(4);
   cmd->add_option("--label", a->label, "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
   cmd->add_option("--summary", a->summary,
                   "Write a JSON summary of the run to this file: frames written, steps, simulated and wall time, "
@@ -114,93 +198,7 @@ Runner add_render(CLI::App& app) {
                 "Replace the earlier run in a folder that is not empty (its frames are removed once every input is "
                 "checked, so the folder holds this run alone)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
-  return [a]() {
-    a->apply();
-    // Everything that can be wrong with the input is found before any work
-    // and before anything is written.
-    const Scene scene = load_scene(a->scene, a->set);
-    const auto [width, height] = parse_size(a->size);
-    const double seconds = a->seconds >= 0 ? a->seconds : scene.duration_s;
-    const std::string seconds_option = a->seconds >= 0 ? "--seconds " + num(a->seconds) : "";
-    check_run_size(scene, seconds, seconds_option);
-    const int total = frame_count(seconds, a->fps, a->seconds >= 0 ? seconds_option : "simulation.duration_s");
-    const auto [first, last] = parse_frames(a->frames, total);
-    if (!a->video.empty()) {
-      if (io::find_ffmpeg().empty())
-        throw SceneError("--video " + a->video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
-    }
-    check_frame_memory(width, height, a->samples, "--size " + a->size);
-    auto ctx = render::make_gl_context(render::parse_gl_backend(a->gl));
-    const GlLimitsSeen gl = check_gl_options(*ctx, width, height, a->samples);
-    render::RenderAssets assets = render::load_scene_assets(scene, gl.max_texture);
-    OutputFolder folder("-o", a->out, a->force);
-    // After the folder, which they may be in (swish compare puts the summary there).
-    if (!a->video.empty()) check_output_file("--video", a->video, {".mp4"});
-    if (!a->summary.empty()) check_output_file("--summary", a->summary);
-    folder.clear_earlier_run({a->summary});
-
-    render::Renderer renderer(*ctx, assets, {width, height, a->samples, 2048});
-    io::FrameWriter writer(a->out, 2, 4);
-    Progress progress("render", last - first + 1, "frames");
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<int> frames;
-    for (int k = first; k <= last; ++k) frames.push_back(k);
-    int rendered = 0;
-    Summary summary;
-    summary.first = first;
-    summary.expected = last - first + 1;
-    summary.width = width;
-    summary.height = height;
-    // Ends the run: every queued frame on disk, the summary written.
-    auto conclude = [&](const std::string& status, const std::string& message) {
-      progress.finish();
-      writer.finish();
-      summary.status = status;
-      summary.message = message;
-      summary.written = writer.written();
-      summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (summary.written > 0) folder.keep();
-      write_summary(*a, summary);
-    };
-    try {
-      frames::render_frames(
-          scene, renderer, a->fps, frames,
-          [&](int k, io::Image img) {
-            writer.submit(k, std::move(img));
-            ++rendered;
-            if (!a->quiet) progress.update(rendered);
-          },
-          [&] { return caught_signal() == 0; }, &summary.stats);
-    } catch (const InstabilityError& e) {
-      conclude("unstable", e.what());
-      std::cerr << "swish render: wrote " << frames_text(first, writer.written()) << " up to the last good state\n";
-      throw;
-    } catch (const StopRequested&) {
-    }
-    if (caught_signal() != 0) {
-      conclude("interrupted", "");
-      std::cerr << "swish render: " << caught_what() << "; wrote " << frames_text(first, writer.written()) << " in "
-                << a->out << "\n";
-      return 128 + caught_signal();
-    }
-    conclude("ok", "");
-    const double wall = summary.wall_s;
-    std::cout << "frames      " << writer.written() << " (" << first << " to " << last << ") of " << width << " x "
-              << height << " in " << a->out << "\n";
-    std::cout << "wall        " << wall << " s (" << (wall > 0 ? rendered / wall : 0.0) << " frames/s)\n";
-    std::cout << "gl          " << renderer.gl_renderer() << ", " << renderer.gl_version() << "\n";
-    if (!a->video.empty()) {
-      try {
-        io::encode_video(a->out, first, writer.written(), a->fps, a->video, [] { return stop_requested() != 0; });
-      } catch (const io::Stopped&) {
-        std::cerr << "swish render: " << caught_what() << " while encoding; no video written (the frames are in "
-                  << a->out << ")\n";
-        return 128 + caught_signal();
-      }
-      std::cout << "video       " << a->video << " (H.264, " << a->fps << " fps)\n";
-    }
-    return kExitOk;
-  };
+  return [a] { return run_render(*a); };
 }
 
 }  // namespace swish::cli

@@ -30,6 +30,20 @@ struct SceneArgs {
 };
 void add_scene_args(CLI::App& cmd, SceneArgs& args);
 
+// The frame options render, snapshot and compare share: one text, one
+// check and one default each. The default size differs by command (a frame
+// to publish, a snapshot, a tile), and so does the size's help text.
+struct FrameArgs {
+  std::string size, gl = "osmesa";
+  int fps = 30, samples = 4;
+};
+enum class WithSamples { kNo, kYes };
+void add_frame_args(CLI::App& cmd, FrameArgs& args, const std::string& default_size, const std::string& size_help,
+                    WithSamples samples);
+
+// --seconds, as render and compare take it (-1: the scene's duration).
+void add_seconds_arg(CLI::App& cmd, double& seconds);
+
 // Registers a subcommand; `run` is called when it is chosen and gives the exit code.
 using Runner = std::function<int()>;
 Runner add_check(CLI::App& app);

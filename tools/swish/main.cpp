@@ -34,6 +34,23 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args) {
       ->type_name("SIZE");
 }
 
+void add_frame_args(CLI::App& cmd, FrameArgs& args, const std::string& default_size, const std::string& size_help,
+                    WithSamples samples) {
+  args.size = default_size;
+  cmd.add_option("--fps", args.fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
+  cmd.add_option("--size", args.size, size_help)->default_val(default_size);
+  if (samples == WithSamples::kYes)
+    cmd.add_option("--samples", args.samples, "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")
+        ->check(CLI::Range(1, 16))
+        ->default_val(4);
+  cmd.add_option("--gl", args.gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
+}
+
+void add_seconds_arg(CLI::App& cmd, double& seconds) {
+  cmd.add_option("--seconds", seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
+      ->check(finite_number(0.0, 1e9));
+}
+
 static std::uint64_t parse_memory_size(const std::string& what, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);

@@ -1,5 +1,6 @@
-// Implicit Euler halves a step that would move the net too far for the
-// springs' linearisation (issue 12): a halved step is exactly two half
+// Implicit Euler against its own closed form on a linear spring, and its
+// halving of a step that would move the net too far for the springs'
+// linearisation (issue 12): a halved step is exactly two half
 // steps, it keeps the energy from growing where the once-linearised step
 // gains it, it holds a ball on knots fifty times lighter at any step, and
 // ordinary scenes rarely or never halve.
@@ -21,6 +22,35 @@
 
 namespace swish {
 namespace {
+
+// A knot on a damped spring, moving along it: the spring is linear there,
+// so one linearised solve is the implicit Euler step exactly, the
+// recurrence v' = (v - h k/m x) / (1 + h c/m + h^2 k/m), x' = x + h v'.
+// The run follows it to 1e-8 of the amplitude over 200 steps (the CG's
+// tolerance, accumulated), and lands far from the exact solution (which it
+// damps more): it is the method's own answer.
+TEST(ImplicitEuler, FollowsItsRecurrenceOnALinearSpring) {
+  const double mass = 0.5, k = 400.0, c = 2.0, rest = 1.0, x0 = 0.05, h = 0.01;
+  Model m = test::one_spring(mass, k, c, rest, x0);
+  m.integrator = Integrator::kImplicitEuler;
+  m.dt_s = h;
+  m.cg_tolerance = 1e-12;
+  m.monitor.enabled = false;
+  State s = initial_state(m);
+  Simulation sim(m, s);
+  double x = x0, v = 0.0, worst = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    sim.step(s);
+    v = (v - h * k / mass * x) / (1.0 + h * c / mass + h * h * k / mass);
+    x += h * v;
+    worst = std::max(worst, std::abs(s.x(0, 1) - rest - x));
+    ASSERT_NEAR(s.x(1, 1), 0.0, 1e-15);
+  }
+  EXPECT_LT(worst, 1e-8 * x0);
+  // After 2 s the exact amplitude is still x0 e^(-c t / 2m) = 0.02 x0; the
+  // method damps by (1 + h^2 k/m)^(-1/2) a step on top.
+  EXPECT_LT(std::sqrt(x * x + v * v * mass / k), 1e-3 * x0);
+}
 
 // A 1 kg knot on a 0.1 m spring to a pinned anchor, flung across the spring
 // at 10 m/s: at dt 10 ms one step moves it a whole rest length sideways,

@@ -1,0 +1,16 @@
+#pragma once
+// The comparison's tables: one row per variant with its outcome and cost,
+// as CSV (for scripts) and Markdown (printed, and beside the video).
+
+#include <string>
+#include <vector>
+
+#include "tools/compare/results.hpp"
+
+namespace swish::cli::compare {
+
+// The summary tables: CSV and Markdown, each written whole.
+void write_tables(const std::vector<Result>& results, const std::string& csv, const std::string& md);
+std::string markdown_table(const std::vector<Result>& results);
+
+}  // namespace swish::cli::compare

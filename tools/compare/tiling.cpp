@@ -1,0 +1,183 @@
+#include "tools/compare/tiling.hpp"
+
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/limits.hpp"
+#include "io/ffmpeg.hpp"
+#include "io/frame_files.hpp"
+#include "io/process.hpp"
+#include "scene/scene_error.hpp"
+#include "tools/compare/labels.hpp"
+
+namespace swish::cli::compare {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The font for the labels (fonts-dejavu-core); ffmpeg's fontconfig default otherwise.
+std::string font_option() {
+  for (const char* f : {"/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf",
+                        "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"})
+    if (fs::exists(f)) return std::string("fontfile='") + f + "':";
+  return "";
+}
+
+// A temporary folder, removed with its contents when it goes out of scope.
+struct TempDir {
+  std::string path;
+  // Its path goes into ffmpeg's filter script unquoted-safe: a $TMPDIR with
+  // characters the filter syntax uses falls back to /tmp.
+  TempDir() {
+    std::string base = fs::temp_directory_path().string();
+    if (base.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-") != std::string::npos)
+      base = "/tmp";
+    std::string t = base + "/swish-compare-XXXXXX";
+    if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + base);
+    path = t;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+// Runs ffmpeg with `args`, reporting "frame=N" from its -progress file.
+// Throws with ffmpeg's complaint on failure, io::Stopped on Ctrl-C.
+void run_ffmpeg(const std::vector<std::string>& args, const std::string& work, const std::string& what,
+                const std::function<void(int)>& frames_done) {
+  io::FfmpegJob job;
+  job.args = args;
+  job.progress_file = work + "/progress.txt";
+  job.frames_done = frames_done;
+  job.stop = [] { return swish::stop_requested() != 0; };
+  io::run_ffmpeg(job, "swish compare", what);
+}
+
+}  // namespace
+
+void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out,
+              const std::string& gif, bool cost, const std::function<void(int, int)>& progress) {
+  if (results.empty()) throw SceneError("--assemble: no variant folders given");
+  const Result& a = results[0];
+  int total = 1;
+  for (const Result& r : results) {
+    if (r.run.fps != a.run.fps || r.run.width != a.run.width || r.run.height != a.run.height || r.run.first_frame != a.run.first_frame)
+      throw SceneError(r.dir + ": rendered at " + std::to_string(r.run.width) + "x" + std::to_string(r.run.height) + ", " +
+                       std::to_string(r.run.fps) + " fps from frame " + std::to_string(r.run.first_frame) + ", unlike " + a.dir +
+                       " (" + std::to_string(a.run.width) + "x" + std::to_string(a.run.height) + ", " +
+                       std::to_string(a.run.fps) + " fps from frame " + std::to_string(a.run.first_frame) + ")");
+    total = std::max({total, r.run.frames_expected, r.run.frames_written});
+  }
+  const int w = a.run.width, h = a.run.height;
+  const int size = std::max(9, static_cast<int>(std::lround(h / 18.0))), margin = std::max(3, size / 3);
+  const std::string font = font_option();
+  TempDir work;
+  auto text_file = [&](const std::string& name, const std::string& text) {
+    const std::string path = work.path + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+  };
+  // A font size no larger than `px` at which `text` fits the tile's width
+  // (DejaVu Sans Bold averages about 0.62 em a character).
+  auto fit = [&](const std::string& text, int px) {
+    return std::max(6, std::min(px, static_cast<int>(0.92 * w / (0.62 * static_cast<double>(std::max<std::size_t>(1, text.size()))))));
+  };
+  auto label = [&](const std::string& file, int px, const std::string& color, const std::string& where,
+                   const std::string& extra) {
+    return "drawtext=" + font + "textfile='" + file + "':expansion=none:fontsize=" + std::to_string(px) +
+           ":fontcolor=" + color + ":box=1:boxcolor=black@0.6:boxborderw=" + std::to_string(std::max(2, px / 4)) +
+           ":" + where + extra;
+  };
+
+  std::vector<std::string> args;
+  std::string graph;
+  std::vector<const Result*> at(static_cast<std::size_t>(rows * columns), nullptr);
+  for (const Result& r : results) at[static_cast<std::size_t>(r.row * columns + r.column)] = &r;
+  int inputs = 0;
+  const std::string blank = "color=c=0x262626:s=" + std::to_string(w) + "x" + std::to_string(h) + ":r=" +
+                            std::to_string(a.run.fps) + ",trim=end_frame=" + std::to_string(total);
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const Result* r = at[k];
+    std::string chain;
+    if (r && r->run.frames_written > 0) {
+      std::string pattern = r->dir;
+      std::size_t p = 0;
+      while ((p = pattern.find('%', p)) != std::string::npos) pattern.insert(p, "%"), p += 2;
+      args.insert(args.end(), {"-framerate", std::to_string(r->run.fps), "-start_number", std::to_string(r->run.first_frame), "-i",
+                               pattern + "/" + io::kFrameFilePattern});
+      chain = "[" + std::to_string(inputs++) + ":v]trim=end_frame=" + std::to_string(r->run.frames_written) +
+              ",setpts=PTS-STARTPTS";
+      if (total > r->run.frames_written) chain += ",tpad=stop_mode=clone:stop=" + std::to_string(total - r->run.frames_written);
+    } else {
+      chain = blank;
+    }
+    // A thin dark line along the tile's right and bottom edges parts it from its neighbours.
+    if (columns > 1 || rows > 1) chain += ",drawbox=x=iw-1:y=0:w=1:h=ih:color=0x181818:t=fill,drawbox=x=0:y=ih-1:w=iw:h=1:color=0x181818:t=fill";
+    if (r) {
+      const std::string n = std::to_string(k);
+      chain += "," + label(text_file("label" + n, r->label), fit(r->label, size), "white", "x=" + std::to_string(margin) +
+                           ":y=" + std::to_string(margin), "");
+      if (cost)
+        // A run stopped in its first steps has no cost worth a figure: its
+        // wall time is the start-up's.
+        chain += "," + label(text_file("cost" + n, r->run.status == "ok" ? cost_text(r->run.simulation_ms_per_simulated_s())
+                                                   : "stopped after " + std::to_string(r->run.steps) + " steps"),
+                             size * 4 / 5, "0xd8d8d8",
+                           "x=" + std::to_string(margin) + ":y=" + std::to_string(margin + size * 3 / 2), "");
+      if (r->run.status != "ok") {
+        const std::string mark = (r->run.status == "unstable" ? "UNSTABLE at t = " : "STOPPED at t = ") +
+                                 fixed(r->run.simulated_s, 3) + " s";
+        chain += "," + label(text_file("mark" + n, mark), fit(mark, size * 3 / 2), "0xff5040", "x=(w-text_w)/2:y=(h-text_h)/2",
+                             ":enable='gte(n," + std::to_string(r->run.frames_written) + ")'");
+      }
+    }
+    graph += chain + "[t" + std::to_string(k) + "];\n";
+  }
+  if (at.size() == 1) {
+    graph += "[t0]null";
+  } else {
+    for (std::size_t k = 0; k < at.size(); ++k) graph += "[t" + std::to_string(k) + "]";
+    graph += "xstack=inputs=" + std::to_string(at.size()) + ":layout=";
+    for (std::size_t k = 0; k < at.size(); ++k)
+      graph += (k ? "|" : "") + std::to_string(static_cast<int>(k) % columns * w) + "_" +
+               std::to_string(static_cast<int>(k) / columns * h);
+  }
+  graph += ",pad=ceil(iw/2)*2:ceil(ih/2)*2,format=yuv420p[out]\n";
+  const std::string script = text_file("graph.txt", graph);
+
+  const std::string ext = fs::path(out).extension().string();
+  const std::string tmp = out + ".part" + (ext.empty() ? ".mp4" : ext);
+  args.insert(args.end(), {"-filter_complex_script", script, "-map", "[out]", "-frames:v", std::to_string(total),
+                           "-c:v", "libx264", "-pix_fmt", "yuv420p", "-r", std::to_string(a.run.fps), "-threads", "2", tmp});
+  try {
+    run_ffmpeg(args, work.path, out, [&](int done) {
+      if (progress) progress(done, total);
+    });
+    if (!gif.empty()) {
+      const std::string gif_tmp = gif + ".part.gif";
+      try {
+        run_ffmpeg({"-i", tmp, "-filter_complex",
+                    "[0:v]split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3",
+                    "-f", "gif", gif_tmp},
+                   work.path, gif, {});
+      } catch (...) {
+        fs::remove(gif_tmp);
+        throw;
+      }
+      fs::rename(gif_tmp, gif);
+    }
+  } catch (...) {
+    fs::remove(tmp);
+    throw;
+  }
+  fs::rename(tmp, out);
+  if (progress) progress(total, total);
+}
+
+}  // namespace swish::cli::compare
