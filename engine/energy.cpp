@@ -26,9 +26,7 @@ Energy energy(const Model& m, const State& s) {
   return e;
 }
 
-double spring_energy(const Model& m, const State& s) {
-  return m.has(Effect::kSprings) ? elastic_energy(m, s) : 0.0;
-}
+double spring_energy(const Model& m, const State& s) { return m.has(Effect::kSprings) ? elastic_energy(m, s) : 0.0; }
 
 bool has_power_in(const Model& m) {
   for (const auto& effect : m.forces)

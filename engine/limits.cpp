@@ -1,12 +1,12 @@
 #include "engine/limits.hpp"
 
-#include "engine/integrators/integrators.hpp"
-
 #include <unistd.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+
+#include "engine/integrators/integrators.hpp"
 
 namespace swish {
 
@@ -71,8 +71,8 @@ double run_work(const Model& m, double seconds) {
 
 std::string describe_run(const Model& m, double seconds) {
   char s[160];
-  std::snprintf(s, sizeof s, "%.3g steps of dt %g s over %g s, on %.3g knots, springs, cells and balls", std::ceil(seconds / m.dt_s),
-                m.dt_s, seconds, elements(m));
+  std::snprintf(s, sizeof s, "%.3g steps of dt %g s over %g s, on %.3g knots, springs, cells and balls",
+                std::ceil(seconds / m.dt_s), m.dt_s, seconds, elements(m));
   return s;
 }
 

@@ -6,54 +6,84 @@ namespace swish {
 
 const char* spring_kind_name(SpringKind kind) {
   switch (kind) {
-    case SpringKind::kStructural: return "structural";
-    case SpringKind::kShear: return "shear";
-    case SpringKind::kBending: return "bending";
+    case SpringKind::kStructural:
+      return "structural";
+    case SpringKind::kShear:
+      return "shear";
+    case SpringKind::kBending:
+      return "bending";
   }
   return "?";
 }
 
 const char* effect_name(Effect e) {
   switch (e) {
-    case Effect::kGravity: return "gravity";
-    case Effect::kSprings: return "springs";
-    case Effect::kDampers: return "dampers";
-    case Effect::kAirDrag: return "air_drag";
-    case Effect::kWind: return "wind";
-    case Effect::kMagnus: return "magnus";
-    case Effect::kCellWind: return "cell_wind";
-    case Effect::kNetGround: return "net_ground";
-    case Effect::kBallGround: return "ball_ground";
-    case Effect::kBallBall: return "ball_ball";
-    case Effect::kBallNet: return "ball_net";
-    case Effect::kBallFrame: return "ball_frame";
-    case Effect::kBallSpin: return "ball_spin";
-    case Effect::kStrainLimit: return "strain_limit";
-    case Effect::kCount: break;
+    case Effect::kGravity:
+      return "gravity";
+    case Effect::kSprings:
+      return "springs";
+    case Effect::kDampers:
+      return "dampers";
+    case Effect::kAirDrag:
+      return "air_drag";
+    case Effect::kWind:
+      return "wind";
+    case Effect::kMagnus:
+      return "magnus";
+    case Effect::kCellWind:
+      return "cell_wind";
+    case Effect::kNetGround:
+      return "net_ground";
+    case Effect::kBallGround:
+      return "ball_ground";
+    case Effect::kBallBall:
+      return "ball_ball";
+    case Effect::kBallNet:
+      return "ball_net";
+    case Effect::kBallFrame:
+      return "ball_frame";
+    case Effect::kBallSpin:
+      return "ball_spin";
+    case Effect::kStrainLimit:
+      return "strain_limit";
+    case Effect::kCount:
+      break;
   }
   return "?";
 }
 
 const char* integrator_name(Integrator i) {
   switch (i) {
-    case Integrator::kExplicitEuler: return "explicit_euler";
-    case Integrator::kSymplecticEuler: return "symplectic_euler";
-    case Integrator::kMidpoint: return "midpoint";
-    case Integrator::kRK4: return "rk4";
-    case Integrator::kImplicitEuler: return "implicit_euler";
-    case Integrator::kCount: break;
+    case Integrator::kExplicitEuler:
+      return "explicit_euler";
+    case Integrator::kSymplecticEuler:
+      return "symplectic_euler";
+    case Integrator::kMidpoint:
+      return "midpoint";
+    case Integrator::kRK4:
+      return "rk4";
+    case Integrator::kImplicitEuler:
+      return "implicit_euler";
+    case Integrator::kCount:
+      break;
   }
   return "?";
 }
 
 const char* integrator_label(Integrator i) {
   switch (i) {
-    case Integrator::kExplicitEuler: return "explicit Euler";
-    case Integrator::kSymplecticEuler: return "symplectic Euler";
-    case Integrator::kMidpoint: return "midpoint";
-    case Integrator::kRK4: return "RK4";
-    case Integrator::kImplicitEuler: return "implicit Euler";
-    case Integrator::kCount: break;
+    case Integrator::kExplicitEuler:
+      return "explicit Euler";
+    case Integrator::kSymplecticEuler:
+      return "symplectic Euler";
+    case Integrator::kMidpoint:
+      return "midpoint";
+    case Integrator::kRK4:
+      return "RK4";
+    case Integrator::kImplicitEuler:
+      return "implicit Euler";
+    case Integrator::kCount:
+      break;
   }
   return "?";
 }

@@ -20,10 +20,10 @@ const char* spring_kind_name(SpringKind kind);
 // One kind of spring: index pairs and rest lengths, one stiffness and damper
 // coefficient for the whole kind (Jolt-style: an unused kind is an empty range).
 struct SpringSet {
-  std::vector<std::int32_t> i, j;   // particle indices (n_springs)
-  std::vector<double> rest_m;       // rest lengths, m (n_springs)
-  double stiffness_n_m = 0.0;       // Hooke constant ks, N/m
-  double damper_n_s_m = 0.0;        // damper coefficient kd along the spring, N s/m
+  std::vector<std::int32_t> i, j;  // particle indices (n_springs)
+  std::vector<double> rest_m;      // rest lengths, m (n_springs)
+  double stiffness_n_m = 0.0;      // Hooke constant ks, N/m
+  double damper_n_s_m = 0.0;       // damper coefficient kd along the spring, N s/m
   std::size_t size() const { return i.size(); }
 };
 
@@ -51,14 +51,7 @@ inline constexpr int kEffectCount = static_cast<int>(Effect::kCount);
 // Scene-file name of an effect ("ball_net").
 const char* effect_name(Effect e);
 
-enum class Integrator : int {
-  kExplicitEuler = 0,
-  kSymplecticEuler,
-  kMidpoint,
-  kRK4,
-  kImplicitEuler,
-  kCount
-};
+enum class Integrator : int { kExplicitEuler = 0, kSymplecticEuler, kMidpoint, kRK4, kImplicitEuler, kCount };
 inline constexpr int kIntegratorCount = static_cast<int>(Integrator::kCount);
 // Scene-file name of an integrator ("rk4").
 const char* integrator_name(Integrator i);
@@ -84,10 +77,10 @@ struct Throw {
 // Stability monitor settings.
 struct MonitorSettings {
   bool enabled = true;
-  double max_speed_m_s = 1000.0;      // any particle or ball faster than this stops the run
-  double energy_growth_j = 1.0;       // allowed growth beyond start + injected, J ...
+  double max_speed_m_s = 1000.0;        // any particle or ball faster than this stops the run
+  double energy_growth_j = 1.0;         // allowed growth beyond start + injected, J ...
   double energy_growth_fraction = 0.1;  // ... plus this fraction of the energy budget
-  int energy_every_steps = 10;        // energy is checked every this many steps
+  int energy_every_steps = 10;          // energy is checked every this many steps
 };
 
 struct Model {
@@ -108,23 +101,23 @@ struct Model {
   std::vector<std::array<std::int32_t, 3>> surface;
 
   // Static colliders.
-  double ground_y_m = -1.0;        // ground plane y = ground_y_m, normal +y
-  std::vector<Capsule> capsules;   // the frame
+  double ground_y_m = -1.0;       // ground plane y = ground_y_m, normal +y
+  std::vector<Capsule> capsules;  // the frame
 
   // World constants.
   Eigen::Vector3d gravity_m_s2{0.0, -9.8, 0.0};
-  double air_drag_n_s_m = 0.0;     // linear drag coefficient per particle/ball, N s/m
+  double air_drag_n_s_m = 0.0;  // linear drag coefficient per particle/ball, N s/m
   // wind: drag relative to air moving at wind_m_s, c (w - v) on every particle and ball.
   Eigen::Vector3d wind_m_s{0.0, 0.0, 0.0};
-  double wind_drag_n_s_m = 0.05;   // N s/m per particle and ball
-  double epsilon_m = 0.01;         // collision tolerance
-  double restitution = 0.5;        // ground and net restitution
-  double friction = 0.3;           // ground friction coefficient
-  double rest_speed_m_s = 0.05;    // normal approach speeds below this do not bounce
-  double ball_restitution = 0.5;   // ball-ball, ball-net, ball-frame
-  double ball_friction = 0.3;      // ball contact friction (spin)
-  double max_stretch = 0.1;  // strain_limit: a string may reach (1 + this) times its rest length
-  double net_rolling_resistance = 0.05;  // a rolling ball loses c N of force to the net's give (spin)
+  double wind_drag_n_s_m = 0.05;           // N s/m per particle and ball
+  double epsilon_m = 0.01;                 // collision tolerance
+  double restitution = 0.5;                // ground and net restitution
+  double friction = 0.3;                   // ground friction coefficient
+  double rest_speed_m_s = 0.05;            // normal approach speeds below this do not bounce
+  double ball_restitution = 0.5;           // ball-ball, ball-net, ball-frame
+  double ball_friction = 0.3;              // ball contact friction (spin)
+  double max_stretch = 0.1;                // strain_limit: a string may reach (1 + this) times its rest length
+  double net_rolling_resistance = 0.05;    // a rolling ball loses c N of force to the net's give (spin)
   double ground_rolling_resistance = 0.0;  // the same on the ground (spin)
 
   // Balls enter the scene by this schedule, sorted by time.
@@ -138,7 +131,7 @@ struct Model {
 
   Integrator integrator = Integrator::kRK4;
   double dt_s = 0.001;
-  double cg_tolerance = 1e-8;      // implicit Euler: relative residual of the CG solve
+  double cg_tolerance = 1e-8;  // implicit Euler: relative residual of the CG solve
   int cg_max_iterations = 200;
 
   MonitorSettings monitor;

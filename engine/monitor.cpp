@@ -21,7 +21,10 @@ std::string fmt(double v) {
 
 InstabilityError::InstabilityError(double t, std::string s, std::string c, std::string r)
     : std::runtime_error("unstable at t = " + fmt(t) + " s: " + s + ". Likely cause: " + c + ". Remedy: " + r + "."),
-      t_s(t), symptom(std::move(s)), cause(std::move(c)), remedy(std::move(r)) {}
+      t_s(t),
+      symptom(std::move(s)),
+      cause(std::move(c)),
+      remedy(std::move(r)) {}
 
 StabilityMonitor::StabilityMonitor(const Model& m, const State& s) : start_j_(energy(m, s).total()) {}
 
@@ -29,28 +32,28 @@ void StabilityMonitor::check(const Model& m, const State& s) {
   if (!m.monitor.enabled) return;
   const double limit2 = m.monitor.max_speed_m_s * m.monitor.max_speed_m_s;
   // Positions: one sum, which is NaN or infinite if any entry is.
-  if (!std::isfinite(s.x.sum() + s.bx.sum() + s.bq.sum() + s.bw.sum()))
-    fail(m, s, "non-finite positions");
+  if (!std::isfinite(s.x.sum() + s.bx.sum() + s.bq.sum() + s.bw.sum())) fail(m, s, "non-finite positions");
   for (Eigen::Index p = 0; p < s.v.cols(); ++p) {
     const double v2 = s.v.col(p).squaredNorm();
     if (!(v2 <= limit2))
-      fail(m, s, "particle " + std::to_string(p) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
-                     fmt(m.monitor.max_speed_m_s) + " m/s)");
+      fail(m, s,
+           "particle " + std::to_string(p) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
+               fmt(m.monitor.max_speed_m_s) + " m/s)");
   }
   for (Eigen::Index b = 0; b < s.bv.cols(); ++b) {
     const double v2 = s.bv.col(b).squaredNorm();
     if (!(v2 <= limit2))
-      fail(m, s, "ball " + std::to_string(b) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
-                     fmt(m.monitor.max_speed_m_s) + " m/s)");
+      fail(m, s,
+           "ball " + std::to_string(b) + " moves at " + fmt(std::sqrt(v2)) + " m/s (bound " +
+               fmt(m.monitor.max_speed_m_s) + " m/s)");
   }
   if (++since_energy_ < m.monitor.energy_every_steps) return;
   since_energy_ = 0;
   const double budget = start_j_ + injected_j_;
-  const double allowed = budget + m.monitor.energy_growth_j +
-                         m.monitor.energy_growth_fraction * (std::abs(start_j_) + injected_j_);
+  const double allowed =
+      budget + m.monitor.energy_growth_j + m.monitor.energy_growth_fraction * (std::abs(start_j_) + injected_j_);
   const double now = energy(m, s).total();
-  if (!(now <= allowed))
-    fail(m, s, "energy grew to " + fmt(now) + " J from " + fmt(budget) + " J put in");
+  if (!(now <= allowed)) fail(m, s, "energy grew to " + fmt(now) + " J from " + fmt(budget) + " J put in");
 }
 
 void StabilityMonitor::fail(const Model& m, const State& s, const std::string& symptom) const {
@@ -62,23 +65,30 @@ void StabilityMonitor::fail(const Model& m, const State& s, const std::string& s
     std::ostringstream c;
     c << name << " with stiffness " << fmt(e.max_stiffness_n_m) << " N/m and damper " << fmt(e.max_damper_n_s_m)
       << " N s/m on particles of " << fmt(e.min_mass_kg) << " kg ";
-    if (limit == 0.0) c << "is unstable at any step (nothing damps its growth)";
-    else c << "exceeds its stable step (dt " << fmt(dt) << " s > " << fmt(limit) << " s)";
+    if (limit == 0.0)
+      c << "is unstable at any step (nothing damps its growth)";
+    else
+      c << "exceeds its stable step (dt " << fmt(dt) << " s > " << fmt(limit) << " s)";
     cause = c.str();
     remedy = limit > 0.0 ? "set simulation.dt_s below " + fmt(0.8 * limit) + ", or " : "";
     // Suggest the cheapest explicit integrator that holds at this dt, else implicit.
     std::string holds = "implicit_euler";
     for (Integrator i : {Integrator::kSymplecticEuler, Integrator::kRK4})
-      if (e.max_dt_s[static_cast<int>(i)] >= 1.25 * dt) { holds = integrator_name(i); break; }
+      if (e.max_dt_s[static_cast<int>(i)] >= 1.25 * dt) {
+        holds = integrator_name(i);
+        break;
+      }
     remedy += "set simulation.integrator = \"" + holds + "\", which holds at dt " + fmt(dt) + " s";
   } else if (m.integrator == Integrator::kImplicitEuler) {
     // Backward Euler is linearised once per step: stable for any step on the
     // springs as they are, but not energy-safe when a step stretches the net
     // far from where it was linearised (a heavy ball dragging it metres down).
-    cause = "implicit_euler is stable at any dt, but it linearises the springs once per step (halving a step that "
-            "moves them too far, up to 8 times), and at dt " + fmt(dt) +
-            " s the net moved too far in a step for that (a heavy or fast ball dragging it), or an extreme input (a "
-            "spring of zero length) is likely";
+    cause =
+        "implicit_euler is stable at any dt, but it linearises the springs once per step (halving a step that "
+        "moves them too far, up to 8 times), and at dt " +
+        fmt(dt) +
+        " s the net moved too far in a step for that (a heavy or fast ball dragging it), or an extreme input (a "
+        "spring of zero length) is likely";
     remedy = "lower simulation.dt_s (a step should move the net less than its mesh spacing), or lighten the throws";
   } else {
     if (std::isinf(limit)) {
@@ -93,8 +103,9 @@ void StabilityMonitor::fail(const Model& m, const State& s, const std::string& s
               " s), but a net stretched under a ball is stiffer than at rest (its strings resist across them as well "
               "as along), or a collision response or an extreme input (a ball too fast, a spring of zero length) is "
               "likely";
-      remedy = "run swish check --probe SECONDS on the scene (the stable step over the run) and set simulation.dt_s "
-               "below what it reports, or set simulation.integrator = \"implicit_euler\"";
+      remedy =
+          "run swish check --probe SECONDS on the scene (the stable step over the run) and set simulation.dt_s "
+          "below what it reports, or set simulation.integrator = \"implicit_euler\"";
     }
   }
   throw InstabilityError(s.t_s, symptom, cause, remedy);

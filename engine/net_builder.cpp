@@ -1,8 +1,8 @@
 #include "engine/net_builder.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <limits>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace swish {
@@ -76,8 +76,7 @@ void weave(SpringCollector& c, int nu, int nv, Id id) {
 void check_spec(const NetSpec& s) {
   for (int a = 0; a < 3; ++a) {
     if (s.shape == NetShape::kFlat && a == 1) continue;
-    if (s.points[a] < 2)
-      throw std::invalid_argument("points: need at least 2 grid points per axis");
+    if (s.points[a] < 2) throw std::invalid_argument("points: need at least 2 grid points per axis");
     if (!(s.size_m[a] > 0.0)) throw std::invalid_argument("size_m: must be positive");
   }
   if (s.total_mass_kg <= 0.0 && !(s.particle_mass_kg > 0.0))
@@ -94,15 +93,12 @@ void check_spec(const NetSpec& s) {
   }
 }
 
-bool contains(const std::vector<std::string>& v, const char* s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
-}
+bool contains(const std::vector<std::string>& v, const char* s) { return std::find(v.begin(), v.end(), s) != v.end(); }
 
 void finish_masses(const NetSpec& spec, NetGeometry& g) {
   const auto n = g.x.cols();
   if (n == 0) throw std::invalid_argument("the net has no particles");
-  const double m = spec.total_mass_kg > 0.0 ? spec.total_mass_kg / static_cast<double>(n)
-                                            : spec.particle_mass_kg;
+  const double m = spec.total_mass_kg > 0.0 ? spec.total_mass_kg / static_cast<double>(n) : spec.particle_mass_kg;
   g.mass_kg = Eigen::VectorXd::Constant(n, m);
 }
 
@@ -143,7 +139,9 @@ class BoxIds {
   }
 
  private:
-  std::size_t row(int i, int j) const { return static_cast<std::size_t>(i) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j); }
+  std::size_t row(int i, int j) const {
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j);
+  }
   bool full(int i, int j) const {
     return (face_[0] && i == 0) || (face_[1] && i == nx_ - 1) || (face_[2] && j == 0) || (face_[3] && j == ny_ - 1);
   }
@@ -169,7 +167,10 @@ void add_box_frame(const NetSpec& spec, const BoxIds& at, NetGeometry& g) {
           idx[oa] = ea ? N[oa] - 1 : 0;
           idx[ob] = eb ? N[ob] - 1 : 0;
           const int p = at(idx[0], idx[1], idx[2]);
-          if (p < 0 || !g.pinned[static_cast<std::size_t>(p)]) { all = false; break; }
+          if (p < 0 || !g.pinned[static_cast<std::size_t>(p)]) {
+            all = false;
+            break;
+          }
           if (first < 0) first = p;
           last = p;
         }
@@ -198,8 +199,7 @@ NetGeometry build_box(const NetSpec& spec) {
         if (at(i, j, k) < 0) continue;
         const int idx[3] = {i, j, k};
         Eigen::Vector3d p;
-        for (int a = 0; a < 3; ++a)
-          p[a] = spec.origin_m[a] + (idx[a] - N[a] / 2) * spec.size_m[a] / (N[a] - 1);
+        for (int a = 0; a < 3; ++a) p[a] = spec.origin_m[a] + (idx[a] - N[a] / 2) * spec.size_m[a] / (N[a] - 1);
         pos.push_back(p);
       }
   NetGeometry g;
@@ -251,9 +251,8 @@ NetGeometry build_flat(const NetSpec& spec) {
   auto id = [&](int u, int v) { return u * nz + v; };
   for (int u = 0; u < nx; ++u)
     for (int v = 0; v < nz; ++v)
-      g.x.col(id(u, v)) =
-          spec.origin_m + Eigen::Vector3d((double(u) / (nx - 1) - 0.5) * spec.size_m.x(), 0.0,
-                                          (double(v) / (nz - 1) - 0.5) * spec.size_m.z());
+      g.x.col(id(u, v)) = spec.origin_m + Eigen::Vector3d((double(u) / (nx - 1) - 0.5) * spec.size_m.x(), 0.0,
+                                                          (double(v) / (nz - 1) - 0.5) * spec.size_m.z());
   finish_masses(spec, g);
   g.pinned.assign(static_cast<std::size_t>(nx * nz), 0);
   const auto& P = spec.pins;
@@ -264,10 +263,8 @@ NetGeometry build_flat(const NetSpec& spec) {
       const bool pin = (border && (u0 || u1 || v0 || v1)) || (corners && (u0 || u1) && (v0 || v1)) ||
                        (contains(P, "edge_x-") && u0) || (contains(P, "edge_x+") && u1) ||
                        (contains(P, "edge_z-") && v0) || (contains(P, "edge_z+") && v1) ||
-                       (contains(P, "corner_x-z-") && u0 && v0) ||
-                       (contains(P, "corner_x-z+") && u0 && v1) ||
-                       (contains(P, "corner_x+z-") && u1 && v0) ||
-                       (contains(P, "corner_x+z+") && u1 && v1);
+                       (contains(P, "corner_x-z-") && u0 && v0) || (contains(P, "corner_x-z+") && u0 && v1) ||
+                       (contains(P, "corner_x+z-") && u1 && v0) || (contains(P, "corner_x+z+") && u1 && v1);
       g.pinned[static_cast<std::size_t>(id(u, v))] = pin ? 1 : 0;
     }
   SpringCollector c(g.x, spec);
@@ -280,8 +277,8 @@ NetGeometry build_flat(const NetSpec& spec) {
     auto edge = [&](int u0, int v0, int du, int dv, int n) {
       for (int t = 0; t < n; ++t)
         if (!g.pinned[static_cast<std::size_t>(id(u0 + t * du, v0 + t * dv))]) return;
-      g.capsules.push_back({g.x.col(id(u0, v0)), g.x.col(id(u0 + (n - 1) * du, v0 + (n - 1) * dv)),
-                            spec.frame_radius_m});
+      g.capsules.push_back(
+          {g.x.col(id(u0, v0)), g.x.col(id(u0 + (n - 1) * du, v0 + (n - 1) * dv)), spec.frame_radius_m});
     };
     edge(0, 0, 0, 1, nz);
     edge(nx - 1, 0, 0, 1, nz);
@@ -300,9 +297,8 @@ const std::vector<std::string>& face_names() {
 
 const std::vector<std::string>& pin_names(NetShape shape) {
   static const std::vector<std::string> box{"top_rim", "vertical_edges", "edges"};
-  static const std::vector<std::string> flat{"corners",     "border",      "edge_x-",     "edge_x+",
-                                             "edge_z-",     "edge_z+",     "corner_x-z-", "corner_x-z+",
-                                             "corner_x+z-", "corner_x+z+"};
+  static const std::vector<std::string> flat{"corners", "border",      "edge_x-",     "edge_x+",     "edge_z-",
+                                             "edge_z+", "corner_x-z-", "corner_x-z+", "corner_x+z-", "corner_x+z+"};
   return shape == NetShape::kBox ? box : flat;
 }
 
@@ -312,9 +308,9 @@ NetCounts count_net(const NetSpec& spec) {
   // Springs and cells of one face, a grid of nu x nv points (an upper bound:
   // faces share their edges).
   auto face = [&](std::int64_t nu, std::int64_t nv) {
-    const std::int64_t per_kind[kSpringKinds] = {(nu - 1) * nv + nu * (nv - 1), 2 * (nu - 1) * (nv - 1),
-                                                 std::max<std::int64_t>(0, nu - 2) * nv +
-                                                     nu * std::max<std::int64_t>(0, nv - 2)};
+    const std::int64_t per_kind[kSpringKinds] = {
+        (nu - 1) * nv + nu * (nv - 1), 2 * (nu - 1) * (nv - 1),
+        std::max<std::int64_t>(0, nu - 2) * nv + nu * std::max<std::int64_t>(0, nv - 2)};
     for (int k = 0; k < kSpringKinds; ++k)
       if (spec.springs[static_cast<std::size_t>(k)].enabled) c.springs += per_kind[k];
     c.cells += 2 * (nu - 1) * (nv - 1);

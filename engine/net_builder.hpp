@@ -27,8 +27,8 @@ struct NetSpec {
   //   origin + (idx - N/2) * size / (N - 1) per axis (integer N/2, as the reference).
   // Flat: the net's centre; it lies in the x-z plane at origin.y.
   Eigen::Vector3d origin_m{2.0, 1.0, 2.0};
-  Eigen::Vector3d size_m{2.0, 3.0, 2.0};   // flat: x and z extents are used
-  std::array<int, 3> points{10, 15, 10};   // grid points per axis; flat: x and z used
+  Eigen::Vector3d size_m{2.0, 3.0, 2.0};  // flat: x and z extents are used
+  std::array<int, 3> points{10, 15, 10};  // grid points per axis; flat: x and z used
   // Box faces present: "x-", "x+", "y-", "y+", "z-", "z+".
   std::vector<std::string> faces{"x-", "x+", "z-", "z+", "y-"};
   // Pinned sets. Box: "top_rim", "vertical_edges", "edges". Flat: "corners",
@@ -43,9 +43,9 @@ struct NetSpec {
 };
 
 struct NetGeometry {
-  Eigen::Matrix3Xd x;                 // positions (3 x n), m
-  Eigen::VectorXd mass_kg;            // (n)
-  std::vector<std::uint8_t> pinned;   // (n)
+  Eigen::Matrix3Xd x;                // positions (3 x n), m
+  Eigen::VectorXd mass_kg;           // (n)
+  std::vector<std::uint8_t> pinned;  // (n)
   std::array<SpringSet, kSpringKinds> springs;
   std::vector<Capsule> capsules;
   std::vector<std::array<std::int32_t, 3>> cells;  // two triangles per grid cell

@@ -46,8 +46,10 @@ class Pool {
     wake_.notify_all();
     chunk(0);
     for (int spins = 0; remaining_.load() > 0; ++spins) {
-      if (spins < 64) cpu_relax();
-      else std::this_thread::yield();  // a worker may be waiting for a core
+      if (spins < 64)
+        cpu_relax();
+      else
+        std::this_thread::yield();  // a worker may be waiting for a core
     }
   }
 
@@ -62,8 +64,10 @@ class Pool {
     while (true) {
       // Spin a few microseconds, then yield the core for a while, then sleep.
       for (int spins = 0; generation_.load() == seen && spins < 8000; ++spins) {
-        if (spins < 2048) cpu_relax();
-        else std::this_thread::yield();
+        if (spins < 2048)
+          cpu_relax();
+        else
+          std::this_thread::yield();
       }
       if (generation_.load() == seen) {
         std::unique_lock<std::mutex> lock(mutex_);
@@ -100,8 +104,10 @@ class SpinBarrier {
       return;
     }
     for (int spins = 0; generation_.load(std::memory_order_acquire) == gen; ++spins) {
-      if (spins < spins_) cpu_relax();
-      else std::this_thread::yield();
+      if (spins < spins_)
+        cpu_relax();
+      else
+        std::this_thread::yield();
     }
   }
 

@@ -14,8 +14,7 @@ int thread_count();
 
 // Runs body(begin, end) over [0, n) in contiguous chunks, one per thread, and
 // returns when all are done. Below `grain` elements it runs inline.
-void parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body,
-                  std::size_t grain = 4096);
+void parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body, std::size_t grain = 4096);
 
 // The threads of one parallel_team call: which one this is, how many there
 // are, and a barrier they all pass together.
@@ -27,8 +26,12 @@ class Team {
   // Returns once every thread of the team has called it (as many times).
   virtual void barrier() = 0;
   // This thread's share of [0, n): contiguous, in part order.
-  std::size_t begin(std::size_t n) const { return n * static_cast<std::size_t>(part()) / static_cast<std::size_t>(parts()); }
-  std::size_t end(std::size_t n) const { return n * static_cast<std::size_t>(part() + 1) / static_cast<std::size_t>(parts()); }
+  std::size_t begin(std::size_t n) const {
+    return n * static_cast<std::size_t>(part()) / static_cast<std::size_t>(parts());
+  }
+  std::size_t end(std::size_t n) const {
+    return n * static_cast<std::size_t>(part() + 1) / static_cast<std::size_t>(parts());
+  }
 };
 
 // Runs body on every thread at once (one Team, each thread its own part) and

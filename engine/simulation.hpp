@@ -4,8 +4,8 @@
 #include "engine/contacts/collisions.hpp"
 #include "engine/integrators/integrators.hpp"
 #include "engine/model.hpp"
-#include "engine/profile.hpp"
 #include "engine/monitor.hpp"
+#include "engine/profile.hpp"
 #include "engine/state.hpp"
 
 namespace swish {

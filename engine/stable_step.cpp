@@ -65,13 +65,12 @@ template <typename Coef>
 double top_local_block(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tangent, Eigen::Matrix3Xd& x) {
   const Eigen::Index n = static_cast<Eigen::Index>(m.n_particles());
   std::vector<Eigen::Matrix3d> block(static_cast<std::size_t>(n), Eigen::Matrix3d::Zero());
-  for_each_spring_block(m, coef, at, tangent,
-                        [&](Eigen::Index i, Eigen::Index j, double c, const Eigen::Vector3d& u, double t) {
-                          const Eigen::Matrix3d b =
-                              c * ((1.0 - t) * u * u.transpose() + t * Eigen::Matrix3d::Identity());
-                          block[static_cast<std::size_t>(i)] += m.inv_mass[i] * b;
-                          block[static_cast<std::size_t>(j)] += m.inv_mass[j] * b;
-                        });
+  for_each_spring_block(
+      m, coef, at, tangent, [&](Eigen::Index i, Eigen::Index j, double c, const Eigen::Vector3d& u, double t) {
+        const Eigen::Matrix3d b = c * ((1.0 - t) * u * u.transpose() + t * Eigen::Matrix3d::Identity());
+        block[static_cast<std::size_t>(i)] += m.inv_mass[i] * b;
+        block[static_cast<std::size_t>(j)] += m.inv_mass[j] * b;
+      });
   double best = 0.0;
   Eigen::Index at_knot = -1;
   Eigen::Vector3d dir = Eigen::Vector3d::Zero();
@@ -126,7 +125,8 @@ double top_eigen(const Model& m, Coef coef, const Eigen::Matrix3Xd* at, bool tan
   return lambda;
 }
 
-double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd* at, const Eigen::Matrix3Xd& x, bool tangent = false) {
+double rayleigh(const Model& m, auto coef, const Eigen::Matrix3Xd* at, const Eigen::Matrix3Xd& x,
+                bool tangent = false) {
   Eigen::Matrix3Xd y;
   apply_scaled(m, coef, at, tangent, x, y);
   return x.cwiseProduct(y).sum();
@@ -191,9 +191,12 @@ namespace {
 // method from its tableau's stability polynomial (`region`).
 bool mode_stable(Integrator integ, const RkRegion& region, double h, double w2, double g) {
   switch (integrator_info(integ).kind) {
-    case IntegratorKind::kImplicitEuler: return true;
-    case IntegratorKind::kSymplecticEuler: return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
-    case IntegratorKind::kExplicitRK: break;
+    case IntegratorKind::kImplicitEuler:
+      return true;
+    case IntegratorKind::kSymplecticEuler:
+      return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
+    case IntegratorKind::kExplicitRK:
+      break;
   }
   return in_region(region, h, w2, g);
 }
@@ -219,7 +222,11 @@ double max_stable_dt(Integrator integ, const StabilityEstimate& e, double drag_r
   if (e.omega2_max == 0.0 && e.gamma_max + drag_rate == 0.0) return std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = 0.0;
   for (double h = 10.0; h > 1e-9; h /= 1.25)
-    if (stable(h)) { lo = h; hi = h * 1.25; break; }
+    if (stable(h)) {
+      lo = h;
+      hi = h * 1.25;
+      break;
+    }
   if (lo == 0.0) return 0.0;
   for (int it = 0; it < 50; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -260,8 +267,7 @@ StabilityEstimate estimate_at(const Model& m, const Eigen::Matrix3Xd* at) {
   }
   const double drag = terms.drag_n_s_m;
   const double drag_rate = max_mass > 0.0 ? drag / max_mass : 0.0;
-  for (int i = 0; i < kIntegratorCount; ++i)
-    e.max_dt_s[i] = max_stable_dt(static_cast<Integrator>(i), e, drag_rate);
+  for (int i = 0; i < kIntegratorCount; ++i) e.max_dt_s[i] = max_stable_dt(static_cast<Integrator>(i), e, drag_rate);
   return e;
 }
 

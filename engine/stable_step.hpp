@@ -11,8 +11,8 @@
 namespace swish {
 
 struct StabilityEstimate {
-  double omega2_max = 0.0;   // highest eigenvalue of M^-1 K over the free particles, 1/s^2
-  double gamma_max = 0.0;    // damping rate of that mode (Rayleigh quotient of M^-1 C), 1/s
+  double omega2_max = 0.0;  // highest eigenvalue of M^-1 K over the free particles, 1/s^2
+  double gamma_max = 0.0;   // damping rate of that mode (Rayleigh quotient of M^-1 C), 1/s
   // The dampers' own fastest mode (highest eigenvalue of M^-1 C), 1/s, and
   // the stiffness of that mode (Rayleigh quotient of M^-1 K), 1/s^2: with
   // equal dampers on springs of unequal stiffness it is not the stiffest

@@ -14,14 +14,14 @@ struct State {
   double t_s = 0.0;        // simulated time, s (written by step)
   std::int64_t steps = 0;  // steps taken (written by step)
 
-  Eigen::Matrix3Xd x;      // particle positions (3 x n_particles), m
-  Eigen::Matrix3Xd v;      // particle velocities (3 x n_particles), m/s
+  Eigen::Matrix3Xd x;  // particle positions (3 x n_particles), m
+  Eigen::Matrix3Xd v;  // particle velocities (3 x n_particles), m/s
 
   // Balls in the scene (n_balls = throws that have happened); ball b is model.throws[b].
-  Eigen::Matrix3Xd bx;     // ball centres (3 x n_balls), m
-  Eigen::Matrix3Xd bv;     // ball velocities (3 x n_balls), m/s
-  Eigen::Matrix4Xd bq;     // ball orientations, unit quaternions (w, x, y, z) (4 x n_balls)
-  Eigen::Matrix3Xd bw;     // ball angular velocities (3 x n_balls), rad/s
+  Eigen::Matrix3Xd bx;  // ball centres (3 x n_balls), m
+  Eigen::Matrix3Xd bv;  // ball velocities (3 x n_balls), m/s
+  Eigen::Matrix4Xd bq;  // ball orientations, unit quaternions (w, x, y, z) (4 x n_balls)
+  Eigen::Matrix3Xd bw;  // ball angular velocities (3 x n_balls), rad/s
 
   Eigen::Index n_particles() const { return x.cols(); }
   Eigen::Index n_balls() const { return bx.cols(); }
@@ -29,8 +29,8 @@ struct State {
 
 // The time derivative of the ODE part of a State, same shapes as State.
 struct Rate {
-  Eigen::Matrix3Xd x, v;            // dx/dt, dv/dt of particles
-  Eigen::Matrix3Xd bx, bv, bw;      // of balls
+  Eigen::Matrix3Xd x, v;        // dx/dt, dv/dt of particles
+  Eigen::Matrix3Xd bx, bv, bw;  // of balls
   Eigen::Matrix4Xd bq;
   void resize_like(const State& s);
 };

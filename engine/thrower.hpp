@@ -18,8 +18,8 @@ struct ThrowerSpec {
   ThrowRule rule = ThrowRule::kAimed;
   std::uint32_t seed = 1;
   int count = 1;
-  double first_s = 0.0;      // time of the first throw, s
-  double interval_s = 1.0;   // time between throws, s
+  double first_s = 0.0;                  // time of the first throw, s
+  double interval_s = 1.0;               // time between throws, s
   Eigen::Vector3d aim_m{2.0, 1.0, 2.0};  // the reference's "init position"
   double radius_m = 0.3;
   double mass_kg = 1.0;

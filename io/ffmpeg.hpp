@@ -18,9 +18,9 @@ std::string find_ffmpeg();
 struct FfmpegJob {
   std::vector<std::string> args;
   int output_fd = -1;
-  std::string progress_file;               // when set: -progress FILE, read for frames_done
-  std::function<void(int)> frames_done;    // frames encoded so far, about five times a second
-  std::function<bool()> stop;              // polled; true ends ffmpeg (Stopped is thrown)
+  std::string progress_file;             // when set: -progress FILE, read for frames_done
+  std::function<void(int)> frames_done;  // frames encoded so far, about five times a second
+  std::function<bool()> stop;            // polled; true ends ffmpeg (Stopped is thrown)
 };
 
 // Runs the job to its end. `needed_by` names who asked, for the message when

@@ -50,8 +50,10 @@ void FrameWriter::work() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       --busy_;
-      if (err.empty()) ++written_;
-      else if (error_.empty()) error_ = err;
+      if (err.empty())
+        ++written_;
+      else if (error_.empty())
+        error_ = err;
     }
     idle_.notify_all();
   }

@@ -1,17 +1,17 @@
 #include "io/png_io.hpp"
-#include "io/text_io.hpp"
 
 #include <libdeflate.h>
 #include <png.h>
 
 #include <algorithm>
 #include <cstdint>
-
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+
+#include "io/text_io.hpp"
 
 namespace swish::io {
 
@@ -44,7 +44,8 @@ void check_size(const std::string& path, std::uint64_t w, std::uint64_t h, const
                              " (the GL's largest texture)");
   if (4.0 * static_cast<double>(w) * static_cast<double>(h) > limits.max_bytes)
     throw std::runtime_error(path + ": " + size + " need " + std::to_string(4 * w * h / 1000000) +
-                             " MB as RGBA, beyond the " + std::to_string(static_cast<long long>(limits.max_bytes / 1e6)) +
+                             " MB as RGBA, beyond the " +
+                             std::to_string(static_cast<long long>(limits.max_bytes / 1e6)) +
                              " MB allowed for an image (an eighth of the memory budget)");
 }
 }  // namespace
@@ -74,7 +75,8 @@ Image read_png(const std::string& path, const PngLimits& limits) {
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
     if (!refused.empty()) throw std::runtime_error(refused);
-    throw std::runtime_error(path + ": not a readable PNG file" + (messages.error.empty() ? "" : " (" + messages.error + ")"));
+    throw std::runtime_error(path + ": not a readable PNG file" +
+                             (messages.error.empty() ? "" : " (" + messages.error + ")"));
   }
   png_init_io(png, file.f);
   png_read_info(png, info);

@@ -14,8 +14,8 @@ namespace swish::io {
 // What an image read may take: checked against the file's header before its
 // pixels are allocated.
 struct PngLimits {
-  int max_side = 16384;      // pixels (the GL's largest texture, for textures)
-  double max_bytes = 4e9;    // as RGBA
+  int max_side = 16384;    // pixels (the GL's largest texture, for textures)
+  double max_bytes = 4e9;  // as RGBA
 };
 
 // Reads an 8-bit PNG (grey, RGB or RGBA) as RGBA. Throws std::runtime_error

@@ -39,7 +39,7 @@ struct RunOptions {
 // Runs argv[0] (a full path) to its end, its stdout discarded and its stderr
 // captured (the first MiB).
 struct Finished {
-  int code = 0;          // exit code, or 128 + signal
+  int code = 0;  // exit code, or 128 + signal
   std::string stderr_text;
 };
 Finished run_to_end(const std::vector<std::string>& argv, const RunOptions& options = {});

@@ -63,7 +63,9 @@ void WholeFile::discard() {
 void WholeFile::fail(const std::string& what, int err) {
   discard();
   throw std::runtime_error(path_ + ": " + what + ": " + std::strerror(err) +
-                           (err == ENOSPC ? " (the disk is full)" : err == EFBIG ? " (a file-size limit)" : ""));
+                           (err == ENOSPC  ? " (the disk is full)"
+                            : err == EFBIG ? " (a file-size limit)"
+                                           : ""));
 }
 
 void WholeFile::write(const void* data, std::size_t n) {
@@ -117,7 +119,9 @@ void write_file_whole(const std::string& path, const void* data, std::size_t n) 
   f.commit();
 }
 
-void write_text_whole(const std::string& path, const std::string& text) { write_file_whole(path, text.data(), text.size()); }
+void write_text_whole(const std::string& path, const std::string& text) {
+  write_file_whole(path, text.data(), text.size());
+}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);

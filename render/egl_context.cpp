@@ -29,8 +29,9 @@ class EglContext final : public GlContext {
     EGLConfig config = nullptr;
     EGLint n = 0;
     if (!eglChooseConfig(display_, config_attribs, &config, 1, &n) || n < 1) config = nullptr;
-    const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                  EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint ctx_attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     ctx_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, ctx_attribs);
     if (ctx_ == EGL_NO_CONTEXT) throw GlError("EGL could not create an OpenGL 3.3 core context");
     make_current();

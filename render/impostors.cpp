@@ -12,7 +12,9 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
     out.insert(out.end(), {p.x(), p.y(), p.z(), e1.x(), e1.y(), e1.z(), e2.x(), e2.y(), e2.z(), e3.x(), e3.y(), e3.z(),
                            x, y, c.x(), c.y(), c.z()});
   };
-  auto view_dir = [&](const Vec3& p) { return facing.directional ? facing.toward : Vec3((facing.toward - p).normalized()); };
+  auto view_dir = [&](const Vec3& p) {
+    return facing.directional ? facing.toward : Vec3((facing.toward - p).normalized());
+  };
   for (const Segment& s : list.segments) {
     const Vec3 axis = s.b - s.a;
     if (axis.squaredNorm() == 0.0f) continue;

@@ -32,11 +32,10 @@ struct FrameView {
 // Everything the cached background depends on.
 std::vector<float> background_key_of(const DrawList& l) {
   const auto& c = l.camera;
-  return {c.eye.x(),         c.eye.y(),         c.eye.z(),         c.target.x(),    c.target.y(),
-          c.target.z(),      c.up.x(),          c.up.y(),          c.up.z(),        c.fov_deg,
-          l.light_dir.x(),   l.light_dir.y(),   l.light_dir.z(),   l.sky_top.x(),   l.sky_top.y(),
-          l.sky_top.z(),     l.sky_horizon.x(), l.sky_horizon.y(), l.sky_horizon.z(), l.ground_y,
-          l.ground_tile_m};
+  return {c.eye.x(),         c.eye.y(),     c.eye.z(),      c.target.x(),  c.target.y(),      c.target.z(),
+          c.up.x(),          c.up.y(),      c.up.z(),       c.fov_deg,     l.light_dir.x(),   l.light_dir.y(),
+          l.light_dir.z(),   l.sky_top.x(), l.sky_top.y(),  l.sky_top.z(), l.sky_horizon.x(), l.sky_horizon.y(),
+          l.sky_horizon.z(), l.ground_y,    l.ground_tile_m};
 }
 
 // The programs, from render/shaders/.
@@ -73,8 +72,7 @@ struct Renderer::Impl {
   TextureTarget sunlit_ground, shadowed_ground;
   TextureTarget shadow_map;
 
-  Impl(const GlContext& ctx, const RenderAssets& assets, RenderOptions o)
-      : gl(ctx), opt(checked(o)), programs(gl) {
+  Impl(const GlContext& ctx, const RenderAssets& assets, RenderOptions o) : gl(ctx), opt(checked(o)), programs(gl) {
     ball = upload_mesh(gl, assets.ball);
     cylinder = upload_mesh(gl, assets.cylinder);
     ground = upload_mesh(gl, ground_plane());
@@ -154,8 +152,10 @@ struct Renderer::Impl {
 
   GLuint texture_of(Texture t) const {
     switch (t) {
-      case Texture::kNone: return ball_texture.id();  // bound, never sampled
-      case Texture::kBall: return ball_texture.id();
+      case Texture::kNone:
+        return ball_texture.id();  // bound, never sampled
+      case Texture::kBall:
+        return ball_texture.id();
     }
     return 0;
   }
@@ -350,9 +350,7 @@ Renderer::Renderer(const GlContext& ctx, const RenderAssets& assets, RenderOptio
     : impl_(std::make_unique<Impl>(ctx, assets, options)) {}
 Renderer::~Renderer() = default;
 Image Renderer::draw(const DrawList& list, FrameTimings* timings) { return impl_->draw(list, timings); }
-std::string Renderer::gl_renderer() const {
-  return reinterpret_cast<const char*>(impl_->gl.GetString(GL_RENDERER));
-}
+std::string Renderer::gl_renderer() const { return reinterpret_cast<const char*>(impl_->gl.GetString(GL_RENDERER)); }
 std::string Renderer::gl_version() const { return reinterpret_cast<const char*>(impl_->gl.GetString(GL_VERSION)); }
 
 }  // namespace swish::render

@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
+#include "io/image.hpp"
 #include "render/draw_list.hpp"
 #include "render/gl_context.hpp"
-#include "io/image.hpp"
 #include "render/mesh.hpp"
 
 namespace swish::render {
@@ -17,16 +17,16 @@ namespace swish::render {
 using io::Image;
 
 struct RenderAssets {
-  Mesh ball;           // unit sphere
-  Mesh cylinder;       // radius 1, y from 0 to 1
+  Mesh ball;      // unit sphere
+  Mesh cylinder;  // radius 1, y from 0 to 1
   Image ball_texture;
   Image ground_texture;
 };
 
 struct RenderOptions {
   int width = 1280, height = 720;
-  int samples = 4;         // MSAA samples (1: none)
-  int shadow_map = 2048;   // shadow map size, texels
+  int samples = 4;        // MSAA samples (1: none)
+  int shadow_map = 2048;  // shadow map size, texels
 };
 
 // Where a frame's time went, ms.

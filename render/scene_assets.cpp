@@ -1,8 +1,8 @@
 #include "render/scene_assets.hpp"
 
-#include "render/asset_import.hpp"
 #include "engine/limits.hpp"
 #include "io/png_io.hpp"
+#include "render/asset_import.hpp"
 
 namespace swish::render {
 
@@ -14,10 +14,26 @@ RenderAssets load_scene_assets(const Scene& scene, int max_texture_side) {
   };
   RenderAssets a;
   const SceneAssets& s = scene.assets;
-  try { a.ball = load_mesh(s.ball_mesh.path); } catch (const std::exception& e) { throw fail(s.ball_mesh, e); }
-  try { a.cylinder = load_mesh(s.frame_mesh.path); } catch (const std::exception& e) { throw fail(s.frame_mesh, e); }
-  try { a.ball_texture = io::read_png(s.ball_texture.path, limits); } catch (const std::exception& e) { throw fail(s.ball_texture, e); }
-  try { a.ground_texture = io::read_png(s.ground_texture.path, limits); } catch (const std::exception& e) { throw fail(s.ground_texture, e); }
+  try {
+    a.ball = load_mesh(s.ball_mesh.path);
+  } catch (const std::exception& e) {
+    throw fail(s.ball_mesh, e);
+  }
+  try {
+    a.cylinder = load_mesh(s.frame_mesh.path);
+  } catch (const std::exception& e) {
+    throw fail(s.frame_mesh, e);
+  }
+  try {
+    a.ball_texture = io::read_png(s.ball_texture.path, limits);
+  } catch (const std::exception& e) {
+    throw fail(s.ball_texture, e);
+  }
+  try {
+    a.ground_texture = io::read_png(s.ground_texture.path, limits);
+  } catch (const std::exception& e) {
+    throw fail(s.ground_texture, e);
+  }
   return a;
 }
 

@@ -42,7 +42,8 @@ std::string part_line(std::size_t row, const ShaderParts& parts) {
   std::size_t first = 2;  // the first part's first line
   for (const ShaderFile& part : parts) {
     const std::size_t n = lines_in(part.text);
-    if (row >= first && row < first + n) return "render/shaders/" + std::string(part.name) + ":" + std::to_string(row - first + 1);
+    if (row >= first && row < first + n)
+      return "render/shaders/" + std::string(part.name) + ":" + std::to_string(row - first + 1);
     first += n;
   }
   return "";

@@ -1,10 +1,9 @@
 #include "render/view.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 namespace swish::render {
 
@@ -50,8 +49,8 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
     if (!v.draw_springs[k]) continue;
     const SpringSet& set = model.springs[k];
     for (std::size_t n = 0; n < set.size(); ++n)
-      d.segments.push_back({f(s.x.col(set.i[n])), f(s.x.col(set.j[n])), static_cast<float>(v.string_radius_m),
-                            f(v.string_color)});
+      d.segments.push_back(
+          {f(s.x.col(set.i[n])), f(s.x.col(set.j[n])), static_cast<float>(v.string_radius_m), f(v.string_color)});
   }
   for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
     grow(f(s.x.col(p)), 0.0f);
@@ -63,10 +62,12 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
   std::vector<std::pair<Eigen::Vector3f, float>> joints;
   for (const Capsule& c : model.capsules) {
     const float r = static_cast<float>(c.radius_m);
-    d.meshes.push_back({MeshKind::kCylinder, cylinder(f(c.a), f(c.b), r), {f(v.frame_color), Texture::kNone, 64.0f}, false});
+    d.meshes.push_back(
+        {MeshKind::kCylinder, cylinder(f(c.a), f(c.b), r), {f(v.frame_color), Texture::kNone, 64.0f}, false});
     for (const Eigen::Vector3d& end : {c.a, c.b}) {
       const Eigen::Vector3f e = f(end);
-      const bool seen = std::any_of(joints.begin(), joints.end(), [&](const auto& j) { return j.first == e && j.second == r; });
+      const bool seen =
+          std::any_of(joints.begin(), joints.end(), [&](const auto& j) { return j.first == e && j.second == r; });
       if (!seen) joints.emplace_back(e, r);
     }
     grow(f(c.a), r);
@@ -80,8 +81,10 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const float r = static_cast<float>(model.throws[static_cast<std::size_t>(b)].radius_m);
     const Eigen::Vector4d q = s.bq.col(b);
-    const Eigen::Matrix3f rot = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix().cast<float>();
-    d.meshes.push_back({MeshKind::kBall, sphere(f(s.bx.col(b)), r, rot), {Eigen::Vector3f(1, 1, 1), Texture::kBall, 40.0f}, true});
+    const Eigen::Matrix3f rot =
+        Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix().cast<float>();
+    d.meshes.push_back(
+        {MeshKind::kBall, sphere(f(s.bx.col(b)), r, rot), {Eigen::Vector3f(1, 1, 1), Texture::kBall, 40.0f}, true});
     grow(f(s.bx.col(b)), r);
   }
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector3f::Zero();

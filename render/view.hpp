@@ -2,10 +2,10 @@
 // The view: Model + State -> DrawList. The one place that reads the engine
 // for drawing; the renderer sees only the DrawList.
 
-#include "render/draw_list.hpp"
 #include "engine/model.hpp"
-#include "scene/scene_loader.hpp"
 #include "engine/state.hpp"
+#include "render/draw_list.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::render {
 

@@ -42,8 +42,7 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
   for (const std::string& o : overrides) {
     const std::string where = "--set " + o;
     const std::size_t eq = o.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw SceneError(where + ": expected key.path=value");
+    if (eq == std::string::npos || eq == 0) throw SceneError(where + ": expected key.path=value");
     const std::string key = o.substr(0, eq);
     const std::vector<std::string> parts = split_path(key, where);
     toml::table* t = &root;
@@ -54,8 +53,8 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
         n = t->get(parts[k]);
       }
       if (!n->is_table())
-        throw SceneError(where + ": \"" + parts[k] + "\" is a value, not a table, so it has no key \"" +
-                         parts[k + 1] + "\"");
+        throw SceneError(where + ": \"" + parts[k] + "\" is a value, not a table, so it has no key \"" + parts[k + 1] +
+                         "\"");
       t = n->as_table();
     }
     const toml::table value = parse_value(o.substr(eq + 1));

@@ -1,11 +1,11 @@
 #pragma once
 // --set key.path=value on a parsed TOML document.
 
+#include <toml++/toml.h>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace swish {
 

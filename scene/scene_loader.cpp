@@ -1,17 +1,17 @@
 #include "scene/scene_loader.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 
-#include <toml++/toml.h>
-
 #include "engine/effects/cell_wind.hpp"
 #include "engine/effects/magnus.hpp"
 #include "engine/limits.hpp"
+#include "engine/thrower.hpp"
 #include "scene/overrides.hpp"
 #include "scene/table_reader.hpp"
-#include "engine/thrower.hpp"
 #include "scene/toml_guard.hpp"
 
 namespace swish {
@@ -72,8 +72,8 @@ void read_magnus(TableReader& root, Model& m) {
   auto t = root.table("magnus");
   if (!t) return;
   MagnusLift* lift = find_effect<MagnusLift>(m);
-  const double s = t->number("coefficient_kg", lift ? lift->coefficient_kg : MagnusLift().coefficient_kg,
-                             Range::non_negative());
+  const double s =
+      t->number("coefficient_kg", lift ? lift->coefficient_kg : MagnusLift().coefficient_kg, Range::non_negative());
   if (lift) lift->coefficient_kg = s;
   t->finish();
 }
@@ -109,16 +109,20 @@ void read_net_shape(TableReader& t, NetSpec& n) {
     n.faces.clear();
     n.pins = {"corners"};
   }
-  const std::vector<double> size = t.numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, dims, dims,
-                                              Range::positive());
-  if (dims == 3) n.size_m = {size[0], size[1], size[2]};
-  else n.size_m = {size[0], 0.0, size[1]};
+  const std::vector<double> size =
+      t.numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, dims, dims, Range::positive());
+  if (dims == 3)
+    n.size_m = {size[0], size[1], size[2]};
+  else
+    n.size_m = {size[0], 0.0, size[1]};
   if (t.has("points")) {
     const std::vector<double> pts = t.numbers("points", {}, dims, dims, Range{2.0, 4096.0});
     for (double p : pts)
       if (p != static_cast<int>(p)) t.fail("points", std::string("grid points ") + dims_note + " must be integers");
-    if (dims == 3) n.points = {int(pts[0]), int(pts[1]), int(pts[2])};
-    else n.points = {int(pts[0]), 1, int(pts[1])};
+    if (dims == 3)
+      n.points = {int(pts[0]), int(pts[1]), int(pts[2])};
+    else
+      n.points = {int(pts[0]), 1, int(pts[1])};
   } else if (dims == 2) {
     t.fail("points", "a flat net needs points = [nx, nz]");
   }
@@ -165,9 +169,9 @@ NetGeometry build_checked(TableReader& t, const NetSpec& n, std::vector<Tie>& ti
   const double need = net_memory_bytes(counts);
   if (need > static_cast<double>(memory_budget_bytes()))
     t.fail("points", "a net of " + std::to_string(counts.knots) + " knots and up to " + std::to_string(counts.springs) +
-                          " springs needs about " + bytes_text(need) + " of memory, beyond the memory budget of " +
-                          bytes_text(static_cast<double>(memory_budget_bytes())) +
-                          " (set with --memory-budget or SWISH_MEMORY_BUDGET)");
+                         " springs needs about " + bytes_text(need) + " of memory, beyond the memory budget of " +
+                         bytes_text(static_cast<double>(memory_budget_bytes())) +
+                         " (set with --memory-budget or SWISH_MEMORY_BUDGET)");
   NetGeometry g;
   try {
     g = build_net(n);
@@ -267,7 +271,8 @@ void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
     spec.aim_m = t->vec3("aim_m", scene.net.origin_m);
     spec.radius_m = d.radius_m;
     spec.mass_kg = d.mass_kg;
-    spec.rule = t->choice("rule", "aimed", {"aimed", "reference"}) == "aimed" ? ThrowRule::kAimed : ThrowRule::kReference;
+    spec.rule =
+        t->choice("rule", "aimed", {"aimed", "reference"}) == "aimed" ? ThrowRule::kAimed : ThrowRule::kReference;
     spec.apex_above_target_m = t->number("apex_above_rim_m", spec.apex_above_target_m, Range::non_negative());
     spec.flight_s = t->number("flight_s", 0.0, Range::positive());
     if (spec.rule == ThrowRule::kReference)

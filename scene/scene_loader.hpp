@@ -15,14 +15,14 @@ namespace swish {
 
 // How the scene is shown: plain data for the renderer's view.
 struct ViewSpec {
-  Eigen::Vector3d eye_m{8.0, 6.0, 8.0};     // camera position
-  Eigen::Vector3d target_m{2.0, 1.0, 2.0};  // what it looks at
-  double fov_deg = 45.0;                     // vertical field of view
+  Eigen::Vector3d eye_m{8.0, 6.0, 8.0};                             // camera position
+  Eigen::Vector3d target_m{2.0, 1.0, 2.0};                          // what it looks at
+  double fov_deg = 45.0;                                            // vertical field of view
   std::array<bool, kSpringKinds> draw_springs{true, false, false};  // structural, shear, bending
   bool draw_knots = true;
   double string_radius_m = 0.012, knot_radius_m = 0.02;
   Eigen::Vector3d string_color{0.93, 0.93, 0.88}, knot_color{0.85, 0.25, 0.15}, frame_color{0.72, 0.74, 0.78};
-  double ground_tile_m = 2.0;                // one repeat of the ground texture per this many metres
+  double ground_tile_m = 2.0;  // one repeat of the ground texture per this many metres
 };
 
 // An asset file the scene names: its path (resolved against the scene
@@ -36,10 +36,10 @@ struct SceneAssets {
 };
 
 struct Scene {
-  std::string path;          // the file it came from
+  std::string path;  // the file it came from
   Model model;
-  NetSpec net;               // what the net was built from
-  double duration_s = 5.0;   // simulated time a run covers unless told otherwise
+  NetSpec net;              // what the net was built from
+  double duration_s = 5.0;  // simulated time a run covers unless told otherwise
   ViewSpec view;
   SceneAssets assets;
   // Where some keys a command may blame were given: "simulation.dt_s" ->
@@ -52,7 +52,6 @@ struct Scene {
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Loads from text (tests); `name` stands in for the file name in messages.
-Scene load_scene_text(const std::string& text, const std::string& name,
-                      const std::vector<std::string>& overrides = {});
+Scene load_scene_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides = {});
 
 }  // namespace swish

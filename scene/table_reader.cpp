@@ -12,13 +12,20 @@ namespace {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -77,8 +84,8 @@ const std::string* ReadContext::override_of(const std::string& key_path) const {
 std::string TableReader::where(const toml::node* n, const std::string& key) const {
   if (const std::string* o = ctx_.override_of(full(key))) return *o + ": ";
   if (n && n->source().begin.line > 0)
-    return ctx_.file + ":" + std::to_string(n->source().begin.line) + ":" +
-           std::to_string(n->source().begin.column) + ": ";
+    return ctx_.file + ":" + std::to_string(n->source().begin.line) + ":" + std::to_string(n->source().begin.column) +
+           ": ";
   return where_table();
 }
 
@@ -141,11 +148,13 @@ int TableReader::integer(const std::string& key, int def, int lo, int hi) {
 bool TableReader::boolean(const std::string& key, bool def) {
   const toml::node* n = get(key);
   if (!n) return def;
-  if (!n->is_boolean()) throw SceneError(where(n, key) + full(key) + ": expected true or false, found " + type_name(*n));
+  if (!n->is_boolean())
+    throw SceneError(where(n, key) + full(key) + ": expected true or false, found " + type_name(*n));
   return n->value<bool>().value_or(def);
 }
 
-std::string TableReader::choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed) {
+std::string TableReader::choice(const std::string& key, const std::string& def,
+                                const std::vector<std::string>& allowed) {
   const toml::node* n = get(key);
   if (!n) return def;
   if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
@@ -165,15 +174,20 @@ std::string TableReader::text(const std::string& key, const std::string& def) {
 std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
                                          std::size_t max_n, Range range) {
   const toml::node* n = get(key);
-  const std::string count_needed = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
+  const std::string count_needed =
+      min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
   // A default of the wrong length means the key has none: it is required.
   if (!n && def.size() < min_n) fail(key, "is needed: an array of " + count_needed + " numbers");
   if (!n) return def;
   const toml::array* a = n->as_array();
-  const std::string count = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
-  if (!a) throw SceneError(where(n, key) + full(key) + ": expected an array of " + count + " numbers, found " + type_name(*n));
+  const std::string count =
+      min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
+  if (!a)
+    throw SceneError(where(n, key) + full(key) + ": expected an array of " + count + " numbers, found " +
+                     type_name(*n));
   if (a->size() < min_n || a->size() > max_n)
-    throw SceneError(where(n, key) + full(key) + ": expected " + count + " numbers, found " + std::to_string(a->size()));
+    throw SceneError(where(n, key) + full(key) + ": expected " + count + " numbers, found " +
+                     std::to_string(a->size()));
   std::vector<double> out;
   for (std::size_t k = 0; k < a->size(); ++k) out.push_back(read_number(*a->get(k), key, range));
   return out;
@@ -231,15 +245,21 @@ void TableReader::finish() const {
     std::size_t best_d = 1000;
     for (const auto& known : read_) {
       const std::size_t d = edit_distance(key, known);
-      if (d < best_d) { best_d = d; best = known; }
+      if (d < best_d) {
+        best_d = d;
+        best = known;
+      }
     }
     std::string msg = "unknown key \"" + key + "\"" + (path_.empty() ? "" : " in [" + path_ + "]");
     if (!best.empty() && best_d <= std::max<std::size_t>(2, key.size() / 3)) msg += "; did you mean \"" + best + "\"?";
     std::string loc;
-    if (const std::string* o = ctx_.override_of(full(key))) loc = *o + ": ";
+    if (const std::string* o = ctx_.override_of(full(key)))
+      loc = *o + ": ";
     else if (k.source().begin.line > 0)
-      loc = ctx_.file + ":" + std::to_string(k.source().begin.line) + ":" + std::to_string(k.source().begin.column) + ": ";
-    else loc = where(&node, key);
+      loc = ctx_.file + ":" + std::to_string(k.source().begin.line) + ":" + std::to_string(k.source().begin.column) +
+            ": ";
+    else
+      loc = where(&node, key);
     throw SceneError(loc + msg);
   }
 }

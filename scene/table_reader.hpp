@@ -3,14 +3,14 @@
 // for type and range, and finish() reports the keys nobody read, suggesting
 // the nearest known one.
 
+#include <toml++/toml.h>
+
 #include <Eigen/Core>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "scene/scene_error.hpp"
 

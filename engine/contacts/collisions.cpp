@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "engine/contacts/contact_response.hpp"
+#include "engine/contacts/net_contacts.hpp"
+#include "engine/contacts/net_passage.hpp"
 #include "engine/derivative.hpp"
 #include "engine/energy.hpp"
 #include "engine/geometry.hpp"
-#include "engine/contacts/net_contacts.hpp"
-#include "engine/contacts/net_passage.hpp"
 
 namespace swish {
 
@@ -89,12 +89,14 @@ void ball_ground(const Model& m, State& s, Profile& profile) {
     }
     if (support > 0.0) {
       Vec3 stop;
-      if (spin && stop_if_it_can(s, ball, n, Vec3::Zero(), 0.0, support, m.ball_friction, m.ground_rolling_resistance, &stop)) {
+      if (spin &&
+          stop_if_it_can(s, ball, n, Vec3::Zero(), 0.0, support, m.ball_friction, m.ground_rolling_resistance, &stop)) {
         // at rest
       } else if (spin) {
-        if (m.ground_rolling_resistance > 0.0) roll_against(s, ball, n, m.ground_rolling_resistance * ball.radius * support);
-        apply_ball_impulse(s, ball, n, friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, support,
-                                                        m.ball_friction));
+        if (m.ground_rolling_resistance > 0.0)
+          roll_against(s, ball, n, m.ground_rolling_resistance * ball.radius * support);
+        apply_ball_impulse(
+            s, ball, n, friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, support, m.ball_friction));
       } else {
         const Vec3 slide(s.bv(0, b), 0.0, s.bv(2, b));
         const double speed = slide.norm();
@@ -147,7 +149,6 @@ void ball_ball(const Model& m, State& s, Profile& profile) {
   profile.count(Effect::kBallBall, nb * (nb - 1) / 2);
 }
 
-
 void ball_frame(const Model& m, State& s, Profile& profile) {
   const bool spin = m.has(Effect::kBallSpin);
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
@@ -176,7 +177,6 @@ void ball_frame(const Model& m, State& s, Profile& profile) {
   }
   profile.count(Effect::kBallFrame, s.bx.cols() * static_cast<Eigen::Index>(m.capsules.size()));
 }
-
 
 // One contact of a ball with the net point p = sum_k b_k x_k over n = 1 (a
 // knot), 2 (a string) or 3 (a cell) particles with weights b_k. The impulse on
@@ -267,7 +267,8 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
     auto order = [reverse](std::size_t q, std::size_t n) { return reverse ? n - 1 - q : q; };
     const double one = 1.0;
     const std::size_t nk = buf.near.size(), ns = strings.size(), nc = m.cells.size();
-    for (std::size_t q = 0; q < nk; ++q) ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, buf.support, profile);
+    for (std::size_t q = 0; q < nk; ++q)
+      ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, buf.support, profile);
     for (std::size_t q = 0; q < ns; ++q) {
       const std::size_t k = order(q, ns);
       const std::int32_t ij[2] = {strings.i[k], strings.j[k]};
@@ -282,7 +283,8 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
       if (!near(tri[0]) && !near(tri[1]) && !near(tri[2])) continue;
       ++tests;
       const Vec3 w = closest_on_triangle(s.x.col(tri[0]), s.x.col(tri[1]), s.x.col(tri[2]), s.bx.col(b));
-      clearance2 = std::min(clearance2, (w[0] * s.x.col(tri[0]) + w[1] * s.x.col(tri[1]) + w[2] * s.x.col(tri[2]) - c).squaredNorm());
+      clearance2 = std::min(
+          clearance2, (w[0] * s.x.col(tri[0]) + w[1] * s.x.col(tri[1]) + w[2] * s.x.col(tri[2]) - c).squaredNorm());
       // A corner is a knot, answered above; edges and the diagonal are not
       // all strings, so they count here (a string hit there already separated).
       if (w.maxCoeff() < 1.0) ball_net_contact(m, s, ball, tri.data(), w.data(), 3, buf.support, profile);
@@ -309,12 +311,10 @@ double longest_string(const Model& m, CollisionBuffers& buf) {
   return buf.max_string_m;
 }
 
-
 // The knots that may come within `reach` (plus their own travel) of the
 // ball's path c0-c1 anywhere along it, into buf.near; returns the farthest
 // any of them moved in the step.
-double gather_near(const State& s, CollisionBuffers& buf, const Vec3& c0, const Vec3& c1,
-                   double reach) {
+double gather_near(const State& s, CollisionBuffers& buf, const Vec3& c0, const Vec3& c1, double reach) {
   buf.near.clear();
   double knot_travel = 0.0;
   for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
@@ -372,7 +372,8 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
         if (frame && !touch)
           touch = closing(c, cap.a + closest_on_segment(cap.a, cap.b, c) * (cap.b - cap.a), Vec3::Zero(),
                           ball.radius + cap.radius_m);
-      for (std::size_t q = 0; !touch && q < near.size(); ++q) touch = closing(c, at(near[q], t), vel(near[q]), ball.radius);
+      for (std::size_t q = 0; !touch && q < near.size(); ++q)
+        touch = closing(c, at(near[q], t), vel(near[q]), ball.radius);
       for (std::size_t q = 0; net && !touch && q < strings.size(); ++q) {
         const std::int32_t i = strings.i[q], j = strings.j[q];
         if (!is_near[static_cast<std::size_t>(i)] && !is_near[static_cast<std::size_t>(j)]) continue;
@@ -389,8 +390,8 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
         ++tests;
         const Vec3 a = at(tri[0], t), bb = at(tri[1], t), cc = at(tri[2], t);
         const Vec3 w = closest_on_triangle(a, bb, cc, c);
-        touch = closing(c, w[0] * a + w[1] * bb + w[2] * cc, w[0] * vel(tri[0]) + w[1] * vel(tri[1]) + w[2] * vel(tri[2]),
-                        ball.radius);
+        touch = closing(c, w[0] * a + w[1] * bb + w[2] * cc,
+                        w[0] * vel(tri[0]) + w[1] * vel(tri[1]) + w[2] * vel(tri[2]), ball.radius);
       }
       if (!touch) continue;
       if (k < steps) {
@@ -452,14 +453,16 @@ void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profil
   // have crossed one (ball_net measured the clearance): the common case, a
   // ball resting on the net or flying far from it, costs nothing more.
   double knot_travel2 = 0.0;
-  for (Eigen::Index p = 0; p < s.x.cols(); ++p) knot_travel2 = std::max(knot_travel2, (s.x.col(p) - buf.x0.col(p)).squaredNorm());
+  for (Eigen::Index p = 0; p < s.x.cols(); ++p)
+    knot_travel2 = std::max(knot_travel2, (s.x.col(p) - buf.x0.col(p)).squaredNorm());
   const double knot_travel = std::sqrt(knot_travel2);
   double edge = -1.0;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
     const Vec3 c0 = buf.bx0.col(b);
     const double travel = (s.bx.col(b) - c0).norm();
-    const double clearance = b < static_cast<Eigen::Index>(buf.clearance.size()) ? buf.clearance[static_cast<std::size_t>(b)] : -1.0;
+    const double clearance =
+        b < static_cast<Eigen::Index>(buf.clearance.size()) ? buf.clearance[static_cast<std::size_t>(b)] : -1.0;
     if (travel < 0.5 * ball.radius && clearance > travel + knot_travel) continue;
     // Broad phase: a centre inside a cell at some time of the step is within
     // the cell's longest edge of each corner then, so at the step's end within

@@ -15,15 +15,15 @@ namespace swish {
 
 // Scratch space of the collision stage, reused across steps.
 struct CollisionBuffers {
-  std::vector<std::int32_t> near;      // particles near the current ball
-  std::vector<std::uint8_t> is_near;   // (n_particles)
-  double max_string_m = -1.0;          // longest structural spring, for the broad phase
+  std::vector<std::int32_t> near;     // particles near the current ball
+  std::vector<std::uint8_t> is_near;  // (n_particles)
+  double max_string_m = -1.0;         // longest structural spring, for the broad phase
   // Where the knots and balls were when the step began (remember()), for the
   // swept tests of fast balls.
   Eigen::Matrix3Xd x0, bx0;
   bool have_start = false;
-  NetSupport support;                  // the current ball's net contacts this step
-  std::vector<double> clearance;       // per ball, its distance from the nearest cell after ball_net (-1: unknown)
+  NetSupport support;             // the current ball's net contacts this step
+  std::vector<double> clearance;  // per ball, its distance from the nearest cell after ball_net (-1: unknown)
 
   // Keeps s's positions as the step's start, when a swept test may need them.
   void remember(const Model& model, const State& s);

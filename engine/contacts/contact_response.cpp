@@ -79,7 +79,8 @@ void NetSupport::clear() {
   n_sum.setZero();
 }
 
-void NetSupport::add(const std::int32_t* knot, const double* share, int n, double jn, const Vec3& vp, const Vec3& normal) {
+void NetSupport::add(const std::int32_t* knot, const double* share, int n, double jn, const Vec3& vp,
+                     const Vec3& normal) {
   if (!(jn > 0.0)) return;
   Entry e{{0, 0, 0}, {0.0, 0.0, 0.0}, n, jn};
   for (int k = 0; k < n; ++k) {

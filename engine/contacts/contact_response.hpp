@@ -15,9 +15,9 @@ namespace swish {
 // The ball side of a contact: its index, and what it needs for impulses.
 struct BallBody {
   Eigen::Index b;
-  double w;       // inverse mass, 1/kg
-  double radius;  // m
-  double inertia; // kg m^2
+  double w;        // inverse mass, 1/kg
+  double radius;   // m
+  double inertia;  // kg m^2
 };
 
 BallBody ball_body(const Model& m, Eigen::Index b);

@@ -25,7 +25,8 @@ double contact_impulse(const ImplicitSystem& b, std::size_t c, const State& s) {
   const double* DV = b.dv.data();
   auto v1 = [&](std::size_t o, double* out) {
     for (int k = 0; k < 3; ++k)
-      out[k] = DV[3 * o + k] + (o < np ? s.v(k, static_cast<Eigen::Index>(o)) : s.bv(k, static_cast<Eigen::Index>(o - np)));
+      out[k] =
+          DV[3 * o + k] + (o < np ? s.v(k, static_cast<Eigen::Index>(o)) : s.bv(k, static_cast<Eigen::Index>(o - np)));
   };
   return b.contact_c[c] * (b.contact_target[c] - contact_j(b, c, np, v1));
 }
@@ -38,7 +39,8 @@ void gather_contacts(const Model& m, const State& s, double h, const ForceBuffer
   // upper bound on how fast the net can close on a ball in the step.
   const Eigen::Matrix3Xd v_pred = s.v + h * forces.f * m.inv_mass.asDiagonal();
   Eigen::Matrix3Xd bv_pred = s.bv;
-  for (Eigen::Index i = 0; i < s.bx.cols(); ++i) bv_pred.col(i) += h * forces.bf.col(i) / m.throws[static_cast<std::size_t>(i)].mass_kg;
+  for (Eigen::Index i = 0; i < s.bx.cols(); ++i)
+    bv_pred.col(i) += h * forces.bf.col(i) / m.throws[static_cast<std::size_t>(i)].mass_kg;
   find_net_contacts(m, s, v_pred, bv_pred, h, longest_edge_m, b.contacts);
   const std::size_t nc = b.contacts.size();
   b.contact_c.resize(nc);
@@ -48,7 +50,8 @@ void gather_contacts(const Model& m, const State& s, double h, const ForceBuffer
   const auto np = static_cast<std::size_t>(m.n_particles());
   for (const NetContact& ct : b.contacts) {
     ++b.contact_start[np + static_cast<std::size_t>(ct.ball) + 1];
-    for (int k = 0; k < ct.n; ++k) ++b.contact_start[static_cast<std::size_t>(ct.knot[static_cast<std::size_t>(k)]) + 1];
+    for (int k = 0; k < ct.n; ++k)
+      ++b.contact_start[static_cast<std::size_t>(ct.knot[static_cast<std::size_t>(k)]) + 1];
   }
   for (std::size_t p = 0; p < n_all; ++p) b.contact_start[p + 1] += b.contact_start[p];
   b.contact_entry.resize(static_cast<std::size_t>(b.contact_start[n_all]));
@@ -79,8 +82,8 @@ void gather_contacts(const Model& m, const State& s, double h, const ForceBuffer
   }
 }
 
-std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSystem& b, PcgWorkspace& w,
-                                     double drag, std::size_t n_all, Profile& prof) {
+std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSystem& b, PcgWorkspace& w, double drag,
+                                     std::size_t n_all, Profile& prof) {
   const auto np = static_cast<Eigen::Index>(m.n_particles());
   const std::size_t nc = b.contacts.size();
   std::vector<double> impulse(nc, 0.0);

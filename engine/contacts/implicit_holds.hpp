@@ -28,8 +28,8 @@ void gather_contacts(const Model& m, const State& s, double h, const ForceBuffer
 // pulling the ball to the net is let go, one let go (or not yet taken) that
 // the new velocities would break is taken back, and the system solved again
 // (3 solves at most). Returns each contact's impulse, N s (positive: it pushed).
-std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSystem& b, PcgWorkspace& w,
-                                     double drag, std::size_t n_all, Profile& prof);
+std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSystem& b, PcgWorkspace& w, double drag,
+                                     std::size_t n_all, Profile& prof);
 
 // Friction and rolling resistance at each contact that pushed, from its
 // impulse (the collision stage's rules), on the new velocities; `support`

@@ -17,13 +17,13 @@ namespace swish {
 
 struct NetContact {
   std::int32_t ball = 0;
-  int n = 1;                            // knots: 1 (a knot), 2 (a string), 3 (a cell)
+  int n = 1;  // knots: 1 (a knot), 2 (a string), 3 (a cell)
   std::array<std::int32_t, 3> knot{};
-  std::array<double, 3> w{};            // the point's weights on them
+  std::array<double, 3> w{};                          // the point's weights on them
   Eigen::Vector3d normal = Eigen::Vector3d::UnitY();  // from the net point to the ball's centre
-  double gap_m = 0.0;                   // distance less the radius (negative: sunk in)
-  double approach_m_s = 0.0;            // closing speed at the start, m/s (negative: parting)
-  bool active = false;                  // touching, or closing within the step at the start's speeds
+  double gap_m = 0.0;                                 // distance less the radius (negative: sunk in)
+  double approach_m_s = 0.0;                          // closing speed at the start, m/s (negative: parting)
+  bool active = false;                                // touching, or closing within the step at the start's speeds
 };
 
 // The longest string or cell edge at rest: the broad phase's reach.

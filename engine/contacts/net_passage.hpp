@@ -26,8 +26,8 @@ bool centre_crossing(const Eigen::Vector3d& a0, const Eigen::Vector3d& b0, const
 
 struct Passage {
   Eigen::Index ball;
-  double t_s;          // the end of the step it happened in
-  std::int32_t cell;   // index into Model::surface
+  double t_s;         // the end of the step it happened in
+  std::int32_t cell;  // index into Model::surface
 };
 
 class PassageWatch {

@@ -10,7 +10,8 @@ void Gravity::add_net_forces(const Model& m, const State& s, ForceBuffers& buf, 
 }
 
 void Gravity::add_ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& /*profile*/) const {
-  for (Eigen::Index b = 0; b < s.bx.cols(); ++b) buf.bf.col(b) += m.throws[static_cast<std::size_t>(b)].mass_kg * m.gravity_m_s2;
+  for (Eigen::Index b = 0; b < s.bx.cols(); ++b)
+    buf.bf.col(b) += m.throws[static_cast<std::size_t>(b)].mass_kg * m.gravity_m_s2;
 }
 
 double height_energy(const Model& m, double mass_kg, const Eigen::Vector3d& x) {

@@ -14,22 +14,32 @@ namespace swish {
 
 std::shared_ptr<ForceEffect> make_force_effect(Effect e) {
   switch (e) {
-    case Effect::kGravity: return std::make_shared<Gravity>();
-    case Effect::kSprings: return std::make_shared<Springs>();
-    case Effect::kDampers: return std::make_shared<Dampers>();
-    case Effect::kAirDrag: return std::make_shared<AirDrag>();
-    case Effect::kWind: return std::make_shared<Wind>();
-    case Effect::kMagnus: return std::make_shared<MagnusLift>();
-    case Effect::kCellWind: return std::make_shared<CellWind>();
-    case Effect::kNetGround: return std::make_shared<NetGround>();
-    case Effect::kBallGround: return std::make_shared<BallGround>();
+    case Effect::kGravity:
+      return std::make_shared<Gravity>();
+    case Effect::kSprings:
+      return std::make_shared<Springs>();
+    case Effect::kDampers:
+      return std::make_shared<Dampers>();
+    case Effect::kAirDrag:
+      return std::make_shared<AirDrag>();
+    case Effect::kWind:
+      return std::make_shared<Wind>();
+    case Effect::kMagnus:
+      return std::make_shared<MagnusLift>();
+    case Effect::kCellWind:
+      return std::make_shared<CellWind>();
+    case Effect::kNetGround:
+      return std::make_shared<NetGround>();
+    case Effect::kBallGround:
+      return std::make_shared<BallGround>();
     // The collision stage's (collisions.hpp) and the strain limit's.
     case Effect::kBallBall:
     case Effect::kBallNet:
     case Effect::kBallFrame:
     case Effect::kBallSpin:
     case Effect::kStrainLimit:
-    case Effect::kCount: return nullptr;
+    case Effect::kCount:
+      return nullptr;
   }
   return nullptr;
 }

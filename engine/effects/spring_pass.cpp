@@ -72,8 +72,8 @@ void gather_range(const Model& m, const Eigen::Matrix3Xd& spring_f, Eigen::Matri
 
 void gather_spring_values(const Model& m, const Eigen::Matrix3Xd& per_spring, Eigen::Matrix3Xd& per_particle) {
   // Only the particles' columns: implicit Euler's vectors carry the balls after them.
-  parallel_for(m.n_particles(),
-               [&](std::size_t b, std::size_t e) { gather_range(m, per_spring, per_particle, b, e); }, 1024);
+  parallel_for(
+      m.n_particles(), [&](std::size_t b, std::size_t e) { gather_range(m, per_spring, per_particle, b, e); }, 1024);
 }
 
 void spring_pass(const Model& m, const State& s, bool hooke, bool dashpot, ForceBuffers& buf, Profile& profile) {
@@ -81,9 +81,12 @@ void spring_pass(const Model& m, const State& s, bool hooke, bool dashpot, Force
   double* out = buf.spring_f.data();
   for (const SpringSet& set : m.springs) {
     parallel_for(set.size(), [&](std::size_t b, std::size_t e) {
-      if (hooke && dashpot) spring_forces<true, true>(set, s.x.data(), s.v.data(), out, b, e);
-      else if (hooke) spring_forces<true, false>(set, s.x.data(), s.v.data(), out, b, e);
-      else spring_forces<false, true>(set, s.x.data(), s.v.data(), out, b, e);
+      if (hooke && dashpot)
+        spring_forces<true, true>(set, s.x.data(), s.v.data(), out, b, e);
+      else if (hooke)
+        spring_forces<true, false>(set, s.x.data(), s.v.data(), out, b, e);
+      else
+        spring_forces<false, true>(set, s.x.data(), s.v.data(), out, b, e);
     });
     out += 3 * set.size();
     const auto k = static_cast<std::int64_t>(set.size());

@@ -35,7 +35,8 @@ void form_stage(const std::array<double, kMaxStages>& a, int terms, const State&
     }
     out.*sm = base.*sm;
     for (int j = 0; j < terms; ++j)
-      if (a[static_cast<std::size_t>(j)] != 0.0) out.*sm += (h * a[static_cast<std::size_t>(j)]) * (b.k[static_cast<std::size_t>(j)].*rm);
+      if (a[static_cast<std::size_t>(j)] != 0.0)
+        out.*sm += (h * a[static_cast<std::size_t>(j)]) * (b.k[static_cast<std::size_t>(j)].*rm);
   });
 }
 
@@ -57,11 +58,20 @@ void add_weighted(M& s, double w, const ButcherTableau& t, const std::array<cons
   // before the tableau): a weight of 1 multiplies exactly.
   const auto K = [&](int i) { return Eigen::Map<const M>(kd[static_cast<std::size_t>(i)], s.rows(), s.cols()); };
   switch (terms) {
-    case 1: s += w * (wt[0] * K(0)); break;
-    case 2: s += w * (wt[0] * K(0) + wt[1] * K(1)); break;
-    case 3: s += w * (wt[0] * K(0) + wt[1] * K(1) + wt[2] * K(2)); break;
-    case 4: s += w * (wt[0] * K(0) + wt[1] * K(1) + wt[2] * K(2) + wt[3] * K(3)); break;
-    default: break;
+    case 1:
+      s += w * (wt[0] * K(0));
+      break;
+    case 2:
+      s += w * (wt[0] * K(0) + wt[1] * K(1));
+      break;
+    case 3:
+      s += w * (wt[0] * K(0) + wt[1] * K(1) + wt[2] * K(2));
+      break;
+    case 4:
+      s += w * (wt[0] * K(0) + wt[1] * K(1) + wt[2] * K(2) + wt[3] * K(3));
+      break;
+    default:
+      break;
   }
 }
 
@@ -101,7 +111,8 @@ std::vector<double> stability_polynomial(const ButcherTableau& t) {
     std::array<double, kMaxStages> next{};
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < i; ++j)
-        next[static_cast<std::size_t>(i)] += t.a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * y[static_cast<std::size_t>(j)];
+        next[static_cast<std::size_t>(i)] +=
+            t.a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * y[static_cast<std::size_t>(j)];
     y = next;
   }
   return r;

@@ -60,7 +60,8 @@ void spring_blocks(const Model& m, const LinearTerms& terms, const State& s, dou
 void spread_blocks(const Model& m, ImplicitBuffers& b) {
   b.system.adj_block.resize(m.adjacency.size());
   parallel_for(static_cast<std::size_t>(m.n_particles()), [&](std::size_t begin, std::size_t end) {
-    for (auto e = static_cast<std::size_t>(m.adjacency_start[begin]); e < static_cast<std::size_t>(m.adjacency_start[end]); ++e)
+    for (auto e = static_cast<std::size_t>(m.adjacency_start[begin]);
+         e < static_cast<std::size_t>(m.adjacency_start[end]); ++e)
       b.system.adj_block[e] = b.spring_block[static_cast<std::size_t>(m.adjacency[e] >> 1)];
   });
 }

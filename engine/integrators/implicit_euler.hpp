@@ -18,15 +18,15 @@ namespace swish {
 
 // Implicit Euler's buffers, reused across steps.
 struct ImplicitBuffers {
-  ForceBuffers forces;                   // the step's forces at its start
+  ForceBuffers forces;  // the step's forces at its start
   // Per spring (all kinds in order), the block A_s = alpha_s u u^T + beta_s I
   // of M - h df/dv - h^2 df/dx, before it is spread per adjacency entry.
   std::vector<SpringBlock> spring_block;
-  Eigen::Matrix3Xd spring_y;             // per spring h^2 K_s (v_i - v_j), gathered into rhs
-  ImplicitSystem system;                 // A dv = rhs, with the ball-net contacts as rows
+  Eigen::Matrix3Xd spring_y;  // per spring h^2 K_s (v_i - v_j), gathered into rhs
+  ImplicitSystem system;      // A dv = rhs, with the ball-net contacts as rows
   PcgWorkspace pcg;
-  double longest_edge_m = -1.0;          // the net's longest edge (found once)
-  NetSupport support;                    // one ball's contacts, for stopping it against the net
+  double longest_edge_m = -1.0;  // the net's longest edge (found once)
+  NetSupport support;            // one ball's contacts, for stopping it against the net
 };
 
 // Backward Euler after Baraff & Witkin 1998, linearised once per step:

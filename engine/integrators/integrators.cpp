@@ -23,9 +23,15 @@ void symplectic_euler(const Model& m, State& s, double h, RkBuffers& b, Profile&
 void integrate(Integrator integrator, const Model& m, State& s, double h, IntegratorBuffers& b, Profile& prof) {
   const IntegratorInfo info = integrator_info(integrator);
   switch (info.kind) {
-    case IntegratorKind::kExplicitRK: explicit_rk(*info.tableau, m, s, h, b.rk, prof); break;
-    case IntegratorKind::kSymplecticEuler: symplectic_euler(m, s, h, b.rk, prof); break;
-    case IntegratorKind::kImplicitEuler: implicit_euler(m, s, h, b.implicit, prof); break;
+    case IntegratorKind::kExplicitRK:
+      explicit_rk(*info.tableau, m, s, h, b.rk, prof);
+      break;
+    case IntegratorKind::kSymplecticEuler:
+      symplectic_euler(m, s, h, b.rk, prof);
+      break;
+    case IntegratorKind::kImplicitEuler:
+      implicit_euler(m, s, h, b.implicit, prof);
+      break;
   }
   if (s.bq.cols() > 0) normalize_orientations(s);
 }

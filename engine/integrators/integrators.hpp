@@ -24,12 +24,18 @@ struct IntegratorInfo {
 // Every integrator's row; a missing one fails the build (-Werror=switch).
 constexpr IntegratorInfo integrator_info(Integrator i) {
   switch (i) {
-    case Integrator::kExplicitEuler: return {IntegratorKind::kExplicitRK, &kExplicitEulerTableau, 1};
-    case Integrator::kSymplecticEuler: return {IntegratorKind::kSymplecticEuler, nullptr, 1};
-    case Integrator::kMidpoint: return {IntegratorKind::kExplicitRK, &kMidpointTableau, 2};
-    case Integrator::kRK4: return {IntegratorKind::kExplicitRK, &kRK4Tableau, 4};
-    case Integrator::kImplicitEuler: return {IntegratorKind::kImplicitEuler, nullptr, 1};
-    case Integrator::kCount: break;
+    case Integrator::kExplicitEuler:
+      return {IntegratorKind::kExplicitRK, &kExplicitEulerTableau, 1};
+    case Integrator::kSymplecticEuler:
+      return {IntegratorKind::kSymplecticEuler, nullptr, 1};
+    case Integrator::kMidpoint:
+      return {IntegratorKind::kExplicitRK, &kMidpointTableau, 2};
+    case Integrator::kRK4:
+      return {IntegratorKind::kExplicitRK, &kRK4Tableau, 4};
+    case Integrator::kImplicitEuler:
+      return {IntegratorKind::kImplicitEuler, nullptr, 1};
+    case Integrator::kCount:
+      break;
   }
   return {IntegratorKind::kExplicitRK, nullptr, 0};
 }
@@ -41,7 +47,6 @@ struct IntegratorBuffers {
 };
 
 // Advances s by h with the given integrator (time and counters untouched).
-void integrate(Integrator integrator, const Model& model, State& s, double h, IntegratorBuffers& buf,
-               Profile& profile);
+void integrate(Integrator integrator, const Model& model, State& s, double h, IntegratorBuffers& buf, Profile& profile);
 
 }  // namespace swish

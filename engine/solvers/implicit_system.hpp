@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/model.hpp"
 #include "engine/contacts/net_contacts.hpp"
+#include "engine/model.hpp"
 
 namespace swish {
 
@@ -78,12 +78,13 @@ inline double contact_j(const ImplicitSystem& b, std::size_t c, std::size_t np, 
 
 // Adds row p's share of sum_c C_c J_c^T s_c (s_c = J_c x, given per contact).
 inline void add_contact_rows(const ImplicitSystem& b, std::size_t p, const double* s_of, double* y) {
-  for (auto e = static_cast<std::size_t>(b.contact_start[p]); e < static_cast<std::size_t>(b.contact_start[p + 1]); ++e) {
+  for (auto e = static_cast<std::size_t>(b.contact_start[p]); e < static_cast<std::size_t>(b.contact_start[p + 1]);
+       ++e) {
     const auto [c, k] = b.contact_entry[e];
     if (!b.contact_on[static_cast<std::size_t>(c)]) continue;
     const NetContact& ct = b.contacts[static_cast<std::size_t>(c)];
-    const double coef = b.contact_c[static_cast<std::size_t>(c)] * s_of[c] *
-                        (k < 0 ? 1.0 : -ct.w[static_cast<std::size_t>(k)]);
+    const double coef =
+        b.contact_c[static_cast<std::size_t>(c)] * s_of[c] * (k < 0 ? 1.0 : -ct.w[static_cast<std::size_t>(k)]);
     y[0] += coef * ct.normal.x();
     y[1] += coef * ct.normal.y();
     y[2] += coef * ct.normal.z();

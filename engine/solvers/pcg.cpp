@@ -17,10 +17,14 @@ void apply_system(const Model& m, const ImplicitSystem& b, PcgWorkspace& w, doub
   const double* X = x.data();
   double* out = y.data();
   const auto np = static_cast<std::size_t>(m.n_particles());
-  parallel_for(np, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t p = begin; p < end; ++p)
-      apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + diag_drag, p, X + 3 * p, column_reader(X), out + 3 * p);
-  }, 1024);
+  parallel_for(
+      np,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p)
+          apply_row(m, b, m.mass_kg[static_cast<Eigen::Index>(p)] + diag_drag, p, X + 3 * p, column_reader(X),
+                    out + 3 * p);
+      },
+      1024);
   for (auto p = np; p < static_cast<std::size_t>(x.cols()); ++p)
     for (int c = 0; c < 3; ++c) out[3 * p + c] = ball_diag(m, p - np, diag_drag) * X[3 * p + c];
   if (b.contacts.empty()) return;
@@ -38,17 +42,20 @@ inline void apply_block(const std::array<double, 6>& a, const double* r, double*
 }
 
 void precondition(const PcgWorkspace& w, const Eigen::Matrix3Xd& r, Eigen::Matrix3Xd& z) {
-  parallel_for(static_cast<std::size_t>(r.cols()), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t p = begin; p < end; ++p) apply_block(w.precond[p], r.data() + 3 * p, z.data() + 3 * p);
-  }, 2048);
+  parallel_for(
+      static_cast<std::size_t>(r.cols()),
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p) apply_block(w.precond[p], r.data() + 3 * p, z.data() + 3 * p);
+      },
+      2048);
 }
 
 // The inverse of a symmetric positive definite 3 x 3 block, by cofactors.
 std::array<double, 6> invert_block(double xx, double yy, double zz, double xy, double xz, double yz) {
   const double c00 = yy * zz - yz * yz, c01 = xz * yz - xy * zz, c02 = xy * yz - xz * yy;
   const double inv_det = 1.0 / (xx * c00 + xy * c01 + xz * c02);
-  return {c00 * inv_det, (xx * zz - xz * xz) * inv_det, (xx * yy - xy * xy) * inv_det,
-          c01 * inv_det, c02 * inv_det, (xy * xz - xx * yz) * inv_det};
+  return {c00 * inv_det, (xx * zz - xz * xz) * inv_det, (xx * yy - xy * xy) * inv_det, c01 * inv_det,
+          c02 * inv_det, (xy * xz - xx * yz) * inv_det};
 }
 
 // Baraff & Witkin's filter: pinned particles lose all three components.
@@ -72,11 +79,13 @@ constexpr std::size_t kBlock = 512;
 // Block-Jacobi: per particle (and ball) the inverse of its 3 x 3 diagonal
 // block of A, gathered over its springs and contacts (symmetric, so six
 // numbers each way).
-void build_preconditioner(const Model& m, const ImplicitSystem& b, PcgWorkspace& w, double diag_drag, std::size_t n_all) {
+void build_preconditioner(const Model& m, const ImplicitSystem& b, PcgWorkspace& w, double diag_drag,
+                          std::size_t n_all) {
   const auto np = static_cast<std::size_t>(m.n_particles());
   w.precond.resize(n_all);
   auto add_contacts = [&](std::size_t p, double* a) {
-    for (auto e = static_cast<std::size_t>(b.contact_start[p]); e < static_cast<std::size_t>(b.contact_start[p + 1]); ++e) {
+    for (auto e = static_cast<std::size_t>(b.contact_start[p]); e < static_cast<std::size_t>(b.contact_start[p + 1]);
+         ++e) {
       const auto [c, k] = b.contact_entry[e];
       if (!b.contact_on[static_cast<std::size_t>(c)]) continue;
       const NetContact& ct = b.contacts[static_cast<std::size_t>(c)];
@@ -91,29 +100,33 @@ void build_preconditioner(const Model& m, const ImplicitSystem& b, PcgWorkspace&
       a[5] += g * n.y() * n.z();
     }
   };
-  parallel_for(np, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t p = begin; p < end; ++p) {
-      const auto pi = static_cast<Eigen::Index>(p);
-      if (m.inv_mass[pi] == 0.0) {
-        w.precond[p].fill(0.0);
-        continue;
-      }
-      const double d = m.mass_kg[pi] + diag_drag;
-      double a[6] = {d, d, d, 0.0, 0.0, 0.0};
-      for (auto e = static_cast<std::size_t>(m.adjacency_start[p]); e < static_cast<std::size_t>(m.adjacency_start[p + 1]); ++e) {
-        const SpringBlock& s = b.adj_block[e];
-        const double u0 = s.u[0], u1 = s.u[1], u2 = s.u[2], al = s.alpha, be = s.beta;
-        a[0] += al * u0 * u0 + be;
-        a[1] += al * u1 * u1 + be;
-        a[2] += al * u2 * u2 + be;
-        a[3] += al * u0 * u1;
-        a[4] += al * u0 * u2;
-        a[5] += al * u1 * u2;
-      }
-      add_contacts(p, a);
-      w.precond[p] = invert_block(a[0], a[1], a[2], a[3], a[4], a[5]);
-    }
-  }, 1024);
+  parallel_for(
+      np,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p) {
+          const auto pi = static_cast<Eigen::Index>(p);
+          if (m.inv_mass[pi] == 0.0) {
+            w.precond[p].fill(0.0);
+            continue;
+          }
+          const double d = m.mass_kg[pi] + diag_drag;
+          double a[6] = {d, d, d, 0.0, 0.0, 0.0};
+          for (auto e = static_cast<std::size_t>(m.adjacency_start[p]);
+               e < static_cast<std::size_t>(m.adjacency_start[p + 1]); ++e) {
+            const SpringBlock& s = b.adj_block[e];
+            const double u0 = s.u[0], u1 = s.u[1], u2 = s.u[2], al = s.alpha, be = s.beta;
+            a[0] += al * u0 * u0 + be;
+            a[1] += al * u1 * u1 + be;
+            a[2] += al * u2 * u2 + be;
+            a[3] += al * u0 * u1;
+            a[4] += al * u0 * u2;
+            a[5] += al * u1 * u2;
+          }
+          add_contacts(p, a);
+          w.precond[p] = invert_block(a[0], a[1], a[2], a[3], a[4], a[5]);
+        }
+      },
+      1024);
   for (std::size_t p = np; p < n_all; ++p) {
     const double d = ball_diag(m, p - np, diag_drag);
     double a[6] = {d, d, d, 0.0, 0.0, 0.0};
@@ -164,9 +177,17 @@ PcgStart warm_start(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double d
 class PcgThread {
  public:
   PcgThread(const Model& m, ImplicitSystem& b, PcgWorkspace& w, double drag, const Team& team, std::size_t blocks)
-      : m_(m), b_(b), w_(w), drag_(drag), np_(static_cast<std::size_t>(m.n_particles())),
-        n_cols_(static_cast<std::size_t>(b.rhs.cols())), nc_(b.contacts.size()), blocks_(blocks),
-        b0_(team.begin(blocks)), b1_(team.end(blocks)), first_(team.part() == 0),
+      : m_(m),
+        b_(b),
+        w_(w),
+        drag_(drag),
+        np_(static_cast<std::size_t>(m.n_particles())),
+        n_cols_(static_cast<std::size_t>(b.rhs.cols())),
+        nc_(b.contacts.size()),
+        blocks_(blocks),
+        b0_(team.begin(blocks)),
+        b1_(team.end(blocks)),
+        first_(team.part() == 0),
         sv_(w.contact_s.data() + nc_ * static_cast<std::size_t>(team.part())) {}
 
   bool first() const { return first_; }
@@ -189,7 +210,8 @@ class PcgThread {
       double* d = next + 3 * p;
       direction(p, d);
       double* q = w_.q.data() + 3 * p;
-      if (knot) apply_row(m_, b_, diag, p, d, direction, q);
+      if (knot)
+        apply_row(m_, b_, diag, p, d, direction, q);
       else
         for (int c = 0; c < 3; ++c) q[c] = diag * d[c];
       if (nc_ > 0) add_contact_rows(b_, p, sv_, q);
@@ -230,7 +252,8 @@ class PcgThread {
     };
     for (std::size_t blk = b0_; blk < b1_; ++blk) {
       double acc_rz = 0.0, acc_rr = 0.0;
-      for (std::size_t p = blk * kBlock, pe = std::min(np_, p + kBlock); p < pe; ++p) row_update(p, true, acc_rz, acc_rr);
+      for (std::size_t p = blk * kBlock, pe = std::min(np_, p + kBlock); p < pe; ++p)
+        row_update(p, true, acc_rz, acc_rr);
       w_.partial[blk] = {acc_rz, acc_rr};
     }
     if (first_) {

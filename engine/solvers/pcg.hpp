@@ -16,7 +16,7 @@ namespace swish {
 
 // The solver's vectors and partial sums, reused across solves.
 struct PcgWorkspace {
-  Eigen::Matrix3Xd r, z, p, p_next, q;          // 3 x (n_particles + n_balls)
+  Eigen::Matrix3Xd r, z, p, p_next, q;         // 3 x (n_particles + n_balls)
   std::vector<std::array<double, 6>> precond;  // block-Jacobi inverse per column (xx yy zz xy xz yz)
   std::vector<double> partial_pq;              // per block partial p.q
   std::vector<std::array<double, 2>> partial;  // per block partial r.z and r.r

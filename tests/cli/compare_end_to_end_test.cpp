@@ -57,7 +57,8 @@ std::string text_of(const std::string& path) {
 // (an aimed throw takes about a second to come down into the picture).
 const std::string kThrow = " --set thrower.rule=reference";
 const std::string kVary = kThrow +
-    " --vary net.structural.damper_n_s_m=10,150 --vary balls.radius_m=0.3,0.8 --seconds 0.3 --size 320x180 -q --no-cost";
+                          " --vary net.structural.damper_n_s_m=10,150 --vary balls.radius_m=0.3,0.8 --seconds 0.3 "
+                          "--size 320x180 -q --no-cost";
 
 struct Comparison : testing::Test {
   static std::string dir;
@@ -71,8 +72,10 @@ struct Comparison : testing::Test {
   }
   // The comparison's files stay for a look when a test failed.
   static void TearDownTestSuite() {
-    if (testing::UnitTest::GetInstance()->current_test_suite()->Passed()) fs::remove_all(dir);
-    else std::printf("the comparison's files are in %s\n", dir.c_str());
+    if (testing::UnitTest::GetInstance()->current_test_suite()->Passed())
+      fs::remove_all(dir);
+    else
+      std::printf("the comparison's files are in %s\n", dir.c_str());
   }
   // Video frame `n` as an image.
   static Image video_frame(const std::string& video, int n) {
@@ -116,12 +119,13 @@ int red_pixels(const Image& grid, int tx, int ty) {
 
 TEST_F(Comparison, VideoHasEveryFrameAtTheGridsSize) {
   ASSERT_EQ(exit_code, 0) << text_of(dir + "/stderr.txt");
-  const std::string probe = output_of("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                                      "stream=nb_read_frames,width,height,pix_fmt,codec_name -of csv=p=0 " +
-                                      dir + "/grid.mp4");
+  const std::string probe = output_of(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height,pix_fmt,codec_name -of csv=p=0 " +
+      dir + "/grid.mp4");
   EXPECT_EQ(probe, "h264,640,360,yuv420p," + std::to_string(kFrames) + "\n");
-  const std::string gif = output_of("ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 " +
-                                    dir + "/grid.gif");
+  const std::string gif =
+      output_of("ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 " + dir + "/grid.gif");
   EXPECT_EQ(gif, "gif,640,360\n");
   EXPECT_FALSE(fs::exists(dir + "/grid.mp4.part.mp4"));
 }
@@ -135,16 +139,17 @@ TEST_F(Comparison, TilesMatchTheFramesEachVariantRendersAlone) {
   const char* radius[2] = {"0.3", "0.8"};
   for (int c = 0; c < 2; ++c) {
     const std::string out = dir + "/alone_" + radius[c];
-    ASSERT_EQ(run(kSwish + " render " + kBasket + kThrow + " --set net.structural.damper_n_s_m=10 --set balls.radius_m=" +
-                  radius[c] + " --seconds 0.3 --size 320x180 -q --force -o " + out + " > /dev/null"),
+    ASSERT_EQ(run(kSwish + " render " + kBasket + kThrow +
+                  " --set net.structural.damper_n_s_m=10 --set balls.radius_m=" + radius[c] +
+                  " --seconds 0.3 --size 320x180 -q --force -o " + out + " > /dev/null"),
               0);
     alone[c] = read_png(out + "/frame_00009.png");
   }
   // Below the labels, each tile is its own variant's frame, and not its neighbour's.
   for (int c = 0; c < 2; ++c) {
     const double own = differing(last, c, 0, alone[c], 40), other = differing(last, c, 0, alone[1 - c], 40);
-    std::printf("tile (0, %d): %.4f%% of pixels differ from its own variant, %.4f%% from its neighbour\n", c,
-                100 * own, 100 * other);
+    std::printf("tile (0, %d): %.4f%% of pixels differ from its own variant, %.4f%% from its neighbour\n", c, 100 * own,
+                100 * other);
     EXPECT_LT(own, 0.005) << "tile (0, " << c << ") against its own variant";
     EXPECT_GT(other, 0.015) << "tile (0, " << c << ") against its neighbour";
   }
@@ -176,8 +181,8 @@ TEST_F(Comparison, AnUnstableVariantIsMarkedAndTheOthersFinish) {
     EXPECT_LT(red_pixels(first, c, 1), 20) << "column " << c;
     EXPECT_GT(red_pixels(last, c, 1), 300) << "column " << c;
     EXPECT_LT(red_pixels(last, c, 0), 20) << "column " << c;
-    const Image held = read_png(dir + "/variants/" + (c == 0 ? "02_damper_150_radius_0.3" : "03_damper_150_radius_0.8") +
-                                "/frame_00000.png");
+    const Image held = read_png(
+        dir + "/variants/" + (c == 0 ? "02_damper_150_radius_0.3" : "03_damper_150_radius_0.8") + "/frame_00000.png");
     // Outside the mark (the lower fifth), the held tile is still frame 0.
     EXPECT_LT(differing(last, c, 1, held, kTileH * 4 / 5), 0.002);
   }
@@ -188,8 +193,8 @@ TEST_F(Comparison, AnUnstableVariantIsMarkedAndTheOthersFinish) {
 TEST_F(Comparison, APlanRunByGnuParallelGivesTheSameVideo) {
   ASSERT_EQ(exit_code, 0) << text_of(dir + "/stderr.txt");
   const std::string planned = dir + "/planned";
-  ASSERT_EQ(run(kSwish + " compare " + kBasket + kVary + " -o " + dir + "/planned.mp4 --plan --keep-frames " +
-                planned + " > " + dir + "/plan.txt 2> /dev/null"),
+  ASSERT_EQ(run(kSwish + " compare " + kBasket + kVary + " -o " + dir + "/planned.mp4 --plan --keep-frames " + planned +
+                " > " + dir + "/plan.txt 2> /dev/null"),
             0);
   const std::string plan = text_of(dir + "/plan.txt");
   EXPECT_EQ(std::count(plan.begin(), plan.end(), '\n'), 4) << plan;

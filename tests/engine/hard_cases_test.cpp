@@ -19,14 +19,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/energy.hpp"
 #include "engine/contacts/net_passage.hpp"
-#include "scene/scene_loader.hpp"
+#include "engine/energy.hpp"
 #include "engine/integrators/integrators.hpp"
-#include "engine/simulation.hpp"
 #include "engine/monitor.hpp"
 #include "engine/probe.hpp"
+#include "engine/simulation.hpp"
 #include "engine/strain_limit.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish {
 namespace {
@@ -65,7 +65,7 @@ const HardCase kCases[] = {
     // contacts without a separating bias velocity): it holds at 1 ms, with
     // check's probe at 0.96 ms, within the band where the estimate does not decide.
     {"heavy_ball", per_integrator(D, D, D, B, B)},
-    {"degenerate", per_integrator(B, B, B, B, B)},     // coincident balls, zero-length spring, knots below ground
+    {"degenerate", per_integrator(B, B, B, B, B)},  // coincident balls, zero-length spring, knots below ground
 };
 
 struct CaseRun {
@@ -97,7 +97,8 @@ CaseRun run_case(const Scene& sc) {
         break;
       }
       for (Eigen::Index p = 0; p < s.x.cols(); ++p)
-        if (m.inv_mass[p] != 0.0) run.deepest_below_ground_m = std::max(run.deepest_below_ground_m, m.ground_y_m - s.x(1, p));
+        if (m.inv_mass[p] != 0.0)
+          run.deepest_below_ground_m = std::max(run.deepest_below_ground_m, m.ground_y_m - s.x(1, p));
       for (const Passage& p : passage.look(s)) run.fail("ball " + std::to_string(p.ball) + " passed through the net");
       if (m.has(Effect::kStrainLimit) && max_string_stretch(m, s) > (1.0 + m.max_stretch) * 1.001)
         run.fail("a string stretched past " + std::to_string(1.0 + m.max_stretch) + " times its rest length");

@@ -69,7 +69,8 @@ TEST(Model, FinalizeDerivesInverseMassesAndTheAdjacency) {
   for (std::size_t a = 0; a < m.adjacency.size(); ++a) {
     const std::int32_t k = m.adjacency[a] / 2;
     const bool i_end = m.adjacency[a] % 2 == 0;
-    EXPECT_EQ(m.adjacency_other[a], i_end ? m.spring_j[static_cast<std::size_t>(k)] : m.spring_i[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(m.adjacency_other[a],
+              i_end ? m.spring_j[static_cast<std::size_t>(k)] : m.spring_i[static_cast<std::size_t>(k)]);
   }
 }
 

@@ -53,9 +53,15 @@ TEST(NetBuilder, SpringsAreUniquePairsOfTheRightLengths) {
       const int a = std::min(g.springs[k].i[n], g.springs[k].j[n]), b = std::max(g.springs[k].i[n], g.springs[k].j[n]);
       EXPECT_TRUE(seen.insert({a, b}).second) << "duplicate spring " << a << "-" << b;
       const double l = g.springs[k].rest_m[n];
-      if (k == 0) { EXPECT_TRUE(std::abs(l - dx) < 1e-12 || std::abs(l - dy) < 1e-12); }
-      if (k == 1) { EXPECT_TRUE(std::abs(l - std::hypot(dx, dy)) < 1e-12 || std::abs(l - std::hypot(dx, dx)) < 1e-12); }
-      if (k == 2) { EXPECT_TRUE(std::abs(l - 2 * dx) < 1e-12 || std::abs(l - 2 * dy) < 1e-12); }
+      if (k == 0) {
+        EXPECT_TRUE(std::abs(l - dx) < 1e-12 || std::abs(l - dy) < 1e-12);
+      }
+      if (k == 1) {
+        EXPECT_TRUE(std::abs(l - std::hypot(dx, dy)) < 1e-12 || std::abs(l - std::hypot(dx, dx)) < 1e-12);
+      }
+      if (k == 2) {
+        EXPECT_TRUE(std::abs(l - 2 * dx) < 1e-12 || std::abs(l - 2 * dy) < 1e-12);
+      }
     }
 }
 
@@ -68,10 +74,10 @@ TEST(NetBuilder, FlatNetSpringCountsFollowTheGrid) {
   const NetGeometry g = build_net(s);
   EXPECT_EQ(g.x.cols(), 40);
   EXPECT_EQ(pinned(g), 4u);
-  EXPECT_EQ(g.springs[0].size(), 7u * 5 + 8 * 4);    // structural
-  EXPECT_EQ(g.springs[1].size(), 2u * 7 * 4);        // shear
-  EXPECT_EQ(g.springs[2].size(), 6u * 5 + 8 * 3);    // bending
-  EXPECT_TRUE(g.capsules.empty());                    // corners pin no whole edge
+  EXPECT_EQ(g.springs[0].size(), 7u * 5 + 8 * 4);  // structural
+  EXPECT_EQ(g.springs[1].size(), 2u * 7 * 4);      // shear
+  EXPECT_EQ(g.springs[2].size(), 6u * 5 + 8 * 3);  // bending
+  EXPECT_TRUE(g.capsules.empty());                 // corners pin no whole edge
 }
 
 TEST(NetBuilder, DisabledSpringKindsAreEmpty) {

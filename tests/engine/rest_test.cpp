@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
 #include "engine/stable_step.hpp"
+#include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {
@@ -99,11 +99,11 @@ TEST(Rest, ABallInTheNetStaysPut) {
   // settle (kSettle_s), then it must move less than 1 mm in 5 s.
   for (Integrator integ : test::all_integrators())
     for (double dt : kSteps) {
-      const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/tests/engine/data/flatnet.toml",
-                                  {std::string("simulation.integrator=") + integrator_name(integ),
-                                   "simulation.dt_s=" + std::to_string(dt),
-                                   "throws=[{time_s=0.0,position_m=[0.0,1.11,0.0],velocity_m_s=[0.0,0.0,0.0],"
-                                   "radius_m=0.1,mass_kg=1.0}]"});
+      const Scene sc = load_scene(
+          std::string(SWISH_SOURCE_DIR) + "/tests/engine/data/flatnet.toml",
+          {std::string("simulation.integrator=") + integrator_name(integ), "simulation.dt_s=" + std::to_string(dt),
+           "throws=[{time_s=0.0,position_m=[0.0,1.11,0.0],velocity_m_s=[0.0,0.0,0.0],"
+           "radius_m=0.1,mass_kg=1.0}]"});
       const Model& m = sc.model;
       if (integ != Integrator::kImplicitEuler && estimate_stability(m).max_dt_s[static_cast<int>(integ)] < dt) continue;
       State s = initial_state(m);

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/parallel.hpp"
+#include "engine/thrower.hpp"
 #include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
-#include "engine/thrower.hpp"
 
 namespace swish {
 namespace {
@@ -36,10 +36,10 @@ TEST(Simulation, SameSceneSameHash) {
 // place in a fixed order. The nets are big enough to be split across threads.
 TEST(Simulation, SameHashWhateverTheThreadCount) {
   for (const char* integ : {"symplectic_euler", "rk4", "implicit_euler"}) {
-    const Scene sc = load_scene(kScenes + "cloth.toml",
-                                {std::string("simulation.integrator=") + integ, "net.points=[48,48]",
-                                 "effects.ball_net=true", "effects.ball_spin=true",
-                                 "throws=[{position_m=[0.1, 2.0, 0.0], velocity_m_s=[1.0, -5.0, 0.0]}]"});
+    const Scene sc =
+        load_scene(kScenes + "cloth.toml",
+                   {std::string("simulation.integrator=") + integ, "net.points=[48,48]", "effects.ball_net=true",
+                    "effects.ball_spin=true", "throws=[{position_m=[0.1, 2.0, 0.0], velocity_m_s=[1.0, -5.0, 0.0]}]"});
     std::vector<std::uint64_t> hashes;
     for (int threads : {1, 2, 3}) {
       set_thread_count(threads);
@@ -104,7 +104,9 @@ TEST_P(BasketCatches, ABallThrownIn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BasketCatches, ::testing::ValuesIn(test::all_integrators()),
-                         [](const ::testing::TestParamInfo<Integrator>& p) { return std::string(integrator_name(p.param)); });
+                         [](const ::testing::TestParamInfo<Integrator>& p) {
+                           return std::string(integrator_name(p.param));
+                         });
 
 TEST(Thrower, SameSeedSameThrowsAndTheReferenceRule) {
   ThrowerSpec spec;

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
+#include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {
@@ -108,8 +108,8 @@ double growth(const Model& model, Integrator integ, double dt, int steps) {
   return last;
 }
 
-const std::vector<Eigen::Vector3d> kDirections = {
-    {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {-1, 0, 1}, {1, -1, 1}, {0.3, -0.8, 0.52}, {-2, 7, 3}};
+const std::vector<Eigen::Vector3d> kDirections = {{1, 0, 0},  {0, 1, 0},  {0, 0, 1},         {1, 0, 1},
+                                                  {-1, 0, 1}, {1, -1, 1}, {0.3, -0.8, 0.52}, {-2, 7, 3}};
 
 // Every direction, including the 45-degree one a start vector of +-1
 // entries was orthogonal to (it reported omega 0 and "any dt").

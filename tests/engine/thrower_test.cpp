@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
+#include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {
@@ -61,8 +61,8 @@ TEST(Thrower, EveryAimedThrowOfSeeds1To100LandsInTheBasket) {
   int outside = 0;
   for (int seed = 1; seed <= 100; ++seed) {
     // The basket's three throws, 0.7 s apart instead of 2 s (to keep the test short).
-    const Scene sc =
-        load_scene(basket, {"thrower.seed=" + std::to_string(seed), "thrower.rule=\"aimed\"", "thrower.interval_s=0.7"});
+    const Scene sc = load_scene(
+        basket, {"thrower.seed=" + std::to_string(seed), "thrower.rule=\"aimed\"", "thrower.interval_s=0.7"});
     const Model& m = sc.model;
     const Eigen::Vector3d lo = m.rest_position_m.rowwise().minCoeff(), hi = m.rest_position_m.rowwise().maxCoeff();
     State s = initial_state(m);

@@ -16,7 +16,8 @@ TEST(PngIo, RoundTripIsExactAndLeavesNoPartFile) {
   img.height = 11;
   img.rgba.resize(37 * 11 * 4);
   // Frames are opaque: alpha is not stored, and reads back as 255.
-  for (std::size_t k = 0; k < img.rgba.size(); ++k) img.rgba[k] = k % 4 == 3 ? 255 : static_cast<std::uint8_t>((k * 7919) % 256);
+  for (std::size_t k = 0; k < img.rgba.size(); ++k)
+    img.rgba[k] = k % 4 == 3 ? 255 : static_cast<std::uint8_t>((k * 7919) % 256);
   const std::string path = testing::TempDir() + "/swish_roundtrip.png";
   io::write_png(path, img);
   EXPECT_FALSE(std::filesystem::exists(path + ".part"));

@@ -64,7 +64,7 @@ TEST(Impostors, ZeroLengthAndEndOnStringsGiveNoQuad) {
   d.segments.push_back({{1, 1, 1}, {1, 1, 1}, 0.05f, {1, 1, 1}});  // zero length
   d.segments.push_back({{0, 0, 0}, {0, 0, 1}, 0.05f, {1, 1, 1}});  // along the view
   d.segments.push_back({{0, 0, 0}, {1, 0, 0}, 0.05f, {1, 1, 1}});  // seen side on
-  std::vector<float> out{1, 2, 3};  // cleared first
+  std::vector<float> out{1, 2, 3};                                 // cleared first
   build_impostors(d, {eye, false}, out);
   EXPECT_EQ(out.size(), std::size_t{6 * kImpostorFloats});
 }

@@ -59,7 +59,8 @@ TEST(SceneLoader, SyntaxErrorsAreLocated) {
 TEST(SceneLoader, UnknownKeysSuggestTheNearestKnownKey) {
   const std::string e = error_of(std::string(kMinimal) + "particle_mas_kg = 0.2\n");
   EXPECT_EQ(e.rfind("scene.toml:9:1: ", 0), 0u) << e;
-  EXPECT_NE(e.find("unknown key \"particle_mas_kg\" in [net]; did you mean \"particle_mass_kg\"?"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key \"particle_mas_kg\" in [net]; did you mean \"particle_mass_kg\"?"), std::string::npos)
+      << e;
   const std::string top = error_of(std::string("[simulaton]\n") + kMinimal);
   EXPECT_NE(top.find("did you mean \"simulation\""), std::string::npos) << top;
 }
@@ -70,8 +71,9 @@ TEST(SceneLoader, WrongTypesAreLocated) {
 }
 
 TEST(SceneLoader, OutOfRangeValuesAreRejected) {
-  EXPECT_NE(error_of(std::string(kMinimal) + "particle_mass_kg = -0.2\n").find("net.particle_mass_kg: must be positive"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(kMinimal) + "particle_mass_kg = -0.2\n").find("net.particle_mass_kg: must be positive"),
+      std::string::npos);
   EXPECT_NE(error_of("[simulation]\ndt_s = 0.0\n").find("simulation.dt_s: must be positive, got 0"), std::string::npos);
   EXPECT_NE(error_of("[simulation]\ndt_s = -1.0\n").find("must be positive"), std::string::npos);
   EXPECT_NE(error_of("[simulation]\ndt_s = nan\n").find("NaN is not a value"), std::string::npos);
@@ -107,7 +109,8 @@ TEST(SceneLoader, SetOverridesAnyValueAndIsValidated) {
 
   const std::string bad = error_of(kMinimal, {"simulation.dt=0.1"});
   EXPECT_NE(bad.find("--set simulation.dt=0.1: unknown key \"dt\" in [simulation]; did you mean \"dt_s\"?"),
-            std::string::npos) << bad;
+            std::string::npos)
+      << bad;
   const std::string neg = error_of(kMinimal, {"simulation.dt_s=-1"});
   EXPECT_EQ(neg, "--set simulation.dt_s=-1: simulation.dt_s: must be positive, got -1");
   const std::string type = error_of(kMinimal, {"simulation.dt_s=fast"});
@@ -130,7 +133,8 @@ TEST(SceneLoader, IntegersBeyondADoublesPrecisionAreRefused) {
 // The message states the bound the value broke, including the cap on every
 // number.
 TEST(SceneLoader, RangeMessagesStateTheRealLimit) {
-  EXPECT_NE(error_of(kMinimal, {"world.epsilon_m=1e301"}).find("must be at most 1e+300, got 1e+301"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"world.epsilon_m=1e301"}).find("must be at most 1e+300, got 1e+301"),
+            std::string::npos);
   EXPECT_NE(error_of(kMinimal, {"world.ground_y_m=-1e305"}).find("must be at least -1e+300"), std::string::npos);
   EXPECT_NE(error_of(kMinimal, {"world.epsilon_m=-1"}).find("must be at least 0, got -1"), std::string::npos);
   EXPECT_NE(error_of(kMinimal, {"net.particle_mass_kg=0"}).find("must be positive, got 0"), std::string::npos);

@@ -2,14 +2,13 @@
 // variants and their labels, the commands as shell lines, and how
 // --assemble places folders it is given.
 
+#include <gtest/gtest.h>
+
+#include "scene/scene_error.hpp"
 #include "tools/compare/layout.hpp"
 #include "tools/compare/plan.hpp"
 #include "tools/compare/results.hpp"
 #include "tools/compare/tables.hpp"
-
-#include <gtest/gtest.h>
-
-#include "scene/scene_error.hpp"
 
 namespace swish::cli::compare {
 namespace {
@@ -33,13 +32,13 @@ TEST(ParseVary, BadInputNamesTheVary) {
 }
 
 TEST(Variants, EveryCombinationTheFirstVaryChangingSlowest) {
-  const std::vector<Variant> v =
-      variants({"thrower.count=1"}, {parse_vary("simulation.integrator=explicit_euler,rk4"),
-                                     parse_vary("simulation.dt_s=0.001,0.004,0.01")});
+  const std::vector<Variant> v = variants({"thrower.count=1"}, {parse_vary("simulation.integrator=explicit_euler,rk4"),
+                                                                parse_vary("simulation.dt_s=0.001,0.004,0.01")});
   ASSERT_EQ(v.size(), 6u);
   EXPECT_EQ(v[0].set, (std::vector<std::string>{"thrower.count=1", "simulation.integrator=explicit_euler",
                                                 "simulation.dt_s=0.001"}));
-  EXPECT_EQ(v[5].set, (std::vector<std::string>{"thrower.count=1", "simulation.integrator=rk4", "simulation.dt_s=0.01"}));
+  EXPECT_EQ(v[5].set,
+            (std::vector<std::string>{"thrower.count=1", "simulation.integrator=rk4", "simulation.dt_s=0.01"}));
   EXPECT_EQ(v[0].label, "explicit Euler, dt 0.001");
   EXPECT_EQ(v[4].label, "RK4, dt 0.004");
   EXPECT_EQ(v[4].name, "04_integrator_rk4_dt_0.004");
@@ -82,11 +81,10 @@ Result result(const std::string& dir, std::vector<std::pair<std::string, std::st
 }
 
 TEST(Layout, RowsForTheFirstSettingThatDiffersColumnsForTheRest) {
-  std::vector<Result> r = {result("a", {{"k", "1"}, {"d", "10"}, {"i", "ee"}}),
-                           result("b", {{"k", "1"}, {"d", "10"}, {"i", "rk4"}}),
-                           result("c", {{"k", "1"}, {"d", "50"}, {"i", "ee"}}),
-                           result("d", {{"k", "1"}, {"d", "50"}, {"i", "rk4"}}),
-                           result("e", {{"k", "1"}, {"d", "90"}, {"i", "ee"}})};
+  std::vector<Result> r = {
+      result("a", {{"k", "1"}, {"d", "10"}, {"i", "ee"}}), result("b", {{"k", "1"}, {"d", "10"}, {"i", "rk4"}}),
+      result("c", {{"k", "1"}, {"d", "50"}, {"i", "ee"}}), result("d", {{"k", "1"}, {"d", "50"}, {"i", "rk4"}}),
+      result("e", {{"k", "1"}, {"d", "90"}, {"i", "ee"}})};
   const auto [rows, columns] = layout(r);
   EXPECT_EQ(rows, 3);
   EXPECT_EQ(columns, 2);

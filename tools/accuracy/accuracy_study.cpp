@@ -83,12 +83,13 @@ Study run_study(const Model& model, const StudySpec& spec) {
   st.reference_dt_s = snap(spec.reference_dt_s > 0 ? spec.reference_dt_s : smallest / 4, spec.seconds, spec.samples);
   const Trajectory ref = simulate(model, Integrator::kRK4, st.reference_dt_s, spec);
   const Trajectory check = simulate(model, Integrator::kRK4, 2 * st.reference_dt_s, spec);
-  if (!ref.stable) throw std::runtime_error("the reference (RK4 at dt " + std::to_string(st.reference_dt_s) +
-                                           " s) is not stable: " + ref.message);
+  if (!ref.stable)
+    throw std::runtime_error("the reference (RK4 at dt " + std::to_string(st.reference_dt_s) +
+                             " s) is not stable: " + ref.message);
   for (std::size_t k = 0; k < ref.samples.size(); ++k)
-    st.reference_check_m = std::max(st.reference_check_m, k < check.samples.size()
-                                                              ? rms(ref.samples[k], check.samples[k])
-                                                              : std::numeric_limits<double>::infinity());
+    st.reference_check_m =
+        std::max(st.reference_check_m, k < check.samples.size() ? rms(ref.samples[k], check.samples[k])
+                                                                : std::numeric_limits<double>::infinity());
   std::vector<double> errors;
   for (Integrator integ : spec.integrators)
     for (double nominal : spec.dts_s) {
@@ -100,7 +101,8 @@ Study run_study(const Model& model, const StudySpec& spec) {
       r.stable = warm.stable;
       r.stopped_at_s = warm.stopped_at;
       r.message = warm.message;
-      r.evaluations_per_s = static_cast<double>(warm.evaluations) / (r.stable ? spec.seconds : std::max(warm.stopped_at, dt));
+      r.evaluations_per_s =
+          static_cast<double>(warm.evaluations) / (r.stable ? spec.seconds : std::max(warm.stopped_at, dt));
       if (r.stable) {
         for (std::size_t k = 0; k < ref.samples.size(); ++k)
           r.max_sampled_m = std::max(r.max_sampled_m, rms(warm.samples[k], ref.samples[k]));
@@ -198,13 +200,14 @@ std::string g(double v, int p = 3) {
 
 void write_markdown(const Study& st, const std::string& scene, const std::string& path) {
   std::ofstream o(path);
-  o << "# Accuracy study of " << scene << "\n\nEnergy drift: the run's energy at the end less its start and what "
+  o << "# Accuracy study of " << scene
+    << "\n\nEnergy drift: the run's energy at the end less its start and what "
        "thrown balls brought (negative: dissipated).\n\n"
     << "Reference: RK4 at dt " << g(st.reference_dt_s) << " s; against RK4 at twice that step it differs by "
-    << g(st.reference_check_m) << " m (RMS), "
-    << (st.reference_converged ? "far below" : "NOT far below") << " the median error measured (" << g(st.median_error_m)
-    << " m); errors within 10x of it are marked.\n\n"
-    << "| integrator | fitted order | dt (s) | RMS error at end (m) | max over samples (m) | energy error (J) | energy drift (J) "
+    << g(st.reference_check_m) << " m (RMS), " << (st.reference_converged ? "far below" : "NOT far below")
+    << " the median error measured (" << g(st.median_error_m) << " m); errors within 10x of it are marked.\n\n"
+    << "| integrator | fitted order | dt (s) | RMS error at end (m) | max over samples (m) | energy error (J) | energy "
+       "drift (J) "
        "| wall (ms) | evaluations / s |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const Run& r : st.runs) {
     const double order = fitted_order(st, r.integrator);
@@ -241,8 +244,8 @@ void write_plots(const Study& st, const std::string& title, const std::string& d
     const std::string file = dir + "/" + integrator_name(integ) + ".dat";
     std::ofstream(file) << data.str();
     const double order = fitted_order(st, integ);
-    series.emplace_back(file, std::string(integrator_name(integ)) +
-                                  (std::isnan(order) ? "" : " (order " + g(order, 2) + ")"));
+    series.emplace_back(
+        file, std::string(integrator_name(integ)) + (std::isnan(order) ? "" : " (order " + g(order, 2) + ")"));
   }
   if (series.empty()) throw std::runtime_error("no stable run to plot");
   const std::string script = dir + "/plots.gp";
@@ -264,7 +267,8 @@ void write_plots(const Study& st, const std::string& title, const std::string& d
   gp.close();
   const std::string cmd = "gnuplot '" + script + "' 2> '" + dir + "/gnuplot.log'";
   if (std::system(cmd.c_str()) != 0)
-    throw std::runtime_error("gnuplot failed (is it installed? apt-get install gnuplot-nox); see " + dir + "/gnuplot.log");
+    throw std::runtime_error("gnuplot failed (is it installed? apt-get install gnuplot-nox); see " + dir +
+                             "/gnuplot.log");
 }
 
 }  // namespace swish::accuracy

@@ -13,30 +13,30 @@ namespace swish::accuracy {
 
 struct StudySpec {
   std::vector<Integrator> integrators;
-  std::vector<double> dts_s;     // nominal steps; each is snapped so that sample times fall on steps
-  double seconds = 1.0;          // simulated time of every run
-  int samples = 10;              // times at which errors are sampled (the last is the end)
-  int repeats = 3;               // timed runs after the warm-up; the minimum counts
-  double reference_dt_s = 0.0;   // 0: a quarter of the smallest tested step
+  std::vector<double> dts_s;    // nominal steps; each is snapped so that sample times fall on steps
+  double seconds = 1.0;         // simulated time of every run
+  int samples = 10;             // times at which errors are sampled (the last is the end)
+  int repeats = 3;              // timed runs after the warm-up; the minimum counts
+  double reference_dt_s = 0.0;  // 0: a quarter of the smallest tested step
 };
 
 struct Run {
   Integrator integrator;
   double dt_s = 0.0;
   bool stable = true;
-  double stopped_at_s = 0.0;     // when the stability monitor stopped it
-  std::string message;           // the monitor's diagnosis
-  double rms_end_m = 0.0;        // RMS position error of particles and balls at the end
-  double max_sampled_m = 0.0;    // largest RMS error over the sampled times
-  double energy_error_j = 0.0;   // |E_end - E_end of the reference|
-  double energy_drift_j = 0.0;   // E_end - E_start of this run, less what thrown balls brought
-  double wall_s = 0.0;           // minimum over the timed runs
+  double stopped_at_s = 0.0;       // when the stability monitor stopped it
+  std::string message;             // the monitor's diagnosis
+  double rms_end_m = 0.0;          // RMS position error of particles and balls at the end
+  double max_sampled_m = 0.0;      // largest RMS error over the sampled times
+  double energy_error_j = 0.0;     // |E_end - E_end of the reference|
+  double energy_drift_j = 0.0;     // E_end - E_start of this run, less what thrown balls brought
+  double wall_s = 0.0;             // minimum over the timed runs
   double evaluations_per_s = 0.0;  // derivative evaluations per simulated second
 };
 
 struct Study {
   double reference_dt_s = 0.0;
-  double reference_check_m = 0.0;  // RMS (over samples) between references at dt and 2 dt
+  double reference_check_m = 0.0;    // RMS (over samples) between references at dt and 2 dt
   double median_error_m = 0.0;       // median of the runs' largest sampled errors
   bool reference_converged = false;  // check 10x below that median
   std::vector<Run> runs;

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <string>
 
-#include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish {
 namespace {
@@ -53,13 +53,15 @@ void FlatNet(benchmark::State& st) {
   const auto n = st.range(0);
   const auto integ = static_cast<Integrator>(st.range(1));
   st.SetLabel(std::string(integrator_name(integ)) + " " + std::to_string(n) + "x" + std::to_string(n));
-  const Scene sc = load_scene(kScenes + "cloth.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
-                                                       std::string("simulation.integrator=") + integrator_name(integ)});
+  const Scene sc =
+      load_scene(kScenes + "cloth.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
+                                          std::string("simulation.integrator=") + integrator_name(integ)});
   run_scene(st, sc, 0.01);
 }
 BENCHMARK(FlatNet)
     ->ArgsProduct({{32, 64, 128}, benchmark::CreateDenseRange(0, kIntegratorCount - 1, 1)})
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 // The peer net (scenes/peer_net.toml) at n x n knots under implicit Euler,
 // CG capped at range(1) iterations: each benchmark iteration runs the whole
@@ -71,9 +73,11 @@ BENCHMARK(FlatNet)
 void PeerNet(benchmark::State& st) {
   const auto n = st.range(0), iterations = st.range(1);
   const double seconds = static_cast<double>(st.range(2));
-  st.SetLabel("implicit_euler " + std::to_string(n) + "x" + std::to_string(n) + ", CG <= " + std::to_string(iterations));
-  const Scene sc = load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
-                                                          "simulation.cg_max_iterations=" + std::to_string(iterations)});
+  st.SetLabel("implicit_euler " + std::to_string(n) + "x" + std::to_string(n) +
+              ", CG <= " + std::to_string(iterations));
+  const Scene sc =
+      load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
+                                             "simulation.cg_max_iterations=" + std::to_string(iterations)});
   const double plane = sc.net.origin_m.y(), radius = sc.model.throws[0].radius_m;
   bool held = true;
   double sag = 0.0, max_sag = 0.0, cg = 0.0;

@@ -10,18 +10,20 @@
 #include <filesystem>
 #include <string>
 
+#include "engine/simulation.hpp"
 #include "io/frame_writer.hpp"
 #include "io/png_io.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
-#include "scene/scene_loader.hpp"
-#include "engine/simulation.hpp"
 #include "render/view.hpp"
+#include "scene/scene_loader.hpp"
 
 using namespace swish;
 using Clock = std::chrono::steady_clock;
 
-static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+static double ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
 
 int main(int argc, char** argv) {
   if (argc > 1 && (argv[1][0] == '-' || std::atoi(argv[1]) <= 0)) {

@@ -31,7 +31,7 @@ std::pair<int, int> layout(std::vector<Result>& results) {
     if (results.size() > 1) {
       for (std::size_t i = 0; i < results.size(); ++i) {
         results[i].label = results[i].run.label.empty() ? std::filesystem::path(results[i].dir).filename().string()
-                                                           : results[i].run.label;
+                                                        : results[i].run.label;
         results[i].row = 0;
         results[i].column = static_cast<int>(i);
       }
@@ -39,13 +39,15 @@ std::pair<int, int> layout(std::vector<Result>& results) {
     }
     if (!results.empty())
       results[0].label = results[0].run.label.empty() ? std::filesystem::path(results[0].dir).filename().string()
-                                                        : results[0].run.label;
+                                                      : results[0].run.label;
     return {1, 1};
   }
   // Two varied keys with one short name ("damper") read by their table too.
   std::map<std::string, int> short_count;
   for (const std::string& k : varied) ++short_count[short_name(k)];
-  auto text = [&](const std::string& k, const std::string& v) { return describe(k, v, short_count[short_name(k)] > 1 ? 2 : 1); };
+  auto text = [&](const std::string& k, const std::string& v) {
+    return describe(k, v, short_count[short_name(k)] > 1 ? 2 : 1);
+  };
 
   std::vector<std::string> row_values, column_values;
   std::map<std::pair<int, int>, std::size_t> cell;

@@ -86,8 +86,9 @@ std::vector<std::string> render_command(const RenderSpec& spec, const Variant& v
     s << spec.seconds;
     a.insert(a.end(), {"--seconds", s.str()});
   }
-  a.insert(a.end(), {"--fps", std::to_string(spec.fps), "--size", spec.size, "--samples", std::to_string(spec.samples),
-                     "--gl", spec.gl, "-q", "--force", "--label", v.label, "-o", dir, "--summary", dir + "/summary.json"});
+  a.insert(a.end(),
+           {"--fps", std::to_string(spec.fps), "--size", spec.size, "--samples", std::to_string(spec.samples), "--gl",
+            spec.gl, "-q", "--force", "--label", v.label, "-o", dir, "--summary", dir + "/summary.json"});
   return a;
 }
 
@@ -95,8 +96,9 @@ std::string shell_line(const std::vector<std::string>& argv) {
   std::string line;
   for (const std::string& a : argv) {
     if (!line.empty()) line += ' ';
-    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                         "0123456789_-./=:,+@%") == std::string::npos;
+    const bool plain = !a.empty() && a.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789_-./=:,+@%") == std::string::npos;
     if (plain) {
       line += a;
       continue;

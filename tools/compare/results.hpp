@@ -13,7 +13,7 @@ namespace swish::cli::compare {
 // A variant's outcome, read back from its folder's summary.json.
 struct Result {
   std::string dir;
-  frames::RenderSummary run;  // its label is swish render's --label
+  frames::RenderSummary run;                                  // its label is swish render's --label
   std::vector<std::pair<std::string, std::string>> settings;  // key -> value, from run.set
   // Set by layout():
   std::string label;

@@ -24,11 +24,13 @@ std::string markdown_table(const std::vector<Result>& results) {
       "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
   for (const Result& r : results) {
     std::string outcome = r.run.status == "ok" ? "stable" : r.run.status;
-    if (!r.run.message.empty()) outcome = r.run.message.rfind(r.run.status, 0) == 0 ? r.run.message : outcome + ": " + r.run.message;
+    if (!r.run.message.empty())
+      outcome = r.run.message.rfind(r.run.status, 0) == 0 ? r.run.message : outcome + ": " + r.run.message;
     std::string escaped;
     for (const char c : outcome) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
     md += "| " + r.label + " | " + escaped + " | " + std::to_string(r.run.steps) + " | " + fixed(r.run.simulated_s, 3) +
-          " | " + fixed(r.run.wall_s, 2) + " | " + fixed(r.run.simulation_ms_per_simulated_s(), 1) + " | " + fixed(r.run.final_energy_j, 1) + " |\n";
+          " | " + fixed(r.run.wall_s, 2) + " | " + fixed(r.run.simulation_ms_per_simulated_s(), 1) + " | " +
+          fixed(r.run.final_energy_j, 1) + " |\n";
   }
   return md;
 }
@@ -40,9 +42,10 @@ void write_tables(const std::vector<Result>& results, const std::string& csv, co
   for (const Result& r : results) {
     std::ostringstream line;
     line.precision(10);
-    line << csv_field(r.label) << ',' << r.row << ',' << r.column << ',' << r.run.status << ',' << r.run.frames_written << ','
-         << r.run.steps << ',' << r.run.simulated_s << ',' << r.run.wall_s << ',' << r.run.simulation_ms_per_simulated_s() << ',' << r.run.final_energy_j
-         << ',' << csv_field(r.run.message) << ',' << csv_field(r.dir) << '\n';
+    line << csv_field(r.label) << ',' << r.row << ',' << r.column << ',' << r.run.status << ',' << r.run.frames_written
+         << ',' << r.run.steps << ',' << r.run.simulated_s << ',' << r.run.wall_s << ','
+         << r.run.simulation_ms_per_simulated_s() << ',' << r.run.final_energy_j << ',' << csv_field(r.run.message)
+         << ',' << csv_field(r.dir) << '\n';
     c += line.str();
   }
   io::write_text_whole(csv, c);

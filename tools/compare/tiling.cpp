@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 
 // The font for the labels (fonts-dejavu-core); ffmpeg's fontconfig default otherwise.
 std::string font_option() {
-  for (const char* f : {"/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf",
-                        "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"})
+  for (const char* f :
+       {"/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"})
     if (fs::exists(f)) return std::string("fontfile='") + f + "':";
   return "";
 }
@@ -35,7 +35,8 @@ struct TempDir {
   // characters the filter syntax uses falls back to /tmp.
   TempDir() {
     std::string base = fs::temp_directory_path().string();
-    if (base.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-") != std::string::npos)
+    if (base.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-") !=
+        std::string::npos)
       base = "/tmp";
     std::string t = base + "/swish-compare-XXXXXX";
     if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + base);
@@ -61,17 +62,18 @@ void run_ffmpeg(const std::vector<std::string>& args, const std::string& work, c
 
 }  // namespace
 
-void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out,
-              const std::string& gif, bool cost, const std::function<void(int, int)>& progress) {
+void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out, const std::string& gif,
+              bool cost, const std::function<void(int, int)>& progress) {
   if (results.empty()) throw SceneError("--assemble: no variant folders given");
   const Result& a = results[0];
   int total = 1;
   for (const Result& r : results) {
-    if (r.run.fps != a.run.fps || r.run.width != a.run.width || r.run.height != a.run.height || r.run.first_frame != a.run.first_frame)
-      throw SceneError(r.dir + ": rendered at " + std::to_string(r.run.width) + "x" + std::to_string(r.run.height) + ", " +
-                       std::to_string(r.run.fps) + " fps from frame " + std::to_string(r.run.first_frame) + ", unlike " + a.dir +
-                       " (" + std::to_string(a.run.width) + "x" + std::to_string(a.run.height) + ", " +
-                       std::to_string(a.run.fps) + " fps from frame " + std::to_string(a.run.first_frame) + ")");
+    if (r.run.fps != a.run.fps || r.run.width != a.run.width || r.run.height != a.run.height ||
+        r.run.first_frame != a.run.first_frame)
+      throw SceneError(r.dir + ": rendered at " + std::to_string(r.run.width) + "x" + std::to_string(r.run.height) +
+                       ", " + std::to_string(r.run.fps) + " fps from frame " + std::to_string(r.run.first_frame) +
+                       ", unlike " + a.dir + " (" + std::to_string(a.run.width) + "x" + std::to_string(a.run.height) +
+                       ", " + std::to_string(a.run.fps) + " fps from frame " + std::to_string(a.run.first_frame) + ")");
     total = std::max({total, r.run.frames_expected, r.run.frames_written});
   }
   const int w = a.run.width, h = a.run.height;
@@ -86,13 +88,15 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
   // A font size no larger than `px` at which `text` fits the tile's width
   // (DejaVu Sans Bold averages about 0.62 em a character).
   auto fit = [&](const std::string& text, int px) {
-    return std::max(6, std::min(px, static_cast<int>(0.92 * w / (0.62 * static_cast<double>(std::max<std::size_t>(1, text.size()))))));
+    return std::max(
+        6,
+        std::min(px, static_cast<int>(0.92 * w / (0.62 * static_cast<double>(std::max<std::size_t>(1, text.size()))))));
   };
   auto label = [&](const std::string& file, int px, const std::string& color, const std::string& where,
                    const std::string& extra) {
     return "drawtext=" + font + "textfile='" + file + "':expansion=none:fontsize=" + std::to_string(px) +
-           ":fontcolor=" + color + ":box=1:boxcolor=black@0.6:boxborderw=" + std::to_string(std::max(2, px / 4)) +
-           ":" + where + extra;
+           ":fontcolor=" + color + ":box=1:boxcolor=black@0.6:boxborderw=" + std::to_string(std::max(2, px / 4)) + ":" +
+           where + extra;
   };
 
   std::vector<std::string> args;
@@ -100,8 +104,8 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
   std::vector<const Result*> at(static_cast<std::size_t>(rows * columns), nullptr);
   for (const Result& r : results) at[static_cast<std::size_t>(r.row * columns + r.column)] = &r;
   int inputs = 0;
-  const std::string blank = "color=c=0x262626:s=" + std::to_string(w) + "x" + std::to_string(h) + ":r=" +
-                            std::to_string(a.run.fps) + ",trim=end_frame=" + std::to_string(total);
+  const std::string blank = "color=c=0x262626:s=" + std::to_string(w) + "x" + std::to_string(h) +
+                            ":r=" + std::to_string(a.run.fps) + ",trim=end_frame=" + std::to_string(total);
   for (std::size_t k = 0; k < at.size(); ++k) {
     const Result* r = at[k];
     std::string chain;
@@ -109,31 +113,35 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
       std::string pattern = r->dir;
       std::size_t p = 0;
       while ((p = pattern.find('%', p)) != std::string::npos) pattern.insert(p, "%"), p += 2;
-      args.insert(args.end(), {"-framerate", std::to_string(r->run.fps), "-start_number", std::to_string(r->run.first_frame), "-i",
-                               pattern + "/" + io::kFrameFilePattern});
+      args.insert(args.end(), {"-framerate", std::to_string(r->run.fps), "-start_number",
+                               std::to_string(r->run.first_frame), "-i", pattern + "/" + io::kFrameFilePattern});
       chain = "[" + std::to_string(inputs++) + ":v]trim=end_frame=" + std::to_string(r->run.frames_written) +
               ",setpts=PTS-STARTPTS";
-      if (total > r->run.frames_written) chain += ",tpad=stop_mode=clone:stop=" + std::to_string(total - r->run.frames_written);
+      if (total > r->run.frames_written)
+        chain += ",tpad=stop_mode=clone:stop=" + std::to_string(total - r->run.frames_written);
     } else {
       chain = blank;
     }
     // A thin dark line along the tile's right and bottom edges parts it from its neighbours.
-    if (columns > 1 || rows > 1) chain += ",drawbox=x=iw-1:y=0:w=1:h=ih:color=0x181818:t=fill,drawbox=x=0:y=ih-1:w=iw:h=1:color=0x181818:t=fill";
+    if (columns > 1 || rows > 1)
+      chain += ",drawbox=x=iw-1:y=0:w=1:h=ih:color=0x181818:t=fill,drawbox=x=0:y=ih-1:w=iw:h=1:color=0x181818:t=fill";
     if (r) {
       const std::string n = std::to_string(k);
-      chain += "," + label(text_file("label" + n, r->label), fit(r->label, size), "white", "x=" + std::to_string(margin) +
-                           ":y=" + std::to_string(margin), "");
+      chain += "," + label(text_file("label" + n, r->label), fit(r->label, size), "white",
+                           "x=" + std::to_string(margin) + ":y=" + std::to_string(margin), "");
       if (cost)
         // A run stopped in its first steps has no cost worth a figure: its
         // wall time is the start-up's.
-        chain += "," + label(text_file("cost" + n, r->run.status == "ok" ? cost_text(r->run.simulation_ms_per_simulated_s())
-                                                   : "stopped after " + std::to_string(r->run.steps) + " steps"),
+        chain += "," + label(text_file("cost" + n, r->run.status == "ok"
+                                                       ? cost_text(r->run.simulation_ms_per_simulated_s())
+                                                       : "stopped after " + std::to_string(r->run.steps) + " steps"),
                              size * 4 / 5, "0xd8d8d8",
-                           "x=" + std::to_string(margin) + ":y=" + std::to_string(margin + size * 3 / 2), "");
+                             "x=" + std::to_string(margin) + ":y=" + std::to_string(margin + size * 3 / 2), "");
       if (r->run.status != "ok") {
         const std::string mark = (r->run.status == "unstable" ? "UNSTABLE at t = " : "STOPPED at t = ") +
                                  fixed(r->run.simulated_s, 3) + " s";
-        chain += "," + label(text_file("mark" + n, mark), fit(mark, size * 3 / 2), "0xff5040", "x=(w-text_w)/2:y=(h-text_h)/2",
+        chain += "," + label(text_file("mark" + n, mark), fit(mark, size * 3 / 2), "0xff5040",
+                             "x=(w-text_w)/2:y=(h-text_h)/2",
                              ":enable='gte(n," + std::to_string(r->run.frames_written) + ")'");
       }
     }
@@ -153,8 +161,9 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
 
   const std::string ext = fs::path(out).extension().string();
   const std::string tmp = out + ".part" + (ext.empty() ? ".mp4" : ext);
-  args.insert(args.end(), {"-filter_complex_script", script, "-map", "[out]", "-frames:v", std::to_string(total),
-                           "-c:v", "libx264", "-pix_fmt", "yuv420p", "-r", std::to_string(a.run.fps), "-threads", "2", tmp});
+  args.insert(args.end(),
+              {"-filter_complex_script", script, "-map", "[out]", "-frames:v", std::to_string(total), "-c:v", "libx264",
+               "-pix_fmt", "yuv420p", "-r", std::to_string(a.run.fps), "-threads", "2", tmp});
   try {
     run_ffmpeg(args, work.path, out, [&](int done) {
       if (progress) progress(done, total);

@@ -17,7 +17,7 @@ namespace swish::cli::compare {
 // goes. `cost` false leaves the measured cost off the tiles, so that the
 // video is the same bit for bit from run to run. Throws std::runtime_error
 // with ffmpeg's complaint.
-void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out,
-              const std::string& gif, bool cost, const std::function<void(int, int)>& progress);
+void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out, const std::string& gif,
+              bool cost, const std::function<void(int, int)>& progress);
 
 }  // namespace swish::cli::compare

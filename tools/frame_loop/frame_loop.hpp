@@ -6,9 +6,9 @@
 #include <functional>
 #include <vector>
 
+#include "engine/simulation.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_loader.hpp"
-#include "engine/simulation.hpp"
 
 namespace swish::frames {
 

@@ -64,7 +64,8 @@ void write_render_summary(const std::string& path, const RenderSummary& summary)
 RenderSummary read_render_summary_in(const std::string& dir) {
   const std::string path = dir + "/summary.json";
   std::ifstream in(path);
-  if (!in) throw SceneError(dir + ": no summary.json (is it a folder `swish render --summary` wrote, and did it finish?)");
+  if (!in)
+    throw SceneError(dir + ": no summary.json (is it a folder `swish render --summary` wrote, and did it finish?)");
   std::stringstream text;
   text << in.rdbuf();
   return parse_render_summary(text.str(), path);

@@ -7,11 +7,11 @@
 #include <memory>
 #include <sstream>
 
+#include "scene/scene_loader.hpp"
 #include "tools/accuracy/accuracy_study.hpp"
 #include "tools/swish/commands.hpp"
 #include "tools/swish/outputs.hpp"
 #include "tools/swish/report.hpp"
-#include "scene/scene_loader.hpp"
 
 namespace swish::cli {
 
@@ -48,14 +48,21 @@ std::vector<Integrator> parse_integrators(const std::string& text) {
 
 Runner add_accuracy(CLI::App& app) {
   auto a = std::make_shared<AccuracyArgs>();
-  CLI::App* cmd = app.add_subcommand("accuracy", "Error against cost of integrators and time steps (work-precision study)");
+  CLI::App* cmd =
+      app.add_subcommand("accuracy", "Error against cost of integrators and time steps (work-precision study)");
   add_scene_args(*cmd, *a);
   cmd->add_option("--integrators", a->integrators, "Comma-separated integrators (default: all five)");
-  cmd->add_option("--dt", a->dts, "Steps: a list 0.01,0.001 or a range 1e-2:1e-5 in half-decades")->default_val("1e-2:1e-5");
-  cmd->add_option("--seconds", a->seconds, "Simulated time of every run, s")->check(finite_number(1e-9, 1e9))->default_val(1.0);
-  cmd->add_option("--repeats", a->repeats, "Timed runs after the warm-up; the minimum counts")->check(CLI::Range(1, 100))
+  cmd->add_option("--dt", a->dts, "Steps: a list 0.01,0.001 or a range 1e-2:1e-5 in half-decades")
+      ->default_val("1e-2:1e-5");
+  cmd->add_option("--seconds", a->seconds, "Simulated time of every run, s")
+      ->check(finite_number(1e-9, 1e9))
+      ->default_val(1.0);
+  cmd->add_option("--repeats", a->repeats, "Timed runs after the warm-up; the minimum counts")
+      ->check(CLI::Range(1, 100))
       ->default_val(3);
-  cmd->add_option("--samples", a->samples, "Times at which errors are sampled")->check(CLI::Range(1, 1000))->default_val(10);
+  cmd->add_option("--samples", a->samples, "Times at which errors are sampled")
+      ->check(CLI::Range(1, 1000))
+      ->default_val(10);
   cmd->add_option("-o,--output", a->out, "Folder for runs.csv, table.md, work_precision.png, convergence.png")
       ->default_val("accuracy");
   return [a]() {
@@ -92,13 +99,14 @@ Runner add_accuracy(CLI::App& app) {
       int unstable = 0;
       for (const auto& r : st.runs) unstable += r.integrator == integ && !r.stable;
       std::cout << std::left << std::setw(18) << integrator_name(integ) << " order "
-                << (std::isnan(order) ? std::string("-") : (std::ostringstream() << std::setprecision(3) << order).str())
+                << (std::isnan(order) ? std::string("-")
+                                      : (std::ostringstream() << std::setprecision(3) << order).str())
                 << (unstable ? ", unstable at " + std::to_string(unstable) + " of the steps" : "") << "\n";
     }
     std::cout << "written     " << a->out << "/runs.csv, table.md, work_precision.png, convergence.png\n";
     if (!st.reference_converged)
-      std::cerr << "swish accuracy: warning: the reference has not converged: errors below "
-                << st.reference_check_m << " m cannot be told apart (with contact, trajectories are not smooth; "
+      std::cerr << "swish accuracy: warning: the reference has not converged: errors below " << st.reference_check_m
+                << " m cannot be told apart (with contact, trajectories are not smooth; "
                    "a smaller --dt range, or a scene without contact, shows the orders)\n";
     return kExitOk;
   };

@@ -4,12 +4,12 @@
 #include <iostream>
 #include <memory>
 
-#include "tools/swish/commands.hpp"
-#include "tools/swish/report.hpp"
-#include "render/scene_assets.hpp"
-#include "scene/scene_loader.hpp"
 #include "engine/probe.hpp"
 #include "engine/stable_step.hpp"
+#include "render/scene_assets.hpp"
+#include "scene/scene_loader.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/swish/report.hpp"
 
 namespace swish::cli {
 

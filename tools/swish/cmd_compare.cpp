@@ -14,21 +14,21 @@
 #include <thread>
 #include <utility>
 
-#include "tools/swish/commands.hpp"
 #include "io/frame_files.hpp"
+#include "io/process.hpp"
+#include "io/text_io.hpp"
+#include "scene/scene_error.hpp"
+#include "scene/scene_loader.hpp"
 #include "tools/compare/layout.hpp"
 #include "tools/compare/plan.hpp"
 #include "tools/compare/results.hpp"
 #include "tools/compare/tables.hpp"
 #include "tools/compare/tiling.hpp"
+#include "tools/swish/commands.hpp"
 #include "tools/swish/outputs.hpp"
-#include "io/process.hpp"
-#include "tools/swish/report.hpp"
 #include "tools/swish/progress.hpp"
-#include "scene/scene_error.hpp"
-#include "scene/scene_loader.hpp"
+#include "tools/swish/report.hpp"
 #include "tools/swish/stop_signals.hpp"
-#include "io/text_io.hpp"
 
 namespace swish::cli {
 
@@ -63,7 +63,8 @@ std::string self_path() {
       if (what.rfind(prefix, 0) != 0) continue;
       const std::string why = what.substr(prefix.size());
       // A wrong key is wrong for every value; a wrong value is named.
-      const bool key_wrong = why.find("unknown key") != std::string::npos || why.find("not a table") != std::string::npos;
+      const bool key_wrong =
+          why.find("unknown key") != std::string::npos || why.find("not a table") != std::string::npos;
       throw SceneError("--vary " + specs[k] + ": " + (key_wrong ? "" : "the value " + v + ": ") + why);
     }
   throw e;
@@ -98,8 +99,8 @@ int assemble_and_report(std::vector<compare::Result> results, const CompareArgs&
   }
   compare::write_tables(results, beside(a.out, ".csv"), beside(a.out, ".md"));
   std::cout << compare::markdown_table(results);
-  std::cout << "video       " << a.out << " (" << rows << " x " << columns << " tiles of " << results[0].run.width << " x "
-            << results[0].run.height << ", H.264, " << results[0].run.fps << " fps)\n";
+  std::cout << "video       " << a.out << " (" << rows << " x " << columns << " tiles of " << results[0].run.width
+            << " x " << results[0].run.height << ", H.264, " << results[0].run.fps << " fps)\n";
   if (!a.gif.empty()) std::cout << "gif         " << a.gif << "\n";
   std::cout << "tables      " << beside(a.out, ".csv") << ", " << beside(a.out, ".md") << "\n";
   return kExitOk;
@@ -207,7 +208,8 @@ std::vector<compare::Vary> parse_varies(const CompareArgs& a) {
   for (const std::string& spec : a.vary) varies.push_back(compare::parse_vary(spec));
   for (std::size_t i = 0; i < varies.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (varies[i].key == varies[j].key) throw SceneError("--vary " + a.vary[i] + ": " + varies[i].key + " varies twice");
+      if (varies[i].key == varies[j].key)
+        throw SceneError("--vary " + a.vary[i] + ": " + varies[i].key + " varies twice");
   return varies;
 }
 
@@ -309,8 +311,7 @@ Runner add_compare(CLI::App& app) {
   cmd->add_option("--set", a->set, "A scene value every variant shares, e.g. --set thrower.count=1")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
-  cmd->add_option("-o,--output", a->out, "The video (H.264 .mp4); the tables go beside it as .csv and .md")
-      ->required();
+  cmd->add_option("-o,--output", a->out, "The video (H.264 .mp4); the tables go beside it as .csv and .md")->required();
   add_seconds_arg(*cmd, a->seconds);
   add_frame_args(*cmd, *a, "640x360", "Each tile's size WIDTHxHEIGHT", WithSamples::kYes);
   cmd->add_option("--jobs", a->jobs, "Variants rendered at once (default: one per core)")->check(CLI::PositiveNumber);

@@ -6,21 +6,21 @@
 #include <memory>
 #include <tuple>
 
-#include "tools/swish/commands.hpp"
-#include "tools/frame_loop/frame_loop.hpp"
-#include "tools/frame_loop/render_summary.hpp"
-#include "io/frame_writer.hpp"
 #include "engine/limits.hpp"
-#include "tools/swish/progress.hpp"
+#include "io/ffmpeg.hpp"
+#include "io/frame_writer.hpp"
+#include "io/process.hpp"
+#include "io/text_io.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
 #include "scene/scene_loader.hpp"
+#include "tools/frame_loop/frame_loop.hpp"
+#include "tools/frame_loop/render_summary.hpp"
+#include "tools/swish/commands.hpp"
 #include "tools/swish/outputs.hpp"
+#include "tools/swish/progress.hpp"
 #include "tools/swish/report.hpp"
 #include "tools/swish/stop_signals.hpp"
-#include "io/text_io.hpp"
-#include "io/ffmpeg.hpp"
-#include "io/process.hpp"
 
 namespace swish::cli {
 
@@ -40,8 +40,7 @@ std::pair<int, int> parse_frames(const std::string& s, int total) {
     std::size_t a = 0, b = 0;
     const int first = std::stoi(s.substr(0, colon), &a), last = std::stoi(s.substr(colon + 1), &b);
     if (colon != std::string::npos && a == colon && b == s.size() - colon - 1 && first >= 0 && first <= last) {
-      if (last >= total)
-        throw SceneError("--frames " + s + ": the run has frames 0:" + std::to_string(total - 1));
+      if (last >= total) throw SceneError("--frames " + s + ": the run has frames 0:" + std::to_string(total - 1));
       return {first, last};
     }
   } catch (const std::invalid_argument&) {
@@ -78,7 +77,8 @@ RenderInputs check_inputs(const RenderArgs& a) {
   const int total = frame_count(seconds, a.fps, a.seconds >= 0 ? seconds_option : "simulation.duration_s");
   std::tie(in.first, in.last) = parse_frames(a.frames, total);
   if (!a.video.empty() && io::find_ffmpeg().empty())
-    throw SceneError("--video " + a.video + ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+    throw SceneError("--video " + a.video +
+                     ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
   check_frame_memory(width, height, a.samples, "--size " + a.size);
   in.ctx = render::make_gl_context(render::parse_gl_backend(a.gl));
   const GlLimitsSeen gl = check_gl_options(*in.ctx, width, height, a.samples);
@@ -183,14 +183,19 @@ int run_render(const RenderArgs& a) {
 
 Runner add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Render PNG frames of a scene headless (OpenGL under OSMesa), optionally a video");
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render PNG frames of a scene headless (OpenGL under OSMesa), optionally a video");
   add_scene_args(*cmd, *a);
   cmd->add_option("-o,--output", a->out, "Folder for frame_00000.png, ...")->required();
   add_seconds_arg(*cmd, a->seconds);
-  add_frame_args(*cmd, *a, "1280x720", "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and within the memory budget", WithSamples::kYes);
+  add_frame_args(*cmd, *a, "1280x720",
+                 "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and "
+                 "within the memory budget",
+                 WithSamples::kYes);
   cmd->add_option("--frames", a->frames, "Render only frames FIRST:LAST (inclusive; the simulation still runs from 0)");
   cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
-  cmd->add_option("--label", a->label, "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
+  cmd->add_option("--label", a->label,
+                  "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
   cmd->add_option("--summary", a->summary,
                   "Write a JSON summary of the run to this file: frames written, steps, simulated and wall time, "
                   "how it ended (ok, unstable with the monitor's message, interrupted), final energy");

@@ -10,15 +10,15 @@
 #include <memory>
 #include <sstream>
 
-#include "tools/swish/commands.hpp"
 #include "engine/energy.hpp"
-#include "tools/swish/progress.hpp"
-#include "tools/swish/outputs.hpp"
-#include "tools/swish/report.hpp"
-#include "render/scene_assets.hpp"
-#include "io/text_io.hpp"
-#include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
+#include "io/text_io.hpp"
+#include "render/scene_assets.hpp"
+#include "scene/scene_loader.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/swish/outputs.hpp"
+#include "tools/swish/progress.hpp"
+#include "tools/swish/report.hpp"
 
 namespace swish::cli {
 
@@ -74,8 +74,10 @@ class CsvTrajectory {
       : file_(path), traced_(std::move(traced)), model_(m) {
     out_ << "t_s";
     for (const auto& t : traced_)
-      if (t.kind == Traced::kEnergy) out_ << ",kinetic_j,gravitational_j,spring_j,total_j";
-      else out_ << "," << t.name << "_x," << t.name << "_y," << t.name << "_z";
+      if (t.kind == Traced::kEnergy)
+        out_ << ",kinetic_j,gravitational_j,spring_j,total_j";
+      else
+        out_ << "," << t.name << "_x," << t.name << "_y," << t.name << "_z";
     out_ << "\n" << std::setprecision(17);
   }
   void row(const State& s) {
@@ -86,7 +88,10 @@ class CsvTrajectory {
         out_ << "," << e.kinetic_j << "," << e.gravitational_j << "," << e.spring_j << "," << e.total();
         continue;
       }
-      if (t.kind == Traced::kBall && t.index >= s.n_balls()) { out_ << ",,,"; continue; }
+      if (t.kind == Traced::kBall && t.index >= s.n_balls()) {
+        out_ << ",,,";
+        continue;
+      }
       const auto& m = t.kind == Traced::kBall ? s.bx : s.x;
       out_ << "," << m(0, t.index) << "," << m(1, t.index) << "," << m(2, t.index);
     }
@@ -120,8 +125,8 @@ void print_summary(const Model& m, const State& s, double wall_s, const Simulati
             << (wall_s > 0 ? steps / wall_s : 0.0) << " steps/s, " << std::setprecision(2)
             << (wall_s > 0 ? s.t_s / wall_s : 0.0) << " simulated s per wall s)\n";
   std::cout << "hash        " << hash.str() << "\n";
-  std::cout << std::setprecision(6) << "energy      kinetic " << e.kinetic_j << " J, gravitational " << e.gravitational_j
-            << " J, spring " << e.spring_j << " J, total " << e.total() << " J\n";
+  std::cout << std::setprecision(6) << "energy      kinetic " << e.kinetic_j << " J, gravitational "
+            << e.gravitational_j << " J, spring " << e.spring_j << " J, total " << e.total() << " J\n";
   std::cout << "balls       " << s.n_balls() << " in the scene";
   for (Eigen::Index b = 0; b < s.n_balls() && b < 4; ++b)
     std::cout << (b ? "; " : ": ") << "ball " << b << " at (" << std::setprecision(3) << s.bx(0, b) << ", "
@@ -130,7 +135,8 @@ void print_summary(const Model& m, const State& s, double wall_s, const Simulati
   std::cout << "work        " << sim.profile().derivative_evaluations << " derivative evaluations";
   if (sim.profile().cg_iterations) std::cout << ", " << sim.profile().cg_iterations << " CG iterations";
   std::cout << ", " << sim.profile().contacts << " contact responses";
-  if (sim.profile().rescues > 0) std::cout << ", " << sim.profile().rescues << " balls put back on their side of the net";
+  if (sim.profile().rescues > 0)
+    std::cout << ", " << sim.profile().rescues << " balls put back on their side of the net";
   if (sim.profile().split_steps > 0)
     std::cout << ", " << sim.profile().split_steps << " implicit steps halved (the net moved too far for one)";
   std::cout << "\n";
@@ -146,7 +152,8 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_option("--seconds", a->seconds, "Simulated time, s (default: the scene's simulation.duration_s)")
       ->check(finite_number(0.0, 1e9));
   cmd->add_option("--csv", a->csv, "Write a CSV trajectory of the --trace'd particles and balls to this file");
-  cmd->add_option("--trace", a->trace, "What the CSV follows: particle:N, ball:N or energy (repeatable)")->type_name("WHAT");
+  cmd->add_option("--trace", a->trace, "What the CSV follows: particle:N, ball:N or energy (repeatable)")
+      ->type_name("WHAT");
   cmd->add_option("--every", a->every, "CSV row every this many steps")->check(CLI::PositiveNumber)->default_val(10);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   return [a]() {
@@ -158,7 +165,8 @@ Runner add_simulate(CLI::App& app) {
     render::load_scene_assets(scene);
     const std::vector<Traced> traced = parse_traces(a->trace, m);
     if (!a->csv.empty() && traced.empty()) throw SceneError("--csv " + a->csv + ": say what to follow with --trace");
-    if (a->csv.empty() && !traced.empty()) throw SceneError("--trace " + a->trace.front() + ": needs --csv FILE to write to");
+    if (a->csv.empty() && !traced.empty())
+      throw SceneError("--trace " + a->trace.front() + ": needs --csv FILE to write to");
     if (!a->csv.empty()) check_output_file("--csv", a->csv);
     std::unique_ptr<CsvTrajectory> csv;
     if (!a->csv.empty()) csv = std::make_unique<CsvTrajectory>(a->csv, traced, m);

@@ -9,17 +9,17 @@
 #include <memory>
 #include <sstream>
 
-#include "tools/swish/commands.hpp"
-#include "tools/frame_loop/frame_loop.hpp"
 #include "io/frame_files.hpp"
 #include "io/frame_writer.hpp"
-#include "render/image_compare.hpp"
-#include "tools/swish/outputs.hpp"
 #include "io/png_io.hpp"
 #include "io/text_io.hpp"
+#include "render/image_compare.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
 #include "scene/scene_loader.hpp"
+#include "tools/frame_loop/frame_loop.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/swish/outputs.hpp"
 
 namespace swish::cli {
 
@@ -105,8 +105,7 @@ bool check_frame(const SnapshotArgs& a, int k, const io::Image& img, const std::
   const std::string name = "frame " + std::to_string(k);
   const std::vector<std::string> candidates = baselines_of(a.baseline, k);
   if (candidates.empty()) {
-        std::cout << name << ": FAIL no baseline " << io::frame_path(a.baseline, k)
-              << " (run with --update to make it)\n";
+    std::cout << name << ": FAIL no baseline " << io::frame_path(a.baseline, k) << " (run with --update to make it)\n";
     return false;
   }
   render::Comparison best;
@@ -128,7 +127,7 @@ bool check_frame(const SnapshotArgs& a, int k, const io::Image& img, const std::
               << tol.channel << ", max difference " << best.max_diff << ")\n";
     return true;
   }
-    fs::create_directories(report);
+  fs::create_directories(report);
   const std::string out = io::frame_path(report, k);
   io::write_png(out, render::side_by_side(best_image, img, tol));
   if (!best.same_size)
@@ -136,8 +135,8 @@ bool check_frame(const SnapshotArgs& a, int k, const io::Image& img, const std::
               << best_image.width << "x" << best_image.height << "; expected | actual | difference in " << out << "\n";
   else
     std::cout << name << ": FAIL " << percent(best.fraction_beyond) << " of pixels beyond " << tol.channel
-              << " (at most " << percent(tol.fraction) << " allowed), max difference " << best.max_diff
-              << " against " << against << "; expected | actual | difference in " << out << "\n";
+              << " (at most " << percent(tol.fraction) << " allowed), max difference " << best.max_diff << " against "
+              << against << "; expected | actual | difference in " << out << "\n";
   return false;
 }
 
@@ -153,8 +152,10 @@ int run_snapshot(const SnapshotArgs& a) {
   if (!update && !fs::is_directory(a.baseline))
     throw SceneError("--baseline " + a.baseline + ": no such folder (run with --update to make the baselines)");
   const std::string report = a.report.empty() ? a.baseline + ".report" : a.report;
-  if (update) check_output_folder("--baseline", a.baseline);
-  else check_output_folder("--report", report);
+  if (update)
+    check_output_folder("--baseline", a.baseline);
+  else
+    check_output_folder("--report", report);
   check_frame_memory(width, height, a.samples, "--size " + a.size);
   auto ctx = render::make_gl_context(render::parse_gl_backend(a.gl));
   const GlLimitsSeen gl = check_gl_options(*ctx, width, height, a.samples);
@@ -186,7 +187,7 @@ int run_snapshot(const SnapshotArgs& a) {
   });
   if (update) {
     io::write_text_whole(a.baseline + "/renderer.txt",
-                             "GL_RENDERER: " + now_renderer + "\nGL_VERSION: " + now_version + "\n");
+                         "GL_RENDERER: " + now_renderer + "\nGL_VERSION: " + now_version + "\n");
     return kExitOk;
   }
   std::cout << (failed ? std::to_string(failed) + " of " : "all ") << frames.size() << " frames "
@@ -200,16 +201,23 @@ Runner add_snapshot(CLI::App& app) {
   auto a = std::make_shared<SnapshotArgs>();
   CLI::App* cmd = app.add_subcommand("snapshot", "Compare rendered frames with stored baselines, or update them");
   add_scene_args(*cmd, *a);
-  cmd->add_option("--baseline", a->baseline, "Folder of baseline frames (frame_00015.png, alternatives frame_00015_1.png, ...)")
+  cmd->add_option("--baseline", a->baseline,
+                  "Folder of baseline frames (frame_00015.png, alternatives frame_00015_1.png, ...)")
       ->required();
   cmd->add_option("--frames", a->frames, "Frames to check, e.g. 0,15,40:45")->default_val("0");
-  add_frame_args(*cmd, *a, "320x180", "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and within the memory budget", WithSamples::kNo);
+  add_frame_args(*cmd, *a, "320x180",
+                 "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and "
+                 "within the memory budget",
+                 WithSamples::kNo);
   cmd->add_flag("--update", a->update, "Rewrite the baselines (also SWISH_UPDATE_SNAPSHOTS=1)");
-  cmd->add_option("--report", a->report, "Where failed frames' expected | actual | difference images go (default: BASELINE.report)");
-  cmd->add_option("--tolerance", a->channel, "Per-channel tolerance, 0..1 of full scale")->check(finite_number(0.0, 1.0))
+  cmd->add_option("--report", a->report,
+                  "Where failed frames' expected | actual | difference images go (default: BASELINE.report)");
+  cmd->add_option("--tolerance", a->channel, "Per-channel tolerance, 0..1 of full scale")
+      ->check(finite_number(0.0, 1.0))
       ->default_val(render::Tolerance{}.channel);
   cmd->add_option("--max-fraction", a->fraction, "Largest fraction of pixels allowed beyond the tolerance")
-      ->check(finite_number(0.0, 1.0))->default_val(render::Tolerance{}.fraction);
+      ->check(finite_number(0.0, 1.0))
+      ->default_val(render::Tolerance{}.fraction);
   return [a] { return run_snapshot(*a); };
 }
 

@@ -14,16 +14,16 @@ namespace swish::cli {
 
 // Exit codes scripts can trust.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitUnstable = 1;   // the stability monitor stopped the run
-inline constexpr int kExitBadInput = 2;   // bad scene, option or file; nothing produced
-inline constexpr int kExitFailure = 3;    // the run failed for another reason (I/O)
+inline constexpr int kExitUnstable = 1;         // the stability monitor stopped the run
+inline constexpr int kExitBadInput = 2;         // bad scene, option or file; nothing produced
+inline constexpr int kExitFailure = 3;          // the run failed for another reason (I/O)
 inline constexpr int kExitSnapshotsDiffer = 4;  // swish snapshot: a frame differs from its baseline
 
 // Options every subcommand that reads a scene has.
 struct SceneArgs {
   std::string scene;
   std::vector<std::string> set;
-  int threads = 0;  // 0: one per core
+  int threads = 0;            // 0: one per core
   std::string memory_budget;  // "8G"; "": SWISH_MEMORY_BUDGET or a quarter of the machine's
   // Applies the options that are not the scene's (thread count, memory budget).
   void apply() const;
@@ -81,6 +81,5 @@ GlLimitsSeen check_gl_options(const render::GlContext& ctx, int width, int heigh
 
 // "1280x720" -> {1280, 720}; throws SceneError naming --size.
 std::pair<int, int> parse_size(const std::string& s);
-
 
 }  // namespace swish::cli

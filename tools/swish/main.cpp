@@ -10,14 +10,14 @@
 #include <map>
 #include <sstream>
 
-#include "tools/swish/commands.hpp"
-#include "render/gl_api.hpp"
 #include "engine/limits.hpp"
-#include "scene/nearest.hpp"
-#include "engine/parallel.hpp"
-#include "tools/swish/stop_signals.hpp"
-#include "scene/scene_error.hpp"
 #include "engine/monitor.hpp"
+#include "engine/parallel.hpp"
+#include "render/gl_api.hpp"
+#include "scene/nearest.hpp"
+#include "scene/scene_error.hpp"
+#include "tools/swish/commands.hpp"
+#include "tools/swish/stop_signals.hpp"
 
 namespace swish::cli {
 
@@ -26,7 +26,8 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args) {
   cmd.add_option("--set", args.set, "Override a scene value, e.g. --set net.structural.damper_n_s_m=150")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
-  cmd.add_option("--threads", args.threads, "Threads the engine may use (default: one per core); results do not depend on it")
+  cmd.add_option("--threads", args.threads,
+                 "Threads the engine may use (default: one per core); results do not depend on it")
       ->check(CLI::Range(0, 256));
   cmd.add_option("--memory-budget", args.memory_budget,
                  "Refuse a scene or an option that would need more memory than this, e.g. 8G or 512M "
@@ -40,7 +41,8 @@ void add_frame_args(CLI::App& cmd, FrameArgs& args, const std::string& default_s
   cmd.add_option("--fps", args.fps, "Frames per simulated second")->check(CLI::Range(1, 1000))->default_val(30);
   cmd.add_option("--size", args.size, size_help)->default_val(default_size);
   if (samples == WithSamples::kYes)
-    cmd.add_option("--samples", args.samples, "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")
+    cmd.add_option("--samples", args.samples,
+                   "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")
         ->check(CLI::Range(1, 16))
         ->default_val(4);
   cmd.add_option("--gl", args.gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
@@ -80,7 +82,8 @@ CLI::Validator finite_number(double lo, double hi) {
       [=](std::string& text) -> std::string {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || end != text.c_str() + text.size()) return "expected a number " + range + ", got \"" + text + "\"";
+        if (text.empty() || end != text.c_str() + text.size())
+          return "expected a number " + range + ", got \"" + text + "\"";
         if (!std::isfinite(v) || v < lo || v > hi) return "must be a finite number " + range + ", got " + text;
         return "";
       },
@@ -91,7 +94,7 @@ void check_run_size(const Scene& scene, double seconds, const std::string& optio
   const double work = swish::run_work(scene.model, seconds);
   if (work <= swish::kMaxWork) return;
   const auto dt = scene.located.find("simulation.dt_s");
-  const std::string blame = !option.empty() ? option + ": "
+  const std::string blame = !option.empty()             ? option + ": "
                             : dt != scene.located.end() ? dt->second + "simulation.dt_s: "
                                                         : scene.path + ": simulation.dt_s: ";
   std::ostringstream o;
@@ -152,10 +155,10 @@ std::pair<int, int> parse_size(const std::string& s) {
   throw SceneError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x720");
 }
 
-
 void SceneArgs::apply() const {
   if (threads > 0) swish::set_thread_count(threads);
-  if (!memory_budget.empty()) swish::set_memory_budget_bytes(parse_memory_size("--memory-budget", memory_budget));
+  if (!memory_budget.empty())
+    swish::set_memory_budget_bytes(parse_memory_size("--memory-budget", memory_budget));
   else if (const char* env = std::getenv("SWISH_MEMORY_BUDGET"); env && *env)
     swish::set_memory_budget_bytes(parse_memory_size("SWISH_MEMORY_BUDGET", env));
 }

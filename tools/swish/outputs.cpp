@@ -64,7 +64,8 @@ void check_output_folder(const std::string& option, const std::string& dir) {
   // The nearest folder that exists is where the new ones would be made.
   while (::stat(at.c_str(), &st) != 0 && at != "." && at != "/") at = folder_of(at);
   if (!S_ISDIR(st.st_mode)) throw SceneError(what + at + " is not a folder");
-  if (::access(at.c_str(), W_OK | X_OK) != 0) throw SceneError(what + "cannot write in " + at + ": " + std::strerror(errno));
+  if (::access(at.c_str(), W_OK | X_OK) != 0)
+    throw SceneError(what + "cannot write in " + at + ": " + std::strerror(errno));
 }
 
 OutputFolder::OutputFolder(const std::string& option, std::string dir, bool force)
@@ -86,7 +87,8 @@ OutputFolder::OutputFolder(const std::string& option, std::string dir, bool forc
     fd_ = -1;
     throw SceneError(what + "another swish run is writing into this folder; wait for it or choose another");
   }
-  if (::access(dir_.c_str(), W_OK) != 0) throw SceneError(what + "cannot write into the folder: " + std::strerror(errno));
+  if (::access(dir_.c_str(), W_OK) != 0)
+    throw SceneError(what + "cannot write into the folder: " + std::strerror(errno));
   std::error_code ec;
   if (!force && !fs::is_empty(dir_, ec))
     throw SceneError(what + "the folder is not empty (use --force to replace what is there)");

@@ -29,8 +29,10 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
     const SpringSet& s = m.springs[k];
     row("") << "  " << std::setw(11) << spring_kind_name(static_cast<SpringKind>(k)) << std::right << std::setw(6)
             << s.size() << std::left;
-    if (s.size()) out << "  ks " << num(s.stiffness_n_m) << " N/m, kd " << num(s.damper_n_s_m) << " N s/m";
-    else out << "  (none)";
+    if (s.size())
+      out << "  ks " << num(s.stiffness_n_m) << " N/m, kd " << num(s.damper_n_s_m) << " N s/m";
+    else
+      out << "  (none)";
     out << "\n";
   }
   row("balls") << m.throws.size() << " thrown";
@@ -39,7 +41,8 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   if (m.throws.size() > 6) out << ", ...";
   out << "\n";
   row("colliders") << "ground plane y = " << num(m.ground_y_m) << " m";
-  if (!m.capsules.empty()) out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
+  if (!m.capsules.empty())
+    out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
   out << "\n";
   std::string on, off;
   for (int e = 0; e < kEffectCount; ++e) {
@@ -48,11 +51,12 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   }
   row("effects on") << (on.empty() ? "(none)" : on) << "\n";
   row("effects off") << (off.empty() ? "(none)" : off) << "\n";
-  row("integrator") << integrator_name(m.integrator) << ", dt " << num(m.dt_s) << " s, "
-                    << num(scene.duration_s) << " s by default\n";
-  row("stable dt") << "from the stiffest mode (at rest, and over the probe run unless --probe 0): omega " << num(std::sqrt(est.omega2_max)) << " rad/s, damping "
-                   << num(est.gamma_max) << " 1/s (ks " << num(est.max_stiffness_n_m) << " N/m, kd "
-                   << num(est.max_damper_n_s_m) << " N s/m, lightest particle " << num(est.min_mass_kg) << " kg)"
+  row("integrator") << integrator_name(m.integrator) << ", dt " << num(m.dt_s) << " s, " << num(scene.duration_s)
+                    << " s by default\n";
+  row("stable dt") << "from the stiffest mode (at rest, and over the probe run unless --probe 0): omega "
+                   << num(std::sqrt(est.omega2_max)) << " rad/s, damping " << num(est.gamma_max) << " 1/s (ks "
+                   << num(est.max_stiffness_n_m) << " N/m, kd " << num(est.max_damper_n_s_m)
+                   << " N s/m, lightest particle " << num(est.min_mass_kg) << " kg)"
                    << (est.gamma_top > 0.0 ? "; the dampers' fastest mode " + num(est.gamma_top) + " 1/s at omega " +
                                                  num(std::sqrt(std::max(0.0, est.omega2_at_gamma_top))) + " rad/s"
                                            : std::string())
@@ -70,8 +74,10 @@ std::string stability_warning(const Model& m, const StabilityEstimate& est) {
   if (limit >= m.dt_s) return "";
   std::ostringstream o;
   o << "warning: dt " << num(m.dt_s) << " s exceeds " << integrator_name(m.integrator) << "'s estimated stable step ";
-  if (limit == 0.0) o << "(it is unstable at any dt here: nothing damps its growth)";
-  else o << num(limit, 3) << " s";
+  if (limit == 0.0)
+    o << "(it is unstable at any dt here: nothing damps its growth)";
+  else
+    o << num(limit, 3) << " s";
   o << "; expect the stability monitor to stop the run";
   return o.str();
 }

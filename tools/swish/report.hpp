@@ -5,9 +5,9 @@
 #include <string>
 
 #include "engine/model.hpp"
-#include "scene/scene_loader.hpp"
 #include "engine/stable_step.hpp"
 #include "engine/state.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::cli {
 

@@ -24,13 +24,17 @@ int main(int argc, char** argv) {
   std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--every" && i + 1 < argc) every = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--list") list = true;
-    else if (a == "--only" && i + 1 < argc) only = argv[++i];
+    if (a == "--every" && i + 1 < argc)
+      every = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--list")
+      list = true;
+    else if (a == "--only" && i + 1 < argc)
+      only = argv[++i];
     else if (a == "--help" || a == "-h") {
       std::puts("usage: swish_through [FLATNET.toml] [--every N] [--only TEXT] [--list]");
       return 0;
-    } else path = a;
+    } else
+      path = a;
   }
   struct Row {
     int runs = 0, through = 0, diagnosed = 0, skipped = 0;
@@ -58,11 +62,12 @@ int main(int argc, char** argv) {
     if (++done % 100 == 0) std::fprintf(stderr, "\r%d / %zu", done, cases.size());
   }
   std::fprintf(stderr, "\n");
-  std::printf("%-18s %8s %6s %8s %10s %10s %8s\n", "integrator", "dt_s", "runs", "through", "diagnosed", "unstable", "wall_s");
+  std::printf("%-18s %8s %6s %8s %10s %10s %8s\n", "integrator", "dt_s", "runs", "through", "diagnosed", "unstable",
+              "wall_s");
   int through = 0;
   for (const auto& [key, row] : rows) {
-    std::printf("%-18s %8.5f %6d %8d %10d %10d %8.1f\n", integrator_name(static_cast<Integrator>(key.first)), key.second,
-                row.runs, row.through, row.diagnosed, row.skipped, row.seconds);
+    std::printf("%-18s %8.5f %6d %8d %10d %10d %8.1f\n", integrator_name(static_cast<Integrator>(key.first)),
+                key.second, row.runs, row.through, row.diagnosed, row.skipped, row.seconds);
     through += row.through;
   }
   return through == 0 ? 0 : 1;

@@ -4,10 +4,10 @@
 #include <sstream>
 
 #include "engine/contacts/net_passage.hpp"
-#include "scene/scene_loader.hpp"
-#include "engine/simulation.hpp"
 #include "engine/monitor.hpp"
+#include "engine/simulation.hpp"
 #include "engine/stable_step.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace swish::through {
 
@@ -92,7 +92,8 @@ Result run(const std::string& flatnet_path, const Case& c) {
 std::string describe(const Case& c) {
   std::ostringstream o;
   o << integrator_name(c.integrator) << " dt " << c.dt_s << " s, ";
-  if (c.motion == Motion::kUpdraft) o << "5 kg ball r " << c.radius_m << " m resting, net blown up at 60 m/s";
+  if (c.motion == Motion::kUpdraft)
+    o << "5 kg ball r " << c.radius_m << " m resting, net blown up at 60 m/s";
   else
     o << (c.motion == Motion::kHeavyLanding ? "50 kg" : "1 kg") << " ball r " << c.radius_m << " m at " << c.speed_m_s
       << " m/s, " << c.angle_deg << " deg, at a " << aim_name(c.aim);

@@ -31,8 +31,8 @@ State with_all_balls(const Model& m) {
 
 TEST(BallBall, ElasticExchangeConservesMomentumAndEnergy) {
   // Oblique hit of unequal balls, restitution 1, no gravity.
-  Model m = test::balls_only({ball_at({0, 0, 0}, {2, 0.5, 0}, 0.3, 1.0), ball_at({0.6, 0.1, 0}, {-1, 0, 0.2}, 0.3, 2.5)},
-                             {Effect::kBallBall});
+  Model m = test::balls_only(
+      {ball_at({0, 0, 0}, {2, 0.5, 0}, 0.3, 1.0), ball_at({0.6, 0.1, 0}, {-1, 0, 0.2}, 0.3, 2.5)}, {Effect::kBallBall});
   m.ball_restitution = 1.0;
   m.rest_speed_m_s = 0.0;
   State s = with_all_balls(m);

@@ -3,11 +3,12 @@
 // c A (n . (w - v)) n, so its velocity along n relaxes to n . w with the time
 // constant tau = 3 m / (c A), and it never moves across n.
 
+#include "engine/effects/cell_wind.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/effects/cell_wind.hpp"
 #include "engine/energy.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene_loader.hpp"
@@ -90,8 +91,8 @@ TEST(CellWind, MonitorCountsItsWork) {
   // A cloth blown from rest gains kinetic energy from the wind alone: the
   // monitor, counting the push's work, lets it run.
   const std::string cloth = std::string(SWISH_SOURCE_DIR) + "/scenes/cloth.toml";
-  const Scene sc = load_scene(cloth, {"net.points=[12,12]", "effects.cell_wind=true", "world.wind_m_s=[0,0,30]",
-                                      "cell_wind.drag_n_s_m3=3"});
+  const Scene sc = load_scene(
+      cloth, {"net.points=[12,12]", "effects.cell_wind=true", "world.wind_m_s=[0,0,30]", "cell_wind.drag_n_s_m3=3"});
   ASSERT_TRUE(sc.model.has(Effect::kCellWind));
   State s = initial_state(sc.model);
   Simulation sim(sc.model, s);

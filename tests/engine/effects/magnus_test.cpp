@@ -3,11 +3,12 @@
 // constant rate W = S |omega| / m, so a ball thrown across its spin axis
 // runs a circle of radius |v| / W.
 
+#include "engine/effects/magnus.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/effects/magnus.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"

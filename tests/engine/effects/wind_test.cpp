@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "engine/energy.hpp"
-#include "scene/scene_loader.hpp"
 #include "engine/simulation.hpp"
+#include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {
@@ -43,10 +43,10 @@ TEST(Wind, AFreeParticleApproachesTheWindsSpeed) {
 // it (its push, 0.2 N s/m x 12 m/s a knot, outweighs the knots' 1.96 N).
 TEST(Wind, AnUpdraftLiftsAPinnedClothWithoutTrippingTheMonitor) {
   auto mean_height = [](const char* integ, bool wind, double* injected) {
-    const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/cloth.toml",
-                                {"net.points=[16,16]", std::string("effects.wind=") + (wind ? "true" : "false"),
-                                 "world.wind_m_s=[0,12,0]", "world.wind_drag_n_s_m=0.2",
-                                 std::string("simulation.integrator=") + integ});
+    const Scene sc = load_scene(
+        std::string(SWISH_SOURCE_DIR) + "/scenes/cloth.toml",
+        {"net.points=[16,16]", std::string("effects.wind=") + (wind ? "true" : "false"), "world.wind_m_s=[0,12,0]",
+         "world.wind_drag_n_s_m=0.2", std::string("simulation.integrator=") + integ});
     State s = initial_state(sc.model);
     Simulation sim(sc.model, s);
     sim.run_until(s, 2.0);
@@ -65,8 +65,8 @@ TEST(Wind, AnUpdraftLiftsAPinnedClothWithoutTrippingTheMonitor) {
     double lifted = 0.0, sagging = 0.0;
     ASSERT_NO_THROW(lifted = mean_height(integ, true, &put_in)) << integ;
     sagging = mean_height(integ, false, &none);
-    EXPECT_LT(sagging, 1.0) << integ;   // the cloth's plane is y = 1
-    EXPECT_GT(lifted, 1.0) << integ;    // pushed up past it
+    EXPECT_LT(sagging, 1.0) << integ;  // the cloth's plane is y = 1
+    EXPECT_GT(lifted, 1.0) << integ;   // pushed up past it
     EXPECT_LT(lifted, 2.0) << integ;
     EXPECT_GT(put_in, 0.0) << integ;
     EXPECT_EQ(none, 0.0) << integ;

@@ -11,13 +11,13 @@
 #include <cmath>
 #include <string>
 
+#include "engine/contacts/net_passage.hpp"
 #include "engine/energy.hpp"
 #include "engine/integrators/integrators.hpp"
-#include "engine/contacts/net_passage.hpp"
-#include "engine/profile.hpp"
-#include "scene/scene_loader.hpp"
-#include "engine/simulation.hpp"
 #include "engine/monitor.hpp"
+#include "engine/profile.hpp"
+#include "engine/simulation.hpp"
+#include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
 
 namespace swish {

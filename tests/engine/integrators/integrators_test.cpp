@@ -44,10 +44,15 @@ TEST_P(EachIntegrator, FreeFallFollowsTheParabola) {
   const double exact_y = 10.0 + 4.0 * T - 0.5 * g * T * T;
   double offset = 0.0;
   switch (GetParam()) {
-    case Integrator::kExplicitEuler: offset = 0.5 * g * T * h; break;
+    case Integrator::kExplicitEuler:
+      offset = 0.5 * g * T * h;
+      break;
     case Integrator::kSymplecticEuler:
-    case Integrator::kImplicitEuler: offset = -0.5 * g * T * h; break;
-    default: break;
+    case Integrator::kImplicitEuler:
+      offset = -0.5 * g * T * h;
+      break;
+    default:
+      break;
   }
   EXPECT_NEAR(s.x(1, 0), exact_y + offset, 1e-9);
   EXPECT_NEAR(s.x(0, 0), 3.0 * T, 1e-9);
@@ -65,7 +70,8 @@ TEST_P(EachIntegrator, BallFreeFallFollowsTheParabola) {
   spawn_ball(m, s);
   s = run(m, s, 1e-3, 500);
   const double T = 0.5, g = 9.8;
-  const double tol = (GetParam() == Integrator::kMidpoint || GetParam() == Integrator::kRK4) ? 1e-9 : 0.5 * g * T * 1e-3 + 1e-9;
+  const double tol =
+      (GetParam() == Integrator::kMidpoint || GetParam() == Integrator::kRK4) ? 1e-9 : 0.5 * g * T * 1e-3 + 1e-9;
   EXPECT_NEAR(s.bx(1, 0), 10.0 - 0.5 * g * T * T, tol);
   EXPECT_NEAR(s.bx(0, 0), T, 1e-9);
 }
