@@ -60,10 +60,9 @@ void run_ffmpeg(const std::vector<std::string>& args, const std::string& work, c
   io::run_ffmpeg(job, "swish compare", what);
 }
 
-}  // namespace
-
-void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out, const std::string& gif,
-              bool cost, const std::function<void(int, int)>& progress) {
+// The frames the video runs for. The results must be alike in size, fps
+// and first frame, or their tiles would not line up.
+int common_length(const std::vector<Result>& results) {
   if (results.empty()) throw SceneError("--assemble: no variant folders given");
   const Result& a = results[0];
   int total = 1;
@@ -76,29 +75,113 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
                        ", " + std::to_string(a.run.fps) + " fps from frame " + std::to_string(a.run.first_frame) + ")");
     total = std::max({total, r.run.frames_expected, r.run.frames_written});
   }
-  const int w = a.run.width, h = a.run.height;
-  const int size = std::max(9, static_cast<int>(std::lround(h / 18.0))), margin = std::max(3, size / 3);
-  const std::string font = font_option();
-  TempDir work;
-  auto text_file = [&](const std::string& name, const std::string& text) {
-    const std::string path = work.path + "/" + name;
+  return total;
+}
+
+// The text drawn on a tile (its label, its cost, the UNSTABLE mark), each
+// read by ffmpeg from a file in the work folder, so that no text needs
+// escaping for the filter syntax.
+class Captions {
+ public:
+  Captions(std::string work, int w, int h)
+      : work_(std::move(work)),
+        w_(w),
+        size_(std::max(9, static_cast<int>(std::lround(h / 18.0)))),
+        margin_(std::max(3, size_ / 3)),
+        font_(font_option()) {}
+
+  // A file in the work folder holding `text`; its path.
+  std::string file(const std::string& name, const std::string& text) const {
+    const std::string path = work_ + "/" + name;
     std::ofstream(path) << text;
     return path;
-  };
+  }
+
+  // The drawtext filters for tile k, each after a comma.
+  std::string of(const Result& r, std::size_t k, bool cost) const {
+    const std::string n = std::to_string(k);
+    std::string chain = "," + label(file("label" + n, r.label), fit(r.label, size_), "white",
+                                    "x=" + std::to_string(margin_) + ":y=" + std::to_string(margin_), "");
+    if (cost)
+      // A run stopped in its first steps has no cost worth a figure: its
+      // wall time is the start-up's.
+      chain += "," +
+               label(file("cost" + n, r.run.status == "ok" ? cost_text(r.run.simulation_ms_per_simulated_s())
+                                                           : "stopped after " + std::to_string(r.run.steps) + " steps"),
+                     size_ * 4 / 5, "0xd8d8d8",
+                     "x=" + std::to_string(margin_) + ":y=" + std::to_string(margin_ + size_ * 3 / 2), "");
+    if (r.run.status != "ok") {
+      const std::string mark =
+          (r.run.status == "unstable" ? "UNSTABLE at t = " : "STOPPED at t = ") + fixed(r.run.simulated_s, 3) + " s";
+      chain +=
+          "," + label(file("mark" + n, mark), fit(mark, size_ * 3 / 2), "0xff5040", "x=(w-text_w)/2:y=(h-text_h)/2",
+                      ":enable='gte(n," + std::to_string(r.run.frames_written) + ")'");
+    }
+    return chain;
+  }
+
+ private:
   // A font size no larger than `px` at which `text` fits the tile's width
   // (DejaVu Sans Bold averages about 0.62 em a character).
-  auto fit = [&](const std::string& text, int px) {
+  int fit(const std::string& text, int px) const {
     return std::max(
-        6,
-        std::min(px, static_cast<int>(0.92 * w / (0.62 * static_cast<double>(std::max<std::size_t>(1, text.size()))))));
-  };
-  auto label = [&](const std::string& file, int px, const std::string& color, const std::string& where,
-                   const std::string& extra) {
-    return "drawtext=" + font + "textfile='" + file + "':expansion=none:fontsize=" + std::to_string(px) +
+        6, std::min(px,
+                    static_cast<int>(0.92 * w_ / (0.62 * static_cast<double>(std::max<std::size_t>(1, text.size()))))));
+  }
+  std::string label(const std::string& file, int px, const std::string& color, const std::string& where,
+                    const std::string& extra) const {
+    return "drawtext=" + font_ + "textfile='" + file + "':expansion=none:fontsize=" + std::to_string(px) +
            ":fontcolor=" + color + ":box=1:boxcolor=black@0.6:boxborderw=" + std::to_string(std::max(2, px / 4)) + ":" +
            where + extra;
-  };
+  }
 
+  std::string work_;
+  int w_, size_, margin_;
+  std::string font_;
+};
+
+// Runs ffmpeg on `args` (the inputs and the filter graph) into `out`, and
+// the GIF from it when asked; each written under a part name, then renamed.
+void encode(std::vector<std::string> args, const std::string& work, const std::string& out, const std::string& gif,
+            int total, int fps, const std::function<void(int, int)>& progress) {
+  const std::string ext = fs::path(out).extension().string();
+  const std::string tmp = out + ".part" + (ext.empty() ? ".mp4" : ext);
+  args.insert(args.end(), {"-map", "[out]", "-frames:v", std::to_string(total), "-c:v", "libx264", "-pix_fmt",
+                           "yuv420p", "-r", std::to_string(fps), "-threads", "2", tmp});
+  try {
+    run_ffmpeg(args, work, out, [&](int done) {
+      if (progress) progress(done, total);
+    });
+    if (!gif.empty()) {
+      const std::string gif_tmp = gif + ".part.gif";
+      try {
+        run_ffmpeg({"-i", tmp, "-filter_complex",
+                    "[0:v]split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3",
+                    "-f", "gif", gif_tmp},
+                   work, gif, {});
+      } catch (...) {
+        fs::remove(gif_tmp);
+        throw;
+      }
+      fs::rename(gif_tmp, gif);
+    }
+  } catch (...) {
+    fs::remove(tmp);
+    throw;
+  }
+  fs::rename(tmp, out);
+  if (progress) progress(total, total);
+}
+
+}  // namespace
+
+void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out, const std::string& gif,
+              bool cost, const std::function<void(int, int)>& progress) {
+  const int total = common_length(results);
+  const Result& a = results[0];
+  const int w = a.run.width, h = a.run.height;
+  TempDir work;
+  const Captions captions(work.path, w, h);
   std::vector<std::string> args;
   std::string graph;
   std::vector<const Result*> at(static_cast<std::size_t>(rows * columns), nullptr);
@@ -125,26 +208,7 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
     // A thin dark line along the tile's right and bottom edges parts it from its neighbours.
     if (columns > 1 || rows > 1)
       chain += ",drawbox=x=iw-1:y=0:w=1:h=ih:color=0x181818:t=fill,drawbox=x=0:y=ih-1:w=iw:h=1:color=0x181818:t=fill";
-    if (r) {
-      const std::string n = std::to_string(k);
-      chain += "," + label(text_file("label" + n, r->label), fit(r->label, size), "white",
-                           "x=" + std::to_string(margin) + ":y=" + std::to_string(margin), "");
-      if (cost)
-        // A run stopped in its first steps has no cost worth a figure: its
-        // wall time is the start-up's.
-        chain += "," + label(text_file("cost" + n, r->run.status == "ok"
-                                                       ? cost_text(r->run.simulation_ms_per_simulated_s())
-                                                       : "stopped after " + std::to_string(r->run.steps) + " steps"),
-                             size * 4 / 5, "0xd8d8d8",
-                             "x=" + std::to_string(margin) + ":y=" + std::to_string(margin + size * 3 / 2), "");
-      if (r->run.status != "ok") {
-        const std::string mark = (r->run.status == "unstable" ? "UNSTABLE at t = " : "STOPPED at t = ") +
-                                 fixed(r->run.simulated_s, 3) + " s";
-        chain += "," + label(text_file("mark" + n, mark), fit(mark, size * 3 / 2), "0xff5040",
-                             "x=(w-text_w)/2:y=(h-text_h)/2",
-                             ":enable='gte(n," + std::to_string(r->run.frames_written) + ")'");
-      }
-    }
+    if (r) chain += captions.of(*r, k, cost);
     graph += chain + "[t" + std::to_string(k) + "];\n";
   }
   if (at.size() == 1) {
@@ -157,36 +221,8 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
                std::to_string(static_cast<int>(k) / columns * h);
   }
   graph += ",pad=ceil(iw/2)*2:ceil(ih/2)*2,format=yuv420p[out]\n";
-  const std::string script = text_file("graph.txt", graph);
-
-  const std::string ext = fs::path(out).extension().string();
-  const std::string tmp = out + ".part" + (ext.empty() ? ".mp4" : ext);
-  args.insert(args.end(),
-              {"-filter_complex_script", script, "-map", "[out]", "-frames:v", std::to_string(total), "-c:v", "libx264",
-               "-pix_fmt", "yuv420p", "-r", std::to_string(a.run.fps), "-threads", "2", tmp});
-  try {
-    run_ffmpeg(args, work.path, out, [&](int done) {
-      if (progress) progress(done, total);
-    });
-    if (!gif.empty()) {
-      const std::string gif_tmp = gif + ".part.gif";
-      try {
-        run_ffmpeg({"-i", tmp, "-filter_complex",
-                    "[0:v]split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3",
-                    "-f", "gif", gif_tmp},
-                   work.path, gif, {});
-      } catch (...) {
-        fs::remove(gif_tmp);
-        throw;
-      }
-      fs::rename(gif_tmp, gif);
-    }
-  } catch (...) {
-    fs::remove(tmp);
-    throw;
-  }
-  fs::rename(tmp, out);
-  if (progress) progress(total, total);
+  args.insert(args.end(), {"-filter_complex_script", captions.file("graph.txt", graph)});
+  encode(std::move(args), work.path, out, gif, total, a.run.fps, progress);
 }
 
 }  // namespace swish::cli::compare
