@@ -10,7 +10,6 @@
 #include <thread>
 #include <vector>
 
-#include "io/frame_files.hpp"
 #include "io/image.hpp"
 
 namespace swish::io {

@@ -9,7 +9,7 @@
 
 #include "engine/model.hpp"
 #include "engine/net_builder.hpp"
-#include "scene/scene_error.hpp"
+#include "scene/scene_error.hpp"  // IWYU pragma: export (what the loader throws)
 
 namespace swish {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene_error.hpp"
+#include "scene/scene_error.hpp"  // IWYU pragma: export (what a reader throws)
 
 namespace swish {
 

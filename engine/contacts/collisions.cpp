@@ -6,7 +6,7 @@
 #include "engine/contacts/contact_response.hpp"
 #include "engine/contacts/net_contacts.hpp"
 #include "engine/contacts/net_passage.hpp"
-#include "engine/derivative.hpp"
+#include "engine/effects/effect.hpp"
 #include "engine/energy.hpp"
 #include "engine/geometry.hpp"
 

@@ -1,7 +1,5 @@
 #include "engine/contacts/implicit_holds.hpp"
 
-#include "engine/derivative.hpp"
-
 namespace swish {
 
 namespace {

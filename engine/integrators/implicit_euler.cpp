@@ -8,7 +8,6 @@
 #include "engine/derivative.hpp"
 #include "engine/effects/spring_pass.hpp"
 #include "engine/parallel.hpp"
-#include "engine/solvers/pcg.hpp"
 
 namespace swish {
 

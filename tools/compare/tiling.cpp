@@ -10,7 +10,6 @@
 #include "engine/limits.hpp"
 #include "io/ffmpeg.hpp"
 #include "io/frame_files.hpp"
-#include "io/process.hpp"
 #include "scene/scene_error.hpp"
 #include "tools/compare/labels.hpp"
 

@@ -3,6 +3,8 @@
 #include <chrono>
 
 #include "engine/energy.hpp"
+#include "engine/monitor.hpp"
+#include "engine/simulation.hpp"
 #include "render/view.hpp"
 
 namespace swish::frames {

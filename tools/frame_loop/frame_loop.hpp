@@ -6,7 +6,6 @@
 #include <functional>
 #include <vector>
 
-#include "engine/simulation.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_loader.hpp"
 

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # The include cleaner: include-what-you-use over every source file outside
-# tests/ (from BUILD/compile_commands.json), failing on each #include it
-# says nothing in the file uses. Its advice to add includes (for what a file
-# gets through another header) is not enforced. Eigen's modules are left
-# alone: Core declares cross(), inverse() and the like, and Geometry or LU
-# defines them, so IWYU sees no use of a module the link needs.
+# tests/ (from BUILD/compile_commands.json), failing on each of the
+# project's own headers ("engine/model.hpp") it says nothing in the file
+# uses. Its advice to add includes (for what a file gets through another
+# header) is not enforced, and the libraries' headers (<...>) are left to
+# the compiler: IWYU 0.18 predates GCC 12's header layout and calls
+# <sstream> unused beside std::stringstream, and Eigen's Core declares
+# cross() and inverse() that Geometry and LU define, which it cannot see.
+# A header whose contract includes another's types says so with
+# "// IWYU pragma: export" (the loader's SceneError).
 #
 #   tools/lint/unused_includes.sh [BUILD]      (default: build)
 set -euo pipefail
@@ -18,7 +22,7 @@ out=$(iwyu_tool -j "$jobs" -p "$build" "${sources[@]}" -- -Xiwyu --mapping_file=
 unused=$(printf '%s\n' "$out" | awk '
   / should remove these lines:$/ { file = $1; removing = 1; next }
   removing && /^$/ { removing = 0; next }
-  removing && /^- #include/ && !/<Eigen\// { sub(/^- /, ""); print file ": unused " $0 }')
+  removing && /^- #include "/ { sub(/^- /, ""); print file ": unused " $0 }')
 if [ -n "$unused" ]; then
   printf '%s\n' "$unused" >&2
   echo "unused_includes: $(printf '%s\n' "$unused" | wc -l) includes nothing uses (remove them)" >&2

@@ -17,7 +17,6 @@
 #include "io/frame_files.hpp"
 #include "io/process.hpp"
 #include "io/text_io.hpp"
-#include "scene/scene_error.hpp"
 #include "scene/scene_loader.hpp"
 #include "tools/compare/layout.hpp"
 #include "tools/compare/plan.hpp"

@@ -7,10 +7,10 @@
 #include <tuple>
 
 #include "engine/limits.hpp"
+#include "engine/monitor.hpp"
 #include "io/ffmpeg.hpp"
 #include "io/frame_writer.hpp"
 #include "io/process.hpp"
-#include "io/text_io.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
 #include "scene/scene_loader.hpp"

@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "io/frame_files.hpp"
-#include "io/frame_writer.hpp"
 #include "io/png_io.hpp"
 #include "io/text_io.hpp"
 #include "render/image_compare.hpp"

@@ -15,7 +15,6 @@
 #include "engine/parallel.hpp"
 #include "render/gl_api.hpp"
 #include "scene/nearest.hpp"
-#include "scene/scene_error.hpp"
 #include "tools/swish/commands.hpp"
 #include "tools/swish/stop_signals.hpp"
 

@@ -6,7 +6,6 @@
 
 #include "engine/model.hpp"
 #include "engine/stable_step.hpp"
-#include "engine/state.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace swish::cli {
