@@ -5,6 +5,12 @@ add_library(swish_engine STATIC
   net_builder.cpp
   derivative.cpp
   contacts/collisions.cpp
+  contacts/ground_contacts.cpp
+  contacts/ball_ball.cpp
+  contacts/ball_frame.cpp
+  contacts/ball_net.cpp
+  contacts/sweep.cpp
+  contacts/keep_sides.cpp
   contacts/contact_response.cpp
   integrators/integrators.cpp
   integrators/explicit_rk.cpp

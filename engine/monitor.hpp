@@ -20,11 +20,13 @@ class InstabilityError : public std::runtime_error {
 
 // Checks each step cheaply: every value finite, every speed under the bound,
 // and (every few steps) the energy no more than the start plus what was
-// injected (thrown balls) plus a tolerance.
+// injected (thrown balls, what the collision stage lifted, the wind's work)
+// plus a tolerance.
 class StabilityMonitor {
  public:
   StabilityMonitor(const Model& model, const State& s);
-  // Energy the scene put in (a thrown ball's), J.
+  // Energy put in from outside the energy's own terms, J: a thrown ball's,
+  // Profile::projected_j's growth over a step, an outside effect's work.
   void inject(double joules) { injected_j_ += joules; }
   // Throws InstabilityError when the state is not sound.
   void check(const Model& model, const State& s);

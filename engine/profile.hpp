@@ -20,8 +20,13 @@ struct Profile {
   // Implicit Euler: steps taken as two halves because the solved step moved
   // the net too far for the springs' linearisation (each halving counts).
   std::int64_t split_steps = 0;
-  // Gravitational energy put in by pushing bodies out of what they sank into
-  // (the ground, the frame, each other), J. Part of what the effects inject.
+  // Energy put in by moving bodies rather than by a force, J: the
+  // gravitational energy of pushing a ball out of what it sank into (the
+  // ground, the frame, another ball, the net) or back to where a sweep or
+  // the side check put it; the springs' when knots found below the ground
+  // are put back on it; and the potential energy strain limiting's
+  // projection changes. The step hands what a step adds to the monitor as
+  // injected.
   double projected_j = 0.0;
   void count(Effect e, std::int64_t n) { work[static_cast<int>(e)] += n; }
   std::int64_t of(Effect e) const { return work[static_cast<int>(e)]; }

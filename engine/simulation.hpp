@@ -15,9 +15,12 @@ class Simulation {
   // The model must outlive the simulation; s is the state it will step.
   Simulation(const Model& model, const State& s);
 
-  // One step of dt: throw the balls that are due, integrate the coupled
-  // system, answer collisions, advance time, check stability (which throws
-  // InstabilityError and leaves s at the failed state). Throws StopRequested,
+  // One step of dt: throw the balls that are due (their energy counted as
+  // injected), integrate the coupled system, limit strain (when the scene
+  // names it), answer collisions (what they lift counted as injected), count
+  // the outside effects' work over the step (the wind's), advance time, and
+  // check stability (which throws InstabilityError and leaves s at the
+  // failed state). Throws StopRequested,
   // before changing s, once a stop was requested (limits.hpp).
   void step(State& s);
 

@@ -5,7 +5,10 @@ add_executable(swish_engine_tests
   engine/test_models.cpp
   engine/integrators/integrators_test.cpp
   engine/integrators/explicit_rk_test.cpp
-  engine/contacts/collisions_test.cpp
+  engine/contacts/ball_ball_test.cpp
+  engine/contacts/ground_contacts_test.cpp
+  engine/contacts/ball_net_test.cpp
+  engine/contacts/sweep_test.cpp
   engine/net_builder_test.cpp
   engine/stable_step_test.cpp
   engine/monitor_test.cpp
