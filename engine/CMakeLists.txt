@@ -15,8 +15,11 @@ add_library(swish_engine STATIC
   integrators/integrators.cpp
   integrators/explicit_rk.cpp
   integrators/implicit_euler.cpp
+  integrators/local_global.cpp
   solvers/pcg.cpp
+  solvers/global_matrix.cpp
   contacts/implicit_holds.cpp
+  contacts/global_holds.cpp
   energy.cpp
   thrower.cpp
   parallel.cpp

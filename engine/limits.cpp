@@ -52,9 +52,11 @@ double net_memory_bytes(const NetCounts& c) {
 namespace {
 double evaluations_per_step(const Model& m) {
   const IntegratorInfo info = integrator_info(m.integrator);
-  // Implicit Euler: its CG's products besides, a typical count.
-  const double cg = info.kind == IntegratorKind::kImplicitEuler ? 1.0 + std::min(m.cg_max_iterations, 20) : 0.0;
-  return info.force_evaluations + cg;
+  // Implicit Euler: its CG's products besides, a typical count; local-global: an iteration costs about two.
+  if (info.kind == IntegratorKind::kImplicitEuler)
+    return info.force_evaluations + 1.0 + std::min(m.cg_max_iterations, 20);
+  if (info.kind == IntegratorKind::kLocalGlobal) return info.force_evaluations + 2.0 * m.lg_iterations;
+  return info.force_evaluations;
 }
 
 double elements(const Model& m) {

@@ -64,6 +64,8 @@ const char* integrator_name(Integrator i) {
       return "rk4";
     case Integrator::kImplicitEuler:
       return "implicit_euler";
+    case Integrator::kLocalGlobal:
+      return "local_global";
     case Integrator::kCount:
       break;
   }
@@ -82,6 +84,8 @@ const char* integrator_label(Integrator i) {
       return "RK4";
     case Integrator::kImplicitEuler:
       return "implicit Euler";
+    case Integrator::kLocalGlobal:
+      return "local-global";
     case Integrator::kCount:
       break;
   }

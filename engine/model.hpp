@@ -51,7 +51,15 @@ inline constexpr int kEffectCount = static_cast<int>(Effect::kCount);
 // Scene-file name of an effect ("ball_net").
 const char* effect_name(Effect e);
 
-enum class Integrator : int { kExplicitEuler = 0, kSymplecticEuler, kMidpoint, kRK4, kImplicitEuler, kCount };
+enum class Integrator : int {
+  kExplicitEuler = 0,
+  kSymplecticEuler,
+  kMidpoint,
+  kRK4,
+  kImplicitEuler,
+  kLocalGlobal,
+  kCount
+};
 inline constexpr int kIntegratorCount = static_cast<int>(Integrator::kCount);
 // Scene-file name of an integrator ("rk4").
 const char* integrator_name(Integrator i);
@@ -133,6 +141,8 @@ struct Model {
   double dt_s = 0.001;
   double cg_tolerance = 1e-8;  // implicit Euler: relative residual of the CG solve
   int cg_max_iterations = 200;
+  int lg_iterations = 10;    // local_global: local-global iterations a step
+  bool lg_chebyshev = true;  // local_global: Chebyshev acceleration of the iterations (Wang 2015)
 
   MonitorSettings monitor;
 

@@ -90,6 +90,14 @@ void StabilityMonitor::fail(const Model& m, const State& s, const std::string& s
         " s the net moved too far in a step for that (a heavy or fast ball dragging it), or an extreme input (a "
         "spring of zero length) is likely";
     remedy = "lower simulation.dt_s (a step should move the net less than its mesh spacing), or lighten the throws";
+  } else if (m.integrator == Integrator::kLocalGlobal) {
+    // Each iteration lowers the step's energy, so the springs cannot blow it
+    // up; what is left explicit (the dampers' cross terms, the ground, the
+    // balls' contacts) can.
+    cause = "local_global is stable at any dt on the springs, so at dt " + fmt(dt) +
+            " s a part it takes from the step's start (a ball's contact with the net, the ground, the wind) or an "
+            "extreme input (a spring of zero length, a ball too fast) is likely";
+    remedy = "lower simulation.dt_s, or raise simulation.iterations (now " + std::to_string(m.lg_iterations) + ")";
   } else {
     if (std::isinf(limit)) {
       cause = "dt " + fmt(dt) + " s is within " + name +

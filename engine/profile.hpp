@@ -13,6 +13,7 @@ struct Profile {
   std::array<std::int64_t, kEffectCount> work{};  // items processed per effect
   std::int64_t derivative_evaluations = 0;        // calls of the derivative function
   std::int64_t cg_iterations = 0;                 // implicit Euler: CG iterations in all
+  std::int64_t solver_iterations = 0;             // local-global: iterations in all
   std::int64_t contacts = 0;                      // collision responses applied
   // Balls put back on their side of the net after their centre crossed a
   // cell in a step (collisions.hpp): contact that failed, made good.

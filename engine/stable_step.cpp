@@ -192,6 +192,7 @@ namespace {
 bool mode_stable(Integrator integ, const RkRegion& region, double h, double w2, double g) {
   switch (integrator_info(integ).kind) {
     case IntegratorKind::kImplicitEuler:
+    case IntegratorKind::kLocalGlobal:
       return true;
     case IntegratorKind::kSymplecticEuler:
       return h * g <= 2.0 && h * h * w2 + 2.0 * h * g <= 4.0 + 1e-12;
@@ -203,7 +204,8 @@ bool mode_stable(Integrator integ, const RkRegion& region, double h, double w2, 
 
 double max_stable_dt(Integrator integ, const StabilityEstimate& e, double drag_rate) {
   const IntegratorInfo info = integrator_info(integ);
-  if (info.kind == IntegratorKind::kImplicitEuler) return std::numeric_limits<double>::infinity();
+  if (info.kind == IntegratorKind::kImplicitEuler || info.kind == IntegratorKind::kLocalGlobal)
+    return std::numeric_limits<double>::infinity();
   RkRegion region;
   if (info.kind == IntegratorKind::kExplicitRK) {
     region.r = stability_polynomial(*info.tableau);

@@ -38,6 +38,8 @@ void read_simulation(TableReader& root, Scene& scene) {
   scene.duration_s = t->number("duration_s", scene.duration_s, Range::non_negative());
   m.cg_tolerance = t->number("cg_tolerance", m.cg_tolerance, Range{0.0, 1.0, true, true});
   m.cg_max_iterations = t->integer("cg_max_iterations", m.cg_max_iterations, 1, 100000);
+  m.lg_iterations = t->integer("iterations", m.lg_iterations, 1, 10000);
+  m.lg_chebyshev = t->boolean("chebyshev", m.lg_chebyshev);
   t->finish();
 }
 

@@ -5,13 +5,13 @@
 #   tools/hard_cases_table.sh CELLS_DIR README.md --update  rewrite the README's table
 set -euo pipefail
 cells=$1 readme=$2 mode=${3:-check}
-integrators=(explicit_euler symplectic_euler midpoint rk4 implicit_euler)
+integrators=(explicit_euler symplectic_euler midpoint rk4 implicit_euler local_global)
 scenes=(stiff heavy_damping large_step fast_ball pile long_rest heavy_ball degenerate)
 table=$(mktemp)
 trap 'rm -f "$table" "$table.readme"' EXIT
 {
-  echo "| hard case | explicit Euler | symplectic Euler | midpoint | RK4 | implicit Euler |"
-  echo "| --- | --- | --- | --- | --- | --- |"
+  echo "| hard case | explicit Euler | symplectic Euler | midpoint | RK4 | implicit Euler | local-global |"
+  echo "| --- | --- | --- | --- | --- | --- | --- |"
   for s in "${scenes[@]}"; do
     row="| \`$s\`"
     for i in "${integrators[@]}"; do

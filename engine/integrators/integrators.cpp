@@ -32,6 +32,9 @@ void integrate(Integrator integrator, const Model& m, State& s, double h, Integr
     case IntegratorKind::kImplicitEuler:
       implicit_euler(m, s, h, b.implicit, prof);
       break;
+    case IntegratorKind::kLocalGlobal:
+      local_global(m, s, h, b.local_global, prof);
+      break;
   }
   if (s.bq.cols() > 0) normalize_orientations(s);
 }

@@ -6,6 +6,7 @@
 
 #include "engine/integrators/explicit_rk.hpp"
 #include "engine/integrators/implicit_euler.hpp"
+#include "engine/integrators/local_global.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"
 #include "engine/state.hpp"
@@ -13,7 +14,7 @@
 namespace swish {
 
 // How an integrator steps, and so how its stable step is found.
-enum class IntegratorKind { kExplicitRK, kSymplecticEuler, kImplicitEuler };
+enum class IntegratorKind { kExplicitRK, kSymplecticEuler, kImplicitEuler, kLocalGlobal };
 
 struct IntegratorInfo {
   IntegratorKind kind;
@@ -34,6 +35,8 @@ constexpr IntegratorInfo integrator_info(Integrator i) {
       return {IntegratorKind::kExplicitRK, &kRK4Tableau, 4};
     case Integrator::kImplicitEuler:
       return {IntegratorKind::kImplicitEuler, nullptr, 1};
+    case Integrator::kLocalGlobal:
+      return {IntegratorKind::kLocalGlobal, nullptr, 1};
     case Integrator::kCount:
       break;
   }
@@ -44,6 +47,7 @@ constexpr IntegratorInfo integrator_info(Integrator i) {
 struct IntegratorBuffers {
   RkBuffers rk;              // explicit Runge-Kutta and symplectic Euler
   ImplicitBuffers implicit;  // implicit Euler
+  LocalGlobalBuffers local_global;
 };
 
 // Advances s by h with the given integrator (time and counters untouched).

@@ -12,7 +12,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 seconds=${SWISH_HASH_SECONDS:-0.2}
 table=$here/tests/engine/state_hashes.txt
 [ "$seconds" = 0.2 ] || table=$here/tests/engine/state_hashes_${seconds}s.txt
-integrators="explicit_euler symplectic_euler midpoint rk4 implicit_euler"
+integrators="explicit_euler symplectic_euler midpoint rk4 implicit_euler local_global"
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 for scene in "$here"/scenes/*.toml "$here"/scenes/hard/*.toml; do

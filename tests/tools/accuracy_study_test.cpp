@@ -25,7 +25,7 @@ TEST(AccuracyStudy, MeasuresEachIntegratorsOrderOnASpring) {
   const Model m = test::one_spring(1.0, 40.0, 0.4, 1.0, 0.1);
   const Study st = run_study(m, spring_spec());
   EXPECT_TRUE(st.reference_converged) << st.reference_check_m;
-  const double expected[] = {1, 1, 2, 4, 1};
+  const double expected[] = {1, 1, 2, 4, 1, 1};  // local-global is implicit Euler, converged or not
   for (int i = 0; i < kIntegratorCount; ++i) {
     const double order = fitted_order(st, static_cast<Integrator>(i));
     EXPECT_NEAR(order, expected[i], 0.3) << integrator_name(static_cast<Integrator>(i));

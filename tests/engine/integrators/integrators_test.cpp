@@ -31,7 +31,7 @@ State run(const Model& m, State s, double h, int n) {
 // Free fall from (0, 10, 0) at (3, 4, 0) m/s for 1 s at h = 1 ms. The exact
 // parabola is y = 10 + 4 t - g t^2 / 2. The discrete solutions are known in
 // closed form too: explicit Euler lags by g T h / 2, symplectic and implicit
-// Euler lead by g T h / 2, midpoint and RK4 are exact for a quadratic.
+// Euler (and local-global, implicit Euler too) lead by g T h / 2, midpoint and RK4 are exact for a quadratic.
 TEST_P(EachIntegrator, FreeFallFollowsTheParabola) {
   Eigen::Matrix3Xd x(3, 1);
   x << 0.0, 10.0, 0.0;
@@ -49,6 +49,7 @@ TEST_P(EachIntegrator, FreeFallFollowsTheParabola) {
       break;
     case Integrator::kSymplecticEuler:
     case Integrator::kImplicitEuler:
+    case Integrator::kLocalGlobal:
       offset = -0.5 * g * T * h;
       break;
     default:

@@ -1,0 +1,182 @@
+// The local-global step (engine/integrators/local_global.cpp) against closed
+// forms: on a spring that stays on one line the local step is exact, so one
+// iteration is the backward Euler step; on a swinging chain, where it is not,
+// the iterations converge to the backward Euler step (its residual goes to
+// zero), Chebyshev gets there in fewer; the global matrix is factored once per
+// step length; and on the peer net the ball is held at large steps and at any
+// iteration count, as stated beforehand.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/contacts/net_passage.hpp"
+#include "engine/derivative.hpp"
+#include "engine/integrators/integrators.hpp"
+#include "engine/simulation.hpp"
+#include "scene/scene_loader.hpp"
+#include "tests/engine/test_models.hpp"
+
+namespace swish {
+namespace {
+
+// A knot on a damped spring, moving along it: the spring's direction never
+// changes, so the local step is exact and one iteration solves the backward
+// Euler step, v' = (v - h k/m x) / (1 + h c/m + h^2 k/m), x' = x + h v'.
+TEST(LocalGlobal, OneIterationIsBackwardEulerOnALine) {
+  const double mass = 0.5, k = 400.0, c = 2.0, rest = 1.0, x0 = 0.05, h = 0.01;
+  Model m = test::one_spring(mass, k, c, rest, x0);
+  m.integrator = Integrator::kLocalGlobal;
+  m.lg_iterations = 1;
+  m.dt_s = h;
+  m.monitor.enabled = false;
+  State s = initial_state(m);
+  Simulation sim(m, s);
+  double x = x0, v = 0.0, worst = 0.0;
+  for (int n = 0; n < 100; ++n) {
+    sim.step(s);
+    v = (v - h * k / mass * x) / (1.0 + h * c / mass + h * h * k / mass);
+    x += h * v;
+    worst = std::max(worst, std::abs(s.x(0, 1) - rest - x));
+    ASSERT_EQ(s.x(1, 1), 0.0);
+  }
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_GT(std::abs(x) + std::abs(v), 1e-3 * x0);  // still moving: the comparison means something
+}
+
+// A chain of knots hanging from a pinned end, let go horizontally: its
+// springs turn and stretch, so the local step is not exact.
+Model swinging_chain(int knots, double damper) {
+  Eigen::Matrix3Xd x(3, knots);
+  for (int i = 0; i < knots; ++i) x.col(i) = Eigen::Vector3d(0.1 * i, 1.0, 0.02 * i * i);
+  std::vector<Effect> fx{Effect::kGravity, Effect::kSprings};
+  if (damper > 0.0) fx.push_back(Effect::kDampers);
+  Model m = test::particles(x, 0.05, fx);
+  m.pinned[0] = 1;
+  SpringSet& s = m.springs[0];
+  for (int i = 0; i + 1 < knots; ++i) {
+    s.i.push_back(i);
+    s.j.push_back(i + 1);
+    s.rest_m.push_back(0.09);
+  }
+  s.stiffness_n_m = 2000.0;
+  s.damper_n_s_m = damper;
+  // Bending springs too, so that a knot has springs of two kinds.
+  SpringSet& b = m.springs[2];
+  for (int i = 0; i + 2 < knots; ++i) {
+    b.i.push_back(i);
+    b.j.push_back(i + 2);
+    b.rest_m.push_back(0.2);
+  }
+  b.stiffness_n_m = 300.0;
+  m.finalize();
+  m.integrator = Integrator::kLocalGlobal;
+  m.monitor.enabled = false;
+  return m;
+}
+
+// The backward Euler equations' residual after a step from s0 to s1,
+// |M (v1 - v0) - h f(x1, v1)| over the free knots, relative to |h f(x1, v1)|.
+double backward_euler_residual(const Model& m, const State& s0, const State& s1, double h) {
+  ForceBuffers f;
+  Profile prof;
+  accumulate_forces(m, s1, f, prof);
+  double r2 = 0.0, f2 = 0.0;
+  for (Eigen::Index p = 0; p < s1.x.cols(); ++p) {
+    if (m.pinned[static_cast<std::size_t>(p)]) continue;
+    r2 += (m.mass_kg[p] * (s1.v.col(p) - s0.v.col(p)) - h * f.f.col(p)).squaredNorm();
+    f2 += (h * f.f.col(p)).squaredNorm();
+  }
+  return std::sqrt(r2 / f2);
+}
+
+State one_step(Model m, int iterations, bool chebyshev, const State& from, double h) {
+  m.lg_iterations = iterations;
+  m.lg_chebyshev = chebyshev;
+  State s = from;
+  IntegratorBuffers buf;
+  Profile prof;
+  integrate(Integrator::kLocalGlobal, m, s, h, buf, prof);
+  return s;
+}
+
+TEST(LocalGlobal, IterationsConvergeToTheBackwardEulerStep) {
+  for (double damper : {0.0, 5.0}) {
+    const Model m = swinging_chain(8, damper);
+    const double h = 0.01;
+    // From a moving state: a few steps in.
+    State s = initial_state(m);
+    for (int n = 0; n < 5; ++n) s = one_step(m, 50, false, s, h);
+    double last = 1e300;
+    for (int iterations : {1, 4, 16, 64, 256}) {
+      const double r = backward_euler_residual(m, s, one_step(m, iterations, false, s, h), h);
+      EXPECT_LT(r, last) << iterations << " iterations, damper " << damper;
+      last = r;
+    }
+    EXPECT_LT(last, 1e-9) << "damper " << damper;
+  }
+}
+
+TEST(LocalGlobal, ChebyshevConvergesInFewerIterations) {
+  const Model m = swinging_chain(16, 2.0);
+  const double h = 1.0 / 60.0;
+  State s = initial_state(m);
+  for (int n = 0; n < 5; ++n) s = one_step(m, 200, false, s, h);
+  const State converged = one_step(m, 2000, false, s, h);
+  for (int iterations : {10, 20, 40, 80}) {
+    const double plain = (one_step(m, iterations, false, s, h).x - converged.x).norm();
+    const double fast = (one_step(m, iterations, true, s, h).x - converged.x).norm();
+    EXPECT_LT(fast, (iterations > 10 ? 0.8 : 1.0) * plain)
+        << iterations << " iterations: plain " << plain << " m, Chebyshev " << fast << " m";
+  }
+}
+
+TEST(LocalGlobal, FactorsOncePerStepLength) {
+  Model m = swinging_chain(8, 1.0);
+  State s = initial_state(m);
+  IntegratorBuffers buf;
+  Profile prof;
+  for (int n = 0; n < 20; ++n) integrate(Integrator::kLocalGlobal, m, s, 0.01, buf, prof);
+  EXPECT_EQ(buf.local_global.matrix.factorisations(), 1);
+  integrate(Integrator::kLocalGlobal, m, s, 0.005, buf, prof);
+  EXPECT_EQ(buf.local_global.matrix.factorisations(), 2);
+  m.springs[0].stiffness_n_m *= 2.0;
+  m.set_effects({Effect::kGravity, Effect::kSprings, Effect::kDampers});
+  integrate(Integrator::kLocalGlobal, m, s, 0.005, buf, prof);
+  EXPECT_EQ(buf.local_global.matrix.factorisations(), 3);
+  EXPECT_EQ(prof.solver_iterations, 22 * m.lg_iterations);
+}
+
+// Stated beforehand: on the peer net (64 x 64, border pinned, 1 kg ball from
+// 0.5 m) at dt 1/60 s and 1/30 s, with 1, 3 and 10 iterations, the ball never
+// passes the net, its centre never goes below the net's lowest knot, and
+// after 3 s its bottom rests less than 0.1 m below the net's plane.
+TEST(LocalGlobal, HoldsTheBallOnThePeerNet) {
+  for (const char* dt : {"0.016666666666666666", "0.03333333333333333"})
+    for (int iterations : {1, 3, 10}) {
+      const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
+                                  {"simulation.integrator=local_global", std::string("simulation.dt_s=") + dt,
+                                   "simulation.iterations=" + std::to_string(iterations)});
+      const Model& m = sc.model;
+      State s = initial_state(m);
+      Simulation sim(m, s);
+      PassageWatch passage(m);
+      passage.look(s);
+      double lowest_margin = 1e300;
+      while (s.t_s < sc.duration_s - 0.5 * m.dt_s) {
+        sim.step(s);
+        EXPECT_TRUE(passage.look(s).empty()) << "dt " << dt << ", " << iterations << " iterations, t " << s.t_s;
+        if (s.n_balls() > 0) lowest_margin = std::min(lowest_margin, s.bx(1, 0) - s.x.row(1).minCoeff());
+      }
+      const double bottom = s.bx(1, 0) - m.throws[0].radius_m;
+      EXPECT_GT(lowest_margin, 0.0) << "dt " << dt << ", " << iterations << " iterations";
+      EXPECT_GT(bottom, 1.0 - 0.1) << "dt " << dt << ", " << iterations << " iterations";
+      EXPECT_LT(bottom, 1.0) << "the ball rests in the net, not on air";
+      EXPECT_LT(s.bv.col(0).norm(), 0.1) << "settled";
+    }
+}
+
+}  // namespace
+}  // namespace swish
