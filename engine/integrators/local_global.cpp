@@ -170,9 +170,9 @@ void iterate(const Model& m, LocalGlobalBuffers& b, Profile& prof) {
   }
 }
 
-}  // namespace
-
-void local_global(const Model& m, State& s, double h, LocalGlobalBuffers& b, Profile& prof) {
+// What a step fixes before it iterates: the other effects' forces, the
+// matrix (factored when new), the right-hand side's fixed part, the start.
+void begin_step(const Model& m, const State& s, double h, LocalGlobalBuffers& b, Profile& prof) {
   ++prof.derivative_evaluations;
   outside_forces(m, s, b.forces, prof);
   const LinearTerms terms = linear_terms(m);
@@ -183,6 +183,27 @@ void local_global(const Model& m, State& s, double h, LocalGlobalBuffers& b, Pro
   fixed_rhs(m, s, h, terms.drag_n_s_m, b);
   b.x0 = &s.x;
   b.x = s.x;
+}
+
+}  // namespace
+
+double local_global_rate(const Model& m, double h) {
+  if (m.n_particles() == m.n_pinned()) return 0.0;
+  const State s = initial_state(m);
+  LocalGlobalBuffers b;
+  Profile prof;
+  begin_step(m, s, h, b, prof);
+  return measure_rho(m, b);
+}
+
+int iterations_to_converge(double rho, double left) {
+  if (!(rho > 0.0)) return 1;
+  if (!(rho < 1.0)) return std::numeric_limits<int>::max();
+  return std::max(1, static_cast<int>(std::ceil(std::log(left) / std::log(rho))));
+}
+
+void local_global(const Model& m, State& s, double h, LocalGlobalBuffers& b, Profile& prof) {
+  begin_step(m, s, h, b, prof);
   // Where the balls will be, for holding the knots they press on.
   const Eigen::Index nb = m.has(Effect::kBallNet) ? s.bx.cols() : 0;
   b.balls.resize(static_cast<std::size_t>(nb));

@@ -61,4 +61,13 @@ struct LocalGlobalBuffers {
 // integrator.
 void local_global(const Model& model, State& s, double h, LocalGlobalBuffers& buf, Profile& profile);
 
+// How fast the plain iterations converge on the scene's net at step h: the
+// factor each shrinks a step's error by (the spectral radius), measured from
+// the scene's first state over 40 iterations. Near 1 for stiff light nets at
+// large steps (h^2 k / m large): the iterations are then the accuracy knob.
+double local_global_rate(const Model& model, double h);
+
+// Plain iterations at rate rho to leave `left` of a step's error (>= 1).
+int iterations_to_converge(double rho, double left = 0.1);
+
 }  // namespace swish

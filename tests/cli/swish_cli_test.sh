@@ -34,6 +34,15 @@ contains out "simulate"
 expect 0 "check the basket" -- "$swish" check "$src/scenes/basket.toml"
 contains out "604 (92 pinned"
 contains out "explicit_euler"
+# local_global: check gives its convergence, and warns where the iterations
+# are too few (the peer net at 1/60 s), not where they are enough.
+expect 0 "check local_global, enough iterations" -- "$swish" check "$src/scenes/basket.toml" --probe 0 --set simulation.integrator=local_global
+contains out "local_global      any dt   <- this scene"
+contains out "iterations  10 a step"
+grep -q "iterations leave" "$tmp/err" && { echo "FAIL: warned with enough iterations"; cat "$tmp/err"; fail=1; }
+expect 0 "check local_global, too few" -- "$swish" check "$src/scenes/peer_net.toml" --probe 0 --set simulation.integrator=local_global --set simulation.dt_s=0.016666666666666666 --set simulation.iterations=3
+contains err "warning: local_global's 3 iterations leave about"
+contains err "set simulation.iterations towards"
 expect 0 "simulate the basket briefly" -- "$swish" simulate "$src/scenes/basket.toml" --seconds 0.2 -q
 contains out "hash"
 contains out "simulated   0.200 s in 200 steps"

@@ -37,8 +37,10 @@ Runner add_check(CLI::App& app) {
     const StabilityEstimate est =
         seconds > 0.0 ? probe_stability(scene.model, seconds) : estimate_stability(scene.model);
     print_model(std::cout, scene, est);
-    const std::string warn = stability_warning(scene.model, est);
-    if (!warn.empty()) std::cerr << "swish check: " << warn << "\n";
+    const LocalGlobalReport lg = local_global_report(scene.model);
+    print_local_global(std::cout, scene.model, lg);
+    for (const std::string& warn : {stability_warning(scene.model, est), local_global_warning(scene.model, lg)})
+      if (!warn.empty()) std::cerr << "swish check: " << warn << "\n";
     return kExitOk;
   };
 }

@@ -134,6 +134,8 @@ void print_summary(const Model& m, const State& s, double wall_s, const Simulati
   std::cout << "\n";
   std::cout << "work        " << sim.profile().derivative_evaluations << " derivative evaluations";
   if (sim.profile().cg_iterations) std::cout << ", " << sim.profile().cg_iterations << " CG iterations";
+  if (sim.profile().solver_iterations)
+    std::cout << ", " << sim.profile().solver_iterations << " local-global iterations";
   std::cout << ", " << sim.profile().contacts << " contact responses";
   if (sim.profile().rescues > 0)
     std::cout << ", " << sim.profile().rescues << " balls put back on their side of the net";

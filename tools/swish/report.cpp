@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "engine/integrators/local_global.hpp"
+
 namespace swish::cli {
 
 std::string num(double v, int digits) {
@@ -67,6 +69,36 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
             << (d == 0.0 ? std::string("unstable at any dt") : (std::isinf(d) ? "any dt" : "dt <= " + num(d, 3) + " s"))
             << (static_cast<Integrator>(i) == m.integrator ? "   <- this scene" : "") << "\n";
   }
+}
+
+LocalGlobalReport local_global_report(const Model& m) {
+  LocalGlobalReport r;
+  if (m.integrator != Integrator::kLocalGlobal) return r;
+  r.applies = true;
+  r.rho = local_global_rate(m, m.dt_s);
+  r.left = std::pow(r.rho, m.lg_iterations);
+  r.needed = iterations_to_converge(r.rho);
+  return r;
+}
+
+void print_local_global(std::ostream& out, const Model& m, const LocalGlobalReport& r) {
+  if (!r.applies) return;
+  out << std::left << std::setw(12) << "iterations" << m.lg_iterations << " a step"
+      << (m.lg_chebyshev ? " (Chebyshev in steps without a ball on the net)" : "")
+      << "; each plain one shrinks a step's error by " << num(r.rho, 4) << " here (measured at rest, dt " << num(m.dt_s)
+      << " s): " << m.lg_iterations << " leave " << num(100.0 * r.left, 3) << "% of it, " << r.needed
+      << " would leave 10%\n";
+}
+
+std::string local_global_warning(const Model& m, const LocalGlobalReport& r) {
+  if (!r.applies || r.left <= 0.1) return "";
+  std::ostringstream o;
+  o << "warning: local_global's " << m.lg_iterations << " iterations leave about " << num(100.0 * r.left, 3)
+    << "% of each step's solve error at dt " << num(m.dt_s)
+    << " s (too few to converge): the net moves as if stiffer across its strings and softer along them, and a ball "
+       "sags less; set simulation.iterations towards "
+    << r.needed << " or lower simulation.dt_s (swish accuracy measures what the iterations cost and buy)";
+  return o.str();
 }
 
 std::string stability_warning(const Model& m, const StabilityEstimate& est) {
