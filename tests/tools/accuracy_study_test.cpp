@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 
 #include "tests/engine/test_models.hpp"
 
@@ -35,6 +37,51 @@ TEST(AccuracyStudy, MeasuresEachIntegratorsOrderOnASpring) {
     if (r.integrator == Integrator::kRK4) {
       EXPECT_NEAR(r.evaluations_per_s, 4.0 / r.dt_s, 1e-6 / r.dt_s);
     }
+}
+
+// The iterations knob: local-global at a fixed step for each count, plain
+// and Chebyshev. On a chain that swings (its springs turn, so one iteration
+// is not the step) more iterations come nearer the reference, and the CSV
+// names each run's count.
+TEST(AccuracyStudy, TheIterationsKnobMeasuresLocalGlobalPerCount) {
+  Eigen::Matrix3Xd x(3, 6);
+  for (int i = 0; i < 6; ++i) x.col(i) = Eigen::Vector3d(0.1 * i, 1.0, 0.0);
+  Model m = test::particles(x, 0.05, {Effect::kGravity, Effect::kSprings, Effect::kDampers});
+  m.pinned[0] = 1;
+  for (int i = 0; i + 1 < 6; ++i) {
+    m.springs[0].i.push_back(i);
+    m.springs[0].j.push_back(i + 1);
+    m.springs[0].rest_m.push_back(0.1);
+  }
+  m.springs[0].stiffness_n_m = 500.0;
+  m.springs[0].damper_n_s_m = 0.5;
+  m.finalize();
+  StudySpec spec;
+  spec.integrators = {Integrator::kLocalGlobal};
+  spec.dts_s = {1e-2};
+  spec.seconds = 0.5;
+  spec.repeats = 1;
+  spec.knob_iterations = {1, 4, 32};
+  spec.knob_dt_s = 1e-2;
+  const Study st = run_study(m, spec);
+  ASSERT_EQ(st.knob.size(), 6u);
+  for (const accuracy::Run& r : st.knob) {
+    EXPECT_TRUE(r.stable) << r.iterations;
+    EXPECT_EQ(r.integrator, Integrator::kLocalGlobal);
+  }
+  EXPECT_EQ(st.knob[0].iterations, 1);
+  EXPECT_FALSE(st.knob[0].chebyshev);
+  EXPECT_TRUE(st.knob[3].chebyshev);
+  EXPECT_LT(st.knob[2].rms_end_m, st.knob[0].rms_end_m) << "32 iterations against 1";
+  EXPECT_LT(st.knob[5].rms_end_m, st.knob[3].rms_end_m) << "Chebyshev: 32 iterations against 1";
+  const std::string csv = ::testing::TempDir() + "/knob.csv";
+  write_csv(st, csv);
+  std::ifstream in(csv);
+  std::string line, all;
+  std::getline(in, line);
+  EXPECT_NE(line.find(",iterations,chebyshev"), std::string::npos) << line;
+  while (std::getline(in, line)) all += line + "\n";
+  EXPECT_NE(all.find(",32,1,"), std::string::npos) << all;
 }
 
 TEST(AccuracyStudy, ReportsAnUnstableCombination) {

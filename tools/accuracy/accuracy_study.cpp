@@ -91,30 +91,41 @@ Study run_study(const Model& model, const StudySpec& spec) {
         std::max(st.reference_check_m, k < check.samples.size() ? rms(ref.samples[k], check.samples[k])
                                                                 : std::numeric_limits<double>::infinity());
   std::vector<double> errors;
+  // One run measured against the reference: its errors, energy and cost.
+  auto measure = [&](const Model& base, Integrator integ, double dt) {
+    Run r;
+    r.integrator = integ;
+    r.dt_s = dt;
+    const Trajectory warm = simulate(base, integ, dt, spec);
+    r.stable = warm.stable;
+    r.stopped_at_s = warm.stopped_at;
+    r.message = warm.message;
+    r.evaluations_per_s =
+        static_cast<double>(warm.evaluations) / (r.stable ? spec.seconds : std::max(warm.stopped_at, dt));
+    if (!r.stable) return r;
+    for (std::size_t k = 0; k < ref.samples.size(); ++k)
+      r.max_sampled_m = std::max(r.max_sampled_m, rms(warm.samples[k], ref.samples[k]));
+    r.rms_end_m = rms(warm.samples.back(), ref.samples.back());
+    r.energy_error_j = std::abs(warm.energy_end - ref.energy_end);
+    r.energy_drift_j = warm.energy_end - warm.energy_start - warm.injected;
+    r.wall_s = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < spec.repeats; ++k) r.wall_s = std::min(r.wall_s, simulate(base, integ, dt, spec).wall_s);
+    if (spec.repeats < 1) r.wall_s = warm.wall_s;
+    return r;
+  };
   for (Integrator integ : spec.integrators)
     for (double nominal : spec.dts_s) {
-      const double dt = snap(nominal, spec.seconds, spec.samples);
-      Run r;
-      r.integrator = integ;
-      r.dt_s = dt;
-      const Trajectory warm = simulate(model, integ, dt, spec);
-      r.stable = warm.stable;
-      r.stopped_at_s = warm.stopped_at;
-      r.message = warm.message;
-      r.evaluations_per_s =
-          static_cast<double>(warm.evaluations) / (r.stable ? spec.seconds : std::max(warm.stopped_at, dt));
-      if (r.stable) {
-        for (std::size_t k = 0; k < ref.samples.size(); ++k)
-          r.max_sampled_m = std::max(r.max_sampled_m, rms(warm.samples[k], ref.samples[k]));
-        r.rms_end_m = rms(warm.samples.back(), ref.samples.back());
-        r.energy_error_j = std::abs(warm.energy_end - ref.energy_end);
-        r.energy_drift_j = warm.energy_end - warm.energy_start - warm.injected;
-        r.wall_s = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < spec.repeats; ++k) r.wall_s = std::min(r.wall_s, simulate(model, integ, dt, spec).wall_s);
-        if (spec.repeats < 1) r.wall_s = warm.wall_s;
-        errors.push_back(r.max_sampled_m);
-      }
-      st.runs.push_back(r);
+      st.runs.push_back(measure(model, integ, snap(nominal, spec.seconds, spec.samples)));
+      if (st.runs.back().stable) errors.push_back(st.runs.back().max_sampled_m);
+    }
+  for (bool chebyshev : {false, true})
+    for (int iterations : spec.knob_iterations) {
+      Model m = model;
+      m.lg_iterations = iterations;
+      m.lg_chebyshev = chebyshev;
+      st.knob.push_back(measure(m, Integrator::kLocalGlobal, snap(spec.knob_dt_s, spec.seconds, spec.samples)));
+      st.knob.back().iterations = iterations;
+      st.knob.back().chebyshev = chebyshev;
     }
   // Far below the errors being measured: below a tenth of the median. Runs
   // whose own error comes near the check are marked in the table instead.
@@ -178,15 +189,19 @@ std::vector<double> parse_dts(const std::string& text) {
 void write_csv(const Study& st, const std::string& path) {
   std::ofstream o(path);
   o << "integrator,dt_s,stable,stopped_at_s,rms_end_m,max_sampled_m,energy_error_j,energy_drift_j,wall_s,"
-       "evaluations_per_s,message\n"
+       "evaluations_per_s,message,iterations,chebyshev\n"
     << std::setprecision(10);
-  for (const Run& r : st.runs) {
-    std::string msg = r.message;
-    std::replace(msg.begin(), msg.end(), '"', '\'');
-    o << integrator_name(r.integrator) << "," << r.dt_s << "," << (r.stable ? 1 : 0) << "," << r.stopped_at_s << ","
-      << r.rms_end_m << "," << r.max_sampled_m << "," << r.energy_error_j << "," << r.energy_drift_j << "," << r.wall_s
-      << "," << r.evaluations_per_s << ",\"" << msg << "\"\n";
-  }
+  // The dt sweep, then the iterations knob (iterations and chebyshev empty in the sweep).
+  for (const std::vector<Run>* runs : {&st.runs, &st.knob})
+    for (const Run& r : *runs) {
+      std::string msg = r.message;
+      std::replace(msg.begin(), msg.end(), '"', '\'');
+      o << integrator_name(r.integrator) << "," << r.dt_s << "," << (r.stable ? 1 : 0) << "," << r.stopped_at_s << ","
+        << r.rms_end_m << "," << r.max_sampled_m << "," << r.energy_error_j << "," << r.energy_drift_j << ","
+        << r.wall_s << "," << r.evaluations_per_s << ",\"" << msg << "\",";
+      if (runs == &st.knob) o << r.iterations << "," << (r.chebyshev ? 1 : 0);
+      o << ",\n";
+    }
   if (!o) throw std::runtime_error(path + ": cannot write");
 }
 
@@ -228,9 +243,21 @@ void write_markdown(const Study& st, const std::string& scene, const std::string
   }
 }
 
-void write_plots(const Study& st, const std::string& title, const std::string& dir) {
-  // One data file per integrator: dt, error, wall time (stable runs only).
-  std::vector<std::pair<std::string, std::string>> series;
+namespace {
+
+// Six colours that stay apart on white (Okabe and Ito's, without the yellow),
+// and a point shape each: one per integrator, in Integrator order.
+constexpr const char* kColour[kIntegratorCount] = {"#D55E00", "#0072B2", "#009E73", "#000000", "#CC79A7", "#E69F00"};
+constexpr int kPoint[kIntegratorCount] = {7, 5, 9, 13, 11, 15};
+
+struct Series {
+  Integrator integrator;
+  std::string file, title;
+};
+
+// Per integrator with stable runs: its data file (dt, error, wall time).
+std::vector<Series> write_series(const Study& st, const std::string& dir) {
+  std::vector<Series> series;
   for (int i = 0; i < kIntegratorCount; ++i) {
     const auto integ = static_cast<Integrator>(i);
     std::ostringstream data;
@@ -244,26 +271,106 @@ void write_plots(const Study& st, const std::string& title, const std::string& d
     const std::string file = dir + "/" + integrator_name(integ) + ".dat";
     std::ofstream(file) << data.str();
     const double order = fitted_order(st, integ);
-    series.emplace_back(
-        file, std::string(integrator_name(integ)) + (std::isnan(order) ? "" : " (order " + g(order, 2) + ")"));
+    series.push_back(
+        {integ, file, std::string(integrator_name(integ)) + (std::isnan(order) ? "" : " (order " + g(order, 2) + ")")});
   }
+  return series;
+}
+
+// Where each integrator became unstable: the smallest unstable step above its
+// stable ones, at the height of its curve's end there (its error at the
+// largest stable step), as "x y" lines for a cross.
+std::string instability_marks(const Study& st, Integrator integ) {
+  double largest_stable = 0.0, error_there = 0.0, unstable = std::numeric_limits<double>::infinity();
+  for (const Run& r : st.runs)
+    if (r.integrator == integ && r.stable && r.rms_end_m > 0 && r.dt_s > largest_stable) {
+      largest_stable = r.dt_s;
+      error_there = r.rms_end_m;
+    }
+  for (const Run& r : st.runs)
+    if (r.integrator == integ && !r.stable && r.dt_s > largest_stable) unstable = std::min(unstable, r.dt_s);
+  if (!std::isfinite(unstable) || largest_stable == 0.0) return "";
+  std::ostringstream o;
+  o << std::setprecision(10) << unstable << " " << error_there << "\n";
+  return o.str();
+}
+
+// Thin reference lines of order 1, 2 and 4 through the middle of the data.
+std::string reference_slopes(const Study& st) {
+  double lx = 0.0, ly = 0.0;
+  int n = 0;
+  for (const Run& r : st.runs)
+    if (r.stable && r.rms_end_m > 0) {
+      lx += std::log(r.dt_s);
+      ly += std::log(r.rms_end_m);
+      ++n;
+    }
+  if (n == 0) return "";
+  const double x0 = std::exp(lx / n), y0 = std::exp(ly / n);
+  std::ostringstream o;
+  o << std::setprecision(10);
+  for (int p : {1, 2, 4})
+    o << ", " << y0 / std::pow(x0, p) << " * x**" << p << " with lines lw 1 dt 2 lc rgb '#9A9A9A' title 'order " << p
+      << "'";
+  return o.str();
+}
+
+// Local-global's error against wall time per iteration count at the knob's
+// step, plain and Chebyshev, each point labelled with its count.
+void plot_knob(const Study& st, const std::string& title, const std::string& dir, std::ofstream& gp) {
+  std::string files[2];
+  for (int c = 0; c < 2; ++c) {
+    std::ostringstream data;
+    for (const Run& r : st.knob)
+      if (r.chebyshev == (c == 1) && r.stable && r.rms_end_m > 0)
+        data << std::setprecision(10) << r.wall_s << " " << r.rms_end_m << " " << r.iterations << "\n";
+    files[c] = dir + "/local_global_" + (c ? "chebyshev" : "plain") + ".dat";
+    std::ofstream(files[c]) << data.str();
+  }
+  const double dt = st.knob.empty() ? 0.0 : st.knob.front().dt_s;
+  gp << "set output '" << dir << "/iterations.png'\nset title '" << title << ": local-global at dt " << g(dt)
+     << " s, 1 to " << st.knob.back().iterations << " iterations' noenhanced\nset xlabel 'wall time (s)'\n"
+     << "set ylabel 'RMS position error at the end (m)'\nplot '" << files[0]
+     << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#E69F00' title 'plain', '' using 1:2:3 with labels "
+        "offset 0.8,0.8 notitle, '"
+     << files[1] << "' using 1:2 with linespoints lw 2 pt 5 lc rgb '#0072B2' title 'Chebyshev', '' using 1:2:3 with "
+     << "labels offset 0.8,-0.8 notitle\n";
+}
+
+}  // namespace
+
+void write_plots(const Study& st, const std::string& title, const std::string& dir) {
+  const std::vector<Series> series = write_series(st, dir);
   if (series.empty()) throw std::runtime_error("no stable run to plot");
   const std::string script = dir + "/plots.gp";
   std::ofstream gp(script);
   gp << "set terminal pngcairo size 900,600 font 'Sans,11'\nset logscale xy\nset grid\nset key bottom right\n"
      << "set format x '10^{%L}'\nset format y '10^{%L}'\n";
-  auto plot = [&](const std::string& out, const std::string& xlabel, int xcol, bool orders) {
+  bool marked = false;  // the first cross carries the legend's entry
+  auto plot = [&](const std::string& out, const std::string& xlabel, int xcol, bool convergence) {
     gp << "set output '" << dir << "/" << out << "'\nset title '" << title << "' noenhanced\nset xlabel '" << xlabel
        << "'\nset ylabel 'RMS position error at the end (m)'\nplot ";
     for (std::size_t k = 0; k < series.size(); ++k) {
-      const std::string name = orders ? series[k].second : series[k].second.substr(0, series[k].second.find(" ("));
-      gp << (k ? ", " : "") << "'" << series[k].first << "' using " << xcol << ":2 with linespoints lw 2 title '"
-         << name << "' noenhanced";
+      const Series& s = series[k];
+      const int i = static_cast<int>(s.integrator);
+      const std::string name = convergence ? s.title : s.title.substr(0, s.title.find(" ("));
+      gp << (k ? ", " : "") << "'" << s.file << "' using " << xcol << ":2 with linespoints lw 2 pt " << kPoint[i]
+         << " lc rgb '" << kColour[i] << "' title '" << name << "' noenhanced";
+      const std::string mark = convergence ? instability_marks(st, s.integrator) : "";
+      if (!mark.empty()) {
+        const std::string file = dir + "/" + integrator_name(s.integrator) + "_unstable.dat";
+        std::ofstream(file) << mark;
+        gp << ", '" << file << "' using 1:2 with points pt 2 ps 2.5 lw 2 lc rgb '" << kColour[i] << "' "
+           << (marked ? "notitle" : "title 'unstable from here'");
+        marked = true;
+      }
     }
+    if (convergence) gp << reference_slopes(st);
     gp << "\n";
   };
   plot("work_precision.png", "wall time (s)", 3, false);
   plot("convergence.png", "time step dt (s)", 1, true);
+  if (!st.knob.empty()) plot_knob(st, title, dir, gp);
   gp.close();
   const std::string cmd = "gnuplot '" + script + "' 2> '" + dir + "/gnuplot.log'";
   if (std::system(cmd.c_str()) != 0)

@@ -18,10 +18,16 @@ struct StudySpec {
   int samples = 10;             // times at which errors are sampled (the last is the end)
   int repeats = 3;              // timed runs after the warm-up; the minimum counts
   double reference_dt_s = 0.0;  // 0: a quarter of the smallest tested step
+  // Local-global's iterations as a second knob: at the fixed step knob_dt_s,
+  // each of these counts with and without Chebyshev (empty: none).
+  std::vector<int> knob_iterations;
+  double knob_dt_s = 1.0 / 60.0;
 };
 
 struct Run {
   Integrator integrator;
+  int iterations = 0;      // local-global's iterations (the knob's runs; 0 in the dt sweep: the scene's)
+  bool chebyshev = false;  // the knob's runs: with Chebyshev
   double dt_s = 0.0;
   bool stable = true;
   double stopped_at_s = 0.0;       // when the stability monitor stopped it
@@ -40,6 +46,7 @@ struct Study {
   double median_error_m = 0.0;       // median of the runs' largest sampled errors
   bool reference_converged = false;  // check 10x below that median
   std::vector<Run> runs;
+  std::vector<Run> knob;  // local-global at knob_dt_s, per iteration count, plain then Chebyshev
 };
 
 // Runs the study on `model` (its integrator and dt are replaced per run).
@@ -55,7 +62,10 @@ std::vector<double> parse_dts(const std::string& text);
 void write_csv(const Study& study, const std::string& path);
 void write_markdown(const Study& study, const std::string& scene, const std::string& path);
 // Work-precision (error against wall time) and convergence (error against
-// dt, fitted orders in the legend) plots, as PNG, drawn by gnuplot.
+// dt, fitted orders in the legend, reference slopes of order 1, 2 and 4, and
+// a cross where each integrator became unstable) plots, and, when the study
+// has the iterations knob, iterations.png (local-global's error against
+// wall time per iteration count, plain and Chebyshev), as PNG, by gnuplot.
 void write_plots(const Study& study, const std::string& title, const std::string& dir);
 
 }  // namespace swish::accuracy

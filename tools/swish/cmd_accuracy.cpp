@@ -18,7 +18,9 @@ namespace swish::cli {
 namespace {
 
 struct AccuracyArgs : SceneArgs {
-  std::string integrators = "explicit_euler,symplectic_euler,midpoint,rk4,implicit_euler";
+  std::string integrators = "explicit_euler,symplectic_euler,midpoint,rk4,implicit_euler,local_global";
+  std::string iterations = "1,2,5,10,20";
+  double iterations_dt = 1.0 / 60.0;
   std::string dts = "1e-2:1e-5";
   std::string out = "accuracy";
   double seconds = 1.0;
@@ -37,10 +39,32 @@ std::vector<Integrator> parse_integrators(const std::string& text) {
         found = true;
       }
     if (!found)
-      throw SceneError("--integrators " + text + ": \"" + part +
-                       "\" is not one of explicit_euler, symplectic_euler, midpoint, rk4, implicit_euler");
+      throw SceneError(
+          "--integrators " + text + ": \"" + part +
+          "\" is not one of explicit_euler, symplectic_euler, midpoint, rk4, implicit_euler, local_global");
   }
   if (out.empty()) throw SceneError("--integrators: empty list");
+  return out;
+}
+
+// "1,2,5,10,20" -> counts (each 1 to 10000); "" or "none" -> none.
+std::vector<int> parse_iterations(const std::string& text) {
+  std::vector<int> out;
+  if (text.empty() || text == "none") return out;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    std::size_t used = 0;
+    int n = 0;
+    try {
+      n = std::stoi(part, &used);
+    } catch (const std::logic_error&) {
+      used = 0;
+    }
+    if (used != part.size() || n < 1 || n > 10000)
+      throw SceneError("--iterations " + text + ": \"" + part + "\" is not a count from 1 to 10000");
+    out.push_back(n);
+  }
   return out;
 }
 
@@ -51,7 +75,14 @@ Runner add_accuracy(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("accuracy", "Error against cost of integrators and time steps (work-precision study)");
   add_scene_args(*cmd, *a);
-  cmd->add_option("--integrators", a->integrators, "Comma-separated integrators (default: all five)");
+  cmd->add_option("--integrators", a->integrators, "Comma-separated integrators (default: all six)");
+  cmd->add_option("--iterations", a->iterations,
+                  "Local-global's iterations as a second knob: error against cost at --iterations-dt for each "
+                  "count, with and without Chebyshev (iterations.png); none to skip; only with local_global")
+      ->default_val("1,2,5,10,20");
+  cmd->add_option("--iterations-dt", a->iterations_dt, "The step of the iterations knob, s")
+      ->check(finite_number(1e-9, 1.0))
+      ->default_val(1.0 / 60.0);
   cmd->add_option("--dt", a->dts, "Steps: a list 0.01,0.001 or a range 1e-2:1e-5 in half-decades")
       ->default_val("1e-2:1e-5");
   cmd->add_option("--seconds", a->seconds, "Simulated time of every run, s")
@@ -75,6 +106,9 @@ Runner add_accuracy(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw SceneError(e.what());
     }
+    if (std::find(spec.integrators.begin(), spec.integrators.end(), Integrator::kLocalGlobal) != spec.integrators.end())
+      spec.knob_iterations = parse_iterations(a->iterations);
+    spec.knob_dt_s = a->iterations_dt;
     spec.seconds = a->seconds;
     spec.repeats = a->repeats;
     spec.samples = a->samples;
@@ -85,8 +119,8 @@ Runner add_accuracy(CLI::App& app) {
     check_run_size(finest, spec.seconds, "--dt " + a->dts + " --seconds " + num(a->seconds));
     OutputFolder out("-o", a->out, true);
     out.keep();
-    std::cerr << "swish accuracy: " << spec.integrators.size() * spec.dts_s.size() << " runs of " << spec.seconds
-              << " s, and two RK4 references\n";
+    std::cerr << "swish accuracy: " << spec.integrators.size() * spec.dts_s.size() + 2 * spec.knob_iterations.size()
+              << " runs of " << spec.seconds << " s, and two RK4 references\n";
     const accuracy::Study st = accuracy::run_study(scene.model, spec);
     accuracy::write_csv(st, a->out + "/runs.csv");
     accuracy::write_markdown(st, scene.path, a->out + "/table.md");
@@ -103,7 +137,8 @@ Runner add_accuracy(CLI::App& app) {
                                       : (std::ostringstream() << std::setprecision(3) << order).str())
                 << (unstable ? ", unstable at " + std::to_string(unstable) + " of the steps" : "") << "\n";
     }
-    std::cout << "written     " << a->out << "/runs.csv, table.md, work_precision.png, convergence.png\n";
+    std::cout << "written     " << a->out << "/runs.csv, table.md, work_precision.png, convergence.png"
+              << (st.knob.empty() ? "" : ", iterations.png") << "\n";
     if (!st.reference_converged)
       std::cerr << "swish accuracy: warning: the reference has not converged: errors below " << st.reference_check_m
                 << " m cannot be told apart (with contact, trajectories are not smooth; "
