@@ -37,6 +37,21 @@ if(SWISH_BUILD_BENCHMARKS)
   set_target_properties(swish_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 
+# The peer benchmark (issue 14): Bullet's soft body beside swish's
+# local-global on the peer net, built only when libbullet-dev is installed.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(BULLET QUIET IMPORTED_TARGET bullet)
+endif()
+if(BULLET_FOUND)
+  add_executable(swish_peer_bench bench/peer_bench.cpp)
+  target_link_libraries(swish_peer_bench PRIVATE swish_engine swish_scene PkgConfig::BULLET swish_flags)
+  target_compile_definitions(swish_peer_bench PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(swish_peer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+else()
+  message(STATUS "libbullet-dev not found: swish_peer_bench (Bullet beside swish) is not built")
+endif()
+
 add_executable(swish_render_bench bench/render_bench.cpp)
 target_link_libraries(swish_render_bench PRIVATE swish_render swish_io swish_flags)
 target_compile_definitions(swish_render_bench PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
