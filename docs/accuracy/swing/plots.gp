@@ -4,13 +4,18 @@ set grid
 set key bottom right
 set format x '10^{%L}'
 set format y '10^{%L}'
-set output 'docs/accuracy/swing/work_precision.png'
+set output '/tmp/accrun/swing/work_precision.png'
 set title 'scenes/swing.toml' noenhanced
 set xlabel 'wall time (s)'
 set ylabel 'RMS position error at the end (m)'
-plot 'docs/accuracy/swing/explicit_euler.dat' using 3:2 with linespoints lw 2 title 'explicit_euler' noenhanced, 'docs/accuracy/swing/symplectic_euler.dat' using 3:2 with linespoints lw 2 title 'symplectic_euler' noenhanced, 'docs/accuracy/swing/midpoint.dat' using 3:2 with linespoints lw 2 title 'midpoint' noenhanced, 'docs/accuracy/swing/rk4.dat' using 3:2 with linespoints lw 2 title 'rk4' noenhanced, 'docs/accuracy/swing/implicit_euler.dat' using 3:2 with linespoints lw 2 title 'implicit_euler' noenhanced
-set output 'docs/accuracy/swing/convergence.png'
+plot '/tmp/accrun/swing/explicit_euler.dat' using 3:2 with linespoints lw 2 pt 7 lc rgb '#D55E00' title 'explicit_euler' noenhanced, '/tmp/accrun/swing/symplectic_euler.dat' using 3:2 with linespoints lw 2 pt 5 lc rgb '#0072B2' title 'symplectic_euler' noenhanced, '/tmp/accrun/swing/midpoint.dat' using 3:2 with linespoints lw 2 pt 9 lc rgb '#009E73' title 'midpoint' noenhanced, '/tmp/accrun/swing/rk4.dat' using 3:2 with linespoints lw 2 pt 13 lc rgb '#000000' title 'rk4' noenhanced, '/tmp/accrun/swing/implicit_euler.dat' using 3:2 with linespoints lw 2 pt 11 lc rgb '#CC79A7' title 'implicit_euler' noenhanced, '/tmp/accrun/swing/local_global.dat' using 3:2 with linespoints lw 2 pt 15 lc rgb '#E69F00' title 'local_global' noenhanced
+set output '/tmp/accrun/swing/convergence.png'
 set title 'scenes/swing.toml' noenhanced
 set xlabel 'time step dt (s)'
 set ylabel 'RMS position error at the end (m)'
-plot 'docs/accuracy/swing/explicit_euler.dat' using 1:2 with linespoints lw 2 title 'explicit_euler (order 1)' noenhanced, 'docs/accuracy/swing/symplectic_euler.dat' using 1:2 with linespoints lw 2 title 'symplectic_euler (order 1)' noenhanced, 'docs/accuracy/swing/midpoint.dat' using 1:2 with linespoints lw 2 title 'midpoint (order 2)' noenhanced, 'docs/accuracy/swing/rk4.dat' using 1:2 with linespoints lw 2 title 'rk4 (order 4.1)' noenhanced, 'docs/accuracy/swing/implicit_euler.dat' using 1:2 with linespoints lw 2 title 'implicit_euler (order 0.93)' noenhanced
+plot '/tmp/accrun/swing/explicit_euler.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#D55E00' title 'explicit_euler (order 1)' noenhanced, '/tmp/accrun/swing/explicit_euler_unstable.dat' using 1:2 with points pt 2 ps 2.5 lw 2 lc rgb '#D55E00' title 'unstable from here', '/tmp/accrun/swing/symplectic_euler.dat' using 1:2 with linespoints lw 2 pt 5 lc rgb '#0072B2' title 'symplectic_euler (order 1)' noenhanced, '/tmp/accrun/swing/midpoint.dat' using 1:2 with linespoints lw 2 pt 9 lc rgb '#009E73' title 'midpoint (order 2)' noenhanced, '/tmp/accrun/swing/midpoint_unstable.dat' using 1:2 with points pt 2 ps 2.5 lw 2 lc rgb '#009E73' notitle, '/tmp/accrun/swing/rk4.dat' using 1:2 with linespoints lw 2 pt 13 lc rgb '#000000' title 'rk4 (order 4.1)' noenhanced, '/tmp/accrun/swing/implicit_euler.dat' using 1:2 with linespoints lw 2 pt 11 lc rgb '#CC79A7' title 'implicit_euler (order 0.93)' noenhanced, '/tmp/accrun/swing/local_global.dat' using 1:2 with linespoints lw 2 pt 15 lc rgb '#E69F00' title 'local_global (order 0.93)' noenhanced, 0.1682440348 * x**1 with lines lw 1 dt 2 lc rgb '#9A9A9A' title 'order 1', 674.6989329 * x**2 with lines lw 1 dt 2 lc rgb '#9A9A9A' title 'order 2', 1.08505242e+10 * x**4 with lines lw 1 dt 2 lc rgb '#9A9A9A' title 'order 4'
+set output '/tmp/accrun/swing/iterations.png'
+set title 'scenes/swing.toml: local-global at dt 0.0167 s, 1 to 20 iterations' noenhanced
+set xlabel 'wall time (s)'
+set ylabel 'RMS position error at the end (m)'
+plot '/tmp/accrun/swing/local_global_plain.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#E69F00' title 'plain', '' using 1:2:3 with labels offset 0.8,0.8 notitle, '/tmp/accrun/swing/local_global_chebyshev.dat' using 1:2 with linespoints lw 2 pt 5 lc rgb '#0072B2' title 'Chebyshev', '' using 1:2:3 with labels offset 0.8,-0.8 notitle
