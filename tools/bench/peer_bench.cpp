@@ -35,7 +35,7 @@
 
 namespace {
 
-constexpr double kPlaneY = 1.0, kRadius = 0.1;
+constexpr double kPlaneY = 1.0, kRadius = 0.1, kEpsilon = 0.005;
 
 // Bullet's scalar (float in Debian's libbullet-dev) from a double.
 btScalar bt(double v) { return static_cast<btScalar>(v); }
@@ -86,9 +86,15 @@ Outcome run_bullet(const Config& c, double seconds) {
   btSoftBody* net =
       btSoftBodyHelpers::CreatePatch(info, btVector3(lo, plane, lo), btVector3(hi, plane, lo), btVector3(lo, plane, hi),
                                      btVector3(hi, plane, hi), c.n, c.n, 0, true);
+  // As the issue measured it: position iterations, full linear stiffness,
+  // bending constraints two links apart (swish's bending springs), no extra
+  // damping, and the collision margin at the scene's epsilon (Bullet's
+  // default of 0.25 m holds the ball a quarter metre above the net).
   net->m_cfg.piterations = c.iterations;
   net->m_cfg.collisions = btSoftBody::fCollision::SDF_RS;
   net->m_materials[0]->m_kLST = 1.0;
+  net->generateBendingConstraints(2, net->m_materials[0]);
+  net->getCollisionShape()->setMargin(bt(kEpsilon));
   net->setTotalMass(0.5);
   for (int y = 0; y < c.n; ++y)
     for (int x = 0; x < c.n; ++x)
