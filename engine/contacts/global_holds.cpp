@@ -22,7 +22,6 @@ const Eigen::VectorXd& column_of(const GlobalMatrix& a, std::int32_t row, Global
   Eigen::VectorXd e = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(a.knot_of().size()));
   e[row] = 1.0;
   a.solve_one(e);
-  ++h.column_solves;
   return h.cache.emplace(row, std::move(e)).first->second;
 }
 

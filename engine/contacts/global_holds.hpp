@@ -48,7 +48,6 @@ struct GlobalHolds {
   Eigen::MatrixXd w;                                        // W_kj = (G_kj + [same ball] / m_b) n_k . n_j, G = A^{-1}
   std::unordered_map<std::int32_t, Eigen::VectorXd> cache;  // A^{-1} e_row by row
   int cache_of = -1;                                        // the factorisation the cache belongs to
-  std::int64_t column_solves = 0;
   bool empty() const { return holds.empty(); }
   void clear() {
     holds.clear();

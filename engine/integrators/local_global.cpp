@@ -155,10 +155,12 @@ void iterate(const Model& m, LocalGlobalBuffers& b, Profile& prof) {
   for (int k = 0; k < m.lg_iterations; ++k) {
     iterate_once(m, b.x, b, b.x_next, true);
     ++prof.solver_iterations;
-    const double change = (b.x_next - b.x).norm();
-    // Safeguard: an iteration whose plain update grows restarts the acceleration.
-    if (change > last_change) since = 0;
-    last_change = change;
+    if (chebyshev) {
+      // Safeguard: an iteration whose plain update grows restarts the acceleration.
+      const double change = (b.x_next - b.x).norm();
+      if (change > last_change) since = 0;
+      last_change = change;
+    }
     if (chebyshev && since >= kPlainFirst && b.holds.empty()) {
       const double r2 = b.rho * b.rho;
       omega = since == kPlainFirst ? 2.0 / (2.0 - r2) : 4.0 / (4.0 - r2 * omega);
