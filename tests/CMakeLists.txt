@@ -22,6 +22,7 @@ add_executable(swish_engine_tests
   engine/state_test.cpp
   engine/integrators/implicit_euler_test.cpp
   engine/integrators/local_global_test.cpp
+  engine/solvers/global_matrix_test.cpp
   engine/thrower_test.cpp
   engine/effects/wind_test.cpp
   engine/effects/magnus_test.cpp

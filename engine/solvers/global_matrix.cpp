@@ -63,7 +63,49 @@ bool GlobalMatrix::prepare(const Model& m, double h, const LinearTerms& terms) {
   return true;
 }
 
-void GlobalMatrix::solve(Eigen::Matrix<double, Eigen::Dynamic, 3>& b) const { b = ldlt_.solve(b); }
+void GlobalMatrix::solve_by_columns(Eigen::Matrix<double, Eigen::Dynamic, 3>& b) const { b = ldlt_.solve(b); }
+
+void GlobalMatrix::solve(Eigen::Matrix<double, Eigen::Dynamic, 3>& b) const {
+  // x = P^T L^-T D^-1 L^-1 P b, L unit lower (stored by columns, without its diagonal).
+  const auto& l = ldlt_.matrixL().nestedExpression();
+  const Eigen::Index n = b.rows();
+  const auto& perm = ldlt_.permutationP().indices();
+  work_.resize(static_cast<std::size_t>(3 * n));
+  double* x = work_.data();
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) x[3 * perm[i] + c] = b(i, c);
+  const int* outer = l.outerIndexPtr();
+  const int* inner = l.innerIndexPtr();
+  const double* value = l.valuePtr();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double x0 = x[3 * j], x1 = x[3 * j + 1], x2 = x[3 * j + 2];
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      double* xi = x + 3 * inner[p];
+      xi[0] -= value[p] * x0;
+      xi[1] -= value[p] * x1;
+      xi[2] -= value[p] * x2;
+    }
+  }
+  const auto& d = ldlt_.vectorD();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double inv = 1.0 / d[j];
+    for (int c = 0; c < 3; ++c) x[3 * j + c] = x[3 * j + c] * inv;
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
+    double s0 = x[3 * j], s1 = x[3 * j + 1], s2 = x[3 * j + 2];
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      const double* xi = x + 3 * inner[p];
+      s0 -= value[p] * xi[0];
+      s1 -= value[p] * xi[1];
+      s2 -= value[p] * xi[2];
+    }
+    x[3 * j] = s0;
+    x[3 * j + 1] = s1;
+    x[3 * j + 2] = s2;
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) b(i, c) = x[3 * perm[i] + c];
+}
 
 void GlobalMatrix::solve_one(Eigen::VectorXd& b) const { b = ldlt_.solve(b); }
 

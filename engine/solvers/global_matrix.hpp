@@ -31,8 +31,12 @@ class GlobalMatrix {
  public:
   // Builds and factors A for (m, h, terms) unless it already has (true when it did).
   bool prepare(const Model& m, double h, const LinearTerms& terms);
-  // Solves A X = B in place; B is n_free x 3 (x, y and z as columns).
+  // Solves A X = B in place; B is n_free x 3 (x, y and z as columns). The
+  // three columns go through the factor together (each entry of L read once
+  // for all three), in the order Eigen's own solve takes them one by one.
   void solve(Eigen::Matrix<double, Eigen::Dynamic, 3>& b) const;
+  // The same through Eigen's solve, column by column (for tests and benchmarks).
+  void solve_by_columns(Eigen::Matrix<double, Eigen::Dynamic, 3>& b) const;
   // Knot p's row in the system, or -1 for a pinned knot (n_particles).
   const std::vector<std::int32_t>& row_of() const { return row_of_; }
   // The knot of each row (n_free).
@@ -50,6 +54,7 @@ class GlobalMatrix {
   int factorisations_ = 0;
   std::vector<std::int32_t> row_of_, knot_of_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  mutable std::vector<double> work_;  // the three columns interleaved, permuted (n_free x 3)
 };
 
 }  // namespace swish

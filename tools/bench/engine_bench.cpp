@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/simulation.hpp"
+#include "engine/solvers/global_matrix.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace swish {
@@ -102,6 +103,33 @@ void PeerNet(benchmark::State& st) {
 }
 // Capped CG: 10 iterations hold the ball at 64 x 64; 128 x 128 needs more.
 BENCHMARK(PeerNet)->Args({64, 10, 3})->Args({128, 20, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// The local-global step's global solve on the peer net at n x n knots and
+// dt 1/60 s: range(1) 0 is Eigen's solve column by column, 1 the three-column
+// solve (each entry of the factor read once for x, y and z). Run with
+// --benchmark_enable_random_interleaving=true to alternate the two.
+void GlobalSolve(benchmark::State& st) {
+  const auto n = st.range(0);
+  const bool together = st.range(1) == 1;
+  st.SetLabel(std::string(together ? "three columns " : "by columns ") + std::to_string(n) + "x" + std::to_string(n));
+  const Model m =
+      load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]"}).model;
+  GlobalMatrix a;
+  a.prepare(m, 1.0 / 60.0, linear_terms(m));
+  const Eigen::Matrix<double, Eigen::Dynamic, 3> b =
+      Eigen::Matrix<double, Eigen::Dynamic, 3>::Random(static_cast<Eigen::Index>(a.knot_of().size()), 3);
+  Eigen::Matrix<double, Eigen::Dynamic, 3> x = b;
+  for (auto _ : st) {
+    x = b;
+    if (together)
+      a.solve(x);
+    else
+      a.solve_by_columns(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+  st.counters["nnz(L)"] = static_cast<double>(a.factor_nonzeros());
+}
+BENCHMARK(GlobalSolve)->ArgsProduct({{64, 128}, {0, 1}})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace
 }  // namespace swish
