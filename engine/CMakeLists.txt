@@ -1,4 +1,8 @@
-# The physics: Eigen only, so a stray include of anything else fails the build.
+# The physics: Eigen, and CHOLMOD (SuiteSparse) behind the local-global
+# step's factor only, so a stray include of anything else fails the build.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(swish_engine STATIC
   model.cpp
   state.cpp
@@ -44,5 +48,7 @@ add_library(swish_engine STATIC
   effects/net_ground.cpp
   effects/ball_ground.cpp)
 target_include_directories(swish_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags)
+target_link_libraries(swish_engine PUBLIC Eigen3::Eigen PRIVATE Threads::Threads swish_flags ${CHOLMOD_LIBRARY}
+                                                                 ${SUITESPARSECONFIG_LIBRARY})
+set_source_files_properties(solvers/global_matrix.cpp PROPERTIES INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR})
 

@@ -47,7 +47,16 @@ void choose_holds(const Model& m, const State& s, double step, double longest_m,
     bv_pred.col(static_cast<Eigen::Index>(i)) = (balls[i].at - balls[i].from) / step;
   std::vector<NetContact> found;
   find_net_contacts(m, s, v_pred, bv_pred, step, longest_m, found);
-  if (found.size() > kMaxHolds) found.resize(kMaxHolds);
+  if (found.size() > kMaxHolds) {
+    // Past the cap, the deepest are held and the collision stage answers the
+    // rest. (Keeping the first found, knots, then strings, then cells by
+    // index, left the last cells, one side of the ball, unheld: on a 128 x
+    // 128 net at 1/30 s, 657 features in reach, the resting ball drifted off
+    // centre and was thrown up at 0.6-1.4 m/s.)
+    std::stable_sort(found.begin(), found.end(),
+                     [](const NetContact& a2, const NetContact& b2) { return a2.gap_m < b2.gap_m; });
+    found.resize(kMaxHolds);
+  }
   // A cache grown past a few times the contacts is dropped (memory).
   if (h.cache.size() > 4 * kMaxHolds) h.cache.clear();
   for (const NetContact& c : found) {

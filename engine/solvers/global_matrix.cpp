@@ -1,10 +1,103 @@
 #include "engine/solvers/global_matrix.hpp"
 
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
 #include <stdexcept>
 
 namespace swish {
 
+using B3 = Eigen::Matrix<double, Eigen::Dynamic, 3>;
+using Sparse = Eigen::SparseMatrix<double>;
+
+// A factorisation of A behind one interface, so the two factorisers can be
+// measured against each other in one build.
+struct GlobalMatrix::Factor {
+  virtual ~Factor() = default;
+  virtual bool compute(const Sparse& a) = 0;
+  virtual void solve(B3& b) = 0;
+  virtual void solve_one(Eigen::VectorXd& b) = 0;
+  virtual Eigen::Index nonzeros() const = 0;
+};
+
 namespace {
+
+// CHOLMOD's simplicial LDL^T, silent (failures are reported by compute).
+class CholmodFactor final : public GlobalMatrix::Factor {
+ public:
+  CholmodFactor() { ldlt_.cholmod().print = 0; }
+  bool compute(const Sparse& a) override {
+    ldlt_.compute(a);
+    return ldlt_.info() == Eigen::Success;
+  }
+  void solve(B3& b) override { b = ldlt_.solve(b).eval(); }
+  void solve_one(Eigen::VectorXd& b) override { b = ldlt_.solve(b).eval(); }
+  Eigen::Index nonzeros() const override {
+    return static_cast<Eigen::Index>(const_cast<CholmodFactor*>(this)->ldlt_.cholmod().lnz);
+  }
+
+ private:
+  Eigen::CholmodSimplicialLDLT<Sparse> ldlt_;
+};
+
+// Eigen's SimplicialLDLT, its three columns solved together: x = P^T L^-T
+// D^-1 L^-1 P b, L unit lower (by columns, without its diagonal), each entry
+// of L read once for x, y and z, in the order Eigen's own solve takes them
+// one by one (so the bits are Eigen's).
+class EigenFactor final : public GlobalMatrix::Factor {
+ public:
+  bool compute(const Sparse& a) override {
+    ldlt_.compute(a);
+    return ldlt_.info() == Eigen::Success;
+  }
+  void solve(B3& b) override;
+  void solve_one(Eigen::VectorXd& b) override { b = ldlt_.solve(b).eval(); }
+  Eigen::Index nonzeros() const override { return ldlt_.matrixL().nestedExpression().nonZeros(); }
+
+ private:
+  Eigen::SimplicialLDLT<Sparse> ldlt_;
+  std::vector<double> work_;  // the three columns interleaved, permuted (n_free x 3)
+};
+
+void EigenFactor::solve(B3& b) {
+  const auto& l = ldlt_.matrixL().nestedExpression();
+  const Eigen::Index n = b.rows();
+  const auto& perm = ldlt_.permutationP().indices();
+  work_.resize(static_cast<std::size_t>(3 * n));
+  double* x = work_.data();
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) x[3 * perm[i] + c] = b(i, c);
+  const int* outer = l.outerIndexPtr();
+  const int* inner = l.innerIndexPtr();
+  const double* value = l.valuePtr();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double x0 = x[3 * j], x1 = x[3 * j + 1], x2 = x[3 * j + 2];
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      double* xi = x + 3 * inner[p];
+      xi[0] -= value[p] * x0;
+      xi[1] -= value[p] * x1;
+      xi[2] -= value[p] * x2;
+    }
+  }
+  const auto& d = ldlt_.vectorD();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double inv = 1.0 / d[j];
+    for (int c = 0; c < 3; ++c) x[3 * j + c] = x[3 * j + c] * inv;
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
+    double s0 = x[3 * j], s1 = x[3 * j + 1], s2 = x[3 * j + 2];
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      const double* xi = x + 3 * inner[p];
+      s0 -= value[p] * xi[0];
+      s1 -= value[p] * xi[1];
+      s2 -= value[p] * xi[2];
+    }
+    x[3 * j] = s0;
+    x[3 * j + 1] = s1;
+    x[3 * j + 2] = s2;
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) b(i, c) = x[3 * perm[i] + c];
+}
 
 GlobalMatrixKey key_of(const Model& m, double h, const LinearTerms& terms) {
   GlobalMatrixKey k;
@@ -52,10 +145,10 @@ bool GlobalMatrix::prepare(const Model& m, double h, const LinearTerms& terms) {
       }
     }
   }
-  Eigen::SparseMatrix<double> a(rows, rows);
+  Sparse a(rows, rows);
   a.setFromTriplets(entries.begin(), entries.end());
-  ldlt_.compute(a);
-  if (ldlt_.info() != Eigen::Success)
+  // A net of pinned knots only (or none: balls alone) has nothing to factor.
+  if (rows > 0 && !factor_->compute(a))
     throw std::runtime_error("local_global: the global matrix M + h^2 L could not be factored");
   key_ = key;
   built_ = true;
@@ -63,54 +156,30 @@ bool GlobalMatrix::prepare(const Model& m, double h, const LinearTerms& terms) {
   return true;
 }
 
-void GlobalMatrix::solve_by_columns(Eigen::Matrix<double, Eigen::Dynamic, 3>& b) const { b = ldlt_.solve(b); }
+GlobalMatrix::GlobalMatrix(Factoriser f)
+    : factor_(f == Factoriser::kCholmod ? std::unique_ptr<Factor>(std::make_unique<CholmodFactor>())
+                                        : std::unique_ptr<Factor>(std::make_unique<EigenFactor>())) {}
+GlobalMatrix::~GlobalMatrix() = default;
+GlobalMatrix::GlobalMatrix(GlobalMatrix&&) noexcept = default;
+GlobalMatrix& GlobalMatrix::operator=(GlobalMatrix&&) noexcept = default;
 
-void GlobalMatrix::solve(Eigen::Matrix<double, Eigen::Dynamic, 3>& b) const {
-  // x = P^T L^-T D^-1 L^-1 P b, L unit lower (stored by columns, without its diagonal).
-  const auto& l = ldlt_.matrixL().nestedExpression();
-  const Eigen::Index n = b.rows();
-  const auto& perm = ldlt_.permutationP().indices();
-  work_.resize(static_cast<std::size_t>(3 * n));
-  double* x = work_.data();
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) x[3 * perm[i] + c] = b(i, c);
-  const int* outer = l.outerIndexPtr();
-  const int* inner = l.innerIndexPtr();
-  const double* value = l.valuePtr();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double x0 = x[3 * j], x1 = x[3 * j + 1], x2 = x[3 * j + 2];
-    for (int p = outer[j]; p < outer[j + 1]; ++p) {
-      double* xi = x + 3 * inner[p];
-      xi[0] -= value[p] * x0;
-      xi[1] -= value[p] * x1;
-      xi[2] -= value[p] * x2;
-    }
-  }
-  const auto& d = ldlt_.vectorD();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double inv = 1.0 / d[j];
-    for (int c = 0; c < 3; ++c) x[3 * j + c] = x[3 * j + c] * inv;
-  }
-  for (Eigen::Index j = n - 1; j >= 0; --j) {
-    double s0 = x[3 * j], s1 = x[3 * j + 1], s2 = x[3 * j + 2];
-    for (int p = outer[j]; p < outer[j + 1]; ++p) {
-      const double* xi = x + 3 * inner[p];
-      s0 -= value[p] * xi[0];
-      s1 -= value[p] * xi[1];
-      s2 -= value[p] * xi[2];
-    }
-    x[3 * j] = s0;
-    x[3 * j + 1] = s1;
-    x[3 * j + 2] = s2;
-  }
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) b(i, c) = x[3 * perm[i] + c];
+void GlobalMatrix::solve(B3& b) const {
+  if (b.rows() > 0) factor_->solve(b);
 }
 
-void GlobalMatrix::solve_one(Eigen::VectorXd& b) const { b = ldlt_.solve(b); }
-
-Eigen::Index GlobalMatrix::factor_nonzeros() const {
-  return built_ ? ldlt_.matrixL().nestedExpression().nonZeros() : 0;
+void GlobalMatrix::solve_by_columns(B3& b) const {
+  Eigen::VectorXd column;
+  for (int c = 0; c < 3; ++c) {
+    column = b.col(c);
+    solve_one(column);
+    b.col(c) = column;
+  }
 }
+
+void GlobalMatrix::solve_one(Eigen::VectorXd& b) const {
+  if (b.size() > 0) factor_->solve_one(b);
+}
+
+Eigen::Index GlobalMatrix::factor_nonzeros() const { return built_ && !knot_of_.empty() ? factor_->nonzeros() : 0; }
 
 }  // namespace swish

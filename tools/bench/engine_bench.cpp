@@ -105,26 +105,25 @@ void PeerNet(benchmark::State& st) {
 BENCHMARK(PeerNet)->Args({64, 10, 3})->Args({128, 20, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 // The local-global step's global solve on the peer net at n x n knots and
-// dt 1/60 s: range(1) 0 is Eigen's solve column by column, 1 the three-column
-// solve (each entry of the factor read once for x, y and z). Run with
-// --benchmark_enable_random_interleaving=true to alternate the two.
+// dt 1/60 s, three right-hand sides: range(1) 0 is Eigen's SimplicialLDLT
+// with swish's three-column solve, 1 CHOLMOD's simplicial LDL^T (the one the
+// integrator uses). Run with --benchmark_enable_random_interleaving=true to
+// alternate the two.
 void GlobalSolve(benchmark::State& st) {
   const auto n = st.range(0);
-  const bool together = st.range(1) == 1;
-  st.SetLabel(std::string(together ? "three columns " : "by columns ") + std::to_string(n) + "x" + std::to_string(n));
+  const bool cholmod = st.range(1) == 1;
+  st.SetLabel(std::string(cholmod ? "CHOLMOD " : "Eigen, three columns ") + std::to_string(n) + "x" +
+              std::to_string(n));
   const Model m =
       load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]"}).model;
-  GlobalMatrix a;
+  GlobalMatrix a(cholmod ? Factoriser::kCholmod : Factoriser::kEigen);
   a.prepare(m, 1.0 / 60.0, linear_terms(m));
   const Eigen::Matrix<double, Eigen::Dynamic, 3> b =
       Eigen::Matrix<double, Eigen::Dynamic, 3>::Random(static_cast<Eigen::Index>(a.knot_of().size()), 3);
   Eigen::Matrix<double, Eigen::Dynamic, 3> x = b;
   for (auto _ : st) {
     x = b;
-    if (together)
-      a.solve(x);
-    else
-      a.solve_by_columns(x);
+    a.solve(x);
     benchmark::DoNotOptimize(x.data());
   }
   st.counters["nnz(L)"] = static_cast<double>(a.factor_nonzeros());

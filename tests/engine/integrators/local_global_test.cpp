@@ -14,6 +14,7 @@
 
 #include "engine/contacts/net_passage.hpp"
 #include "engine/derivative.hpp"
+#include "engine/energy.hpp"
 #include "engine/integrators/integrators.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene_loader.hpp"
@@ -176,6 +177,36 @@ TEST(LocalGlobal, HoldsTheBallOnThePeerNet) {
       EXPECT_LT(bottom, 1.0) << "the ball rests in the net, not on air";
       EXPECT_LT(s.bv.col(0).norm(), 0.1) << "settled";
     }
+}
+
+// A ball resting on a fine net (128 x 128 knots, 8 mm apart) at 1/30 s:
+// 657 knots, strings and cells within reach, past the 512 the step holds.
+// Once it has settled, the ball is never kicked: the energy never rises and
+// the ball never rises. (When the cap kept the first found, one side's cells
+// went unheld and the ball was thrown up at 0.57 m/s at 3 iterations, 0.93
+// at 5.) Not in the ASan stage's LocalGlobal.* (10 s here).
+TEST(LocalGlobalRest, AFineNetNeverKicksTheRestingBall) {
+  for (int iterations : {3, 5}) {
+    const Scene sc =
+        load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
+                   {"net.points=[128,128]", "simulation.integrator=local_global", "simulation.dt_s=0.0333333333333333",
+                    "simulation.iterations=" + std::to_string(iterations)});
+    const Model& m = sc.model;
+    State s = initial_state(m);
+    Simulation sim(m, s);
+    double last = 0.0, worst_rise = 0.0, fastest_up = 0.0;
+    while (s.t_s < 2.5) {
+      sim.step(s);
+      const double e = energy(m, s).total();
+      if (s.t_s > 0.6) {
+        worst_rise = std::max(worst_rise, e - last);
+        fastest_up = std::max(fastest_up, s.bv(1, 0));
+      }
+      last = e;
+    }
+    EXPECT_LT(worst_rise, 1e-3) << iterations << " iterations: energy rose (J)";
+    EXPECT_LT(fastest_up, 0.02) << iterations << " iterations: the resting ball rose (m/s)";
+  }
 }
 
 }  // namespace

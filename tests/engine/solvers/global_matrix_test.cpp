@@ -1,7 +1,8 @@
 // The local-global step's prefactored matrix (engine/solvers/global_matrix.cpp):
 // its solve against the definition, A x = b, on a real net with pinned knots;
 // the three-column solve bit for bit as Eigen's column-by-column one; and
-// refactoring only when the step or the constants change.
+// refactoring only when the step or the constants change; for both
+// factorisers (CHOLMOD, the one in use, and Eigen's).
 
 #include "engine/solvers/global_matrix.hpp"
 
@@ -48,20 +49,26 @@ Eigen::Matrix<double, Eigen::Dynamic, 3> apply(const Model& m, const GlobalMatri
   return y;
 }
 
-TEST(GlobalMatrix, SolvesItsDefinitionAndThreeColumnsAsOne) {
+TEST(GlobalMatrix, BothFactorisersSolveTheDefinition) {
   const Model m = peer_net(16);
   const LinearTerms t = linear_terms(m);
   const double h = 1.0 / 60.0;
-  GlobalMatrix a;
-  ASSERT_TRUE(a.prepare(m, h, t));
-  EXPECT_EQ(a.knot_of().size(), m.n_particles() - m.n_pinned());
-  Eigen::Matrix<double, Eigen::Dynamic, 3> b =
-      Eigen::Matrix<double, Eigen::Dynamic, 3>::Random(static_cast<Eigen::Index>(a.knot_of().size()), 3);
-  Eigen::Matrix<double, Eigen::Dynamic, 3> x = b, by_columns = b;
-  a.solve(x);
-  a.solve_by_columns(by_columns);
-  EXPECT_EQ((x - by_columns).cwiseAbs().maxCoeff(), 0.0) << "the same operations in the same order";
-  EXPECT_LT((apply(m, a, h, t, x) - b).norm(), 1e-9 * b.norm());
+  for (Factoriser f : {Factoriser::kCholmod, Factoriser::kEigen}) {
+    GlobalMatrix a(f);
+    ASSERT_TRUE(a.prepare(m, h, t));
+    EXPECT_EQ(a.knot_of().size(), m.n_particles() - m.n_pinned());
+    const Eigen::Matrix<double, Eigen::Dynamic, 3> b =
+        Eigen::Matrix<double, Eigen::Dynamic, 3>::Random(static_cast<Eigen::Index>(a.knot_of().size()), 3);
+    Eigen::Matrix<double, Eigen::Dynamic, 3> x = b, by_columns = b;
+    a.solve(x);
+    a.solve_by_columns(by_columns);
+    EXPECT_LT((apply(m, a, h, t, x) - b).norm(), 1e-9 * b.norm());
+    EXPECT_LT((x - by_columns).norm(), 1e-12 * x.norm());
+    if (f == Factoriser::kEigen) {
+      EXPECT_EQ((x - by_columns).cwiseAbs().maxCoeff(), 0.0) << "the same operations in the same order";
+    }
+    EXPECT_GT(a.factor_nonzeros(), static_cast<Eigen::Index>(a.knot_of().size()));
+  }
 }
 
 TEST(GlobalMatrix, FactorsAgainOnlyWhenTheStepOrTheConstantsChange) {
