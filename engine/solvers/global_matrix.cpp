@@ -27,16 +27,16 @@ class CholmodFactor final : public GlobalMatrix::Factor {
   CholmodFactor() { ldlt_.cholmod().print = 0; }
   bool compute(const Sparse& a) override {
     ldlt_.compute(a);
+    nonzeros_ = static_cast<Eigen::Index>(ldlt_.cholmod().lnz);
     return ldlt_.info() == Eigen::Success;
   }
   void solve(B3& b) override { b = ldlt_.solve(b).eval(); }
   void solve_one(Eigen::VectorXd& b) override { b = ldlt_.solve(b).eval(); }
-  Eigen::Index nonzeros() const override {
-    return static_cast<Eigen::Index>(const_cast<CholmodFactor*>(this)->ldlt_.cholmod().lnz);
-  }
+  Eigen::Index nonzeros() const override { return nonzeros_; }
 
  private:
   Eigen::CholmodSimplicialLDLT<Sparse> ldlt_;
+  Eigen::Index nonzeros_ = 0;  // of L, from CHOLMOD's analysis
 };
 
 // Eigen's SimplicialLDLT, its three columns solved together: x = P^T L^-T
