@@ -16,6 +16,11 @@ namespace swish {
 // torques, N m), in the canonical order of Effect.
 void accumulate_forces(const Model& model, const State& s, ForceBuffers& buf, Profile& profile);
 
+// The grain for parallel_for over the knots that splits them as the force
+// pass does (on nets big enough for it to run on several threads), so each
+// core updates the knots whose forces it summed.
+std::size_t knot_grain(const Model& m);
+
 // out = d(state)/dt: velocities, accelerations, quaternion rates, angular accelerations.
 void evaluate(const Model& model, const State& s, Rate& out, ForceBuffers& buf, Profile& profile);
 

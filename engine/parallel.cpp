@@ -131,9 +131,14 @@ class PoolTeam final : public Team {
   SpinBarrier* barrier_;
 };
 
+// Read once: hardware_concurrency() reads /sys on every call (10 us here,
+// ten times a parallel_for's whole hand-off, when parallel_team asked it).
 int default_threads() {
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
+  static const int n = [] {
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw == 0 ? 1 : static_cast<int>(hw);
+  }();
+  return n;
 }
 
 // One pool per calling thread, so that simulations stepped side by side

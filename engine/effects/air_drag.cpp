@@ -2,8 +2,13 @@
 
 namespace swish {
 
-void AirDrag::add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const {
-  buf.f -= m.air_drag_n_s_m * s.v;
+void AirDrag::add_knot_forces(const Model& m, const State& s, ForceBuffers& buf, std::size_t begin,
+                              std::size_t end) const {
+  const auto b = static_cast<Eigen::Index>(begin), n = static_cast<Eigen::Index>(end - begin);
+  buf.f.middleCols(b, n) -= m.air_drag_n_s_m * s.v.middleCols(b, n);
+}
+
+void AirDrag::count_work(const Model& /*m*/, const State& s, Profile& profile) const {
   profile.count(Effect::kAirDrag, s.x.cols());
 }
 

@@ -13,6 +13,7 @@ class BallGround final : public ForceEffect {
   // Runs after every other effect on the balls: it cancels their sum.
   Effect id() const override { return Effect::kBallGround; }
   void add_ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  bool acts_on_knots() const override { return false; }
 };
 
 }  // namespace swish

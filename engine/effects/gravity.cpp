@@ -4,8 +4,13 @@
 
 namespace swish {
 
-void Gravity::add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const {
-  buf.f.noalias() += m.gravity_m_s2 * m.mass_kg.transpose();
+void Gravity::add_knot_forces(const Model& m, const State& /*s*/, ForceBuffers& buf, std::size_t begin,
+                              std::size_t end) const {
+  const auto b = static_cast<Eigen::Index>(begin), n = static_cast<Eigen::Index>(end - begin);
+  buf.f.middleCols(b, n).noalias() += m.gravity_m_s2 * m.mass_kg.segment(b, n).transpose();
+}
+
+void Gravity::count_work(const Model& /*m*/, const State& s, Profile& profile) const {
   profile.count(Effect::kGravity, s.x.cols());
 }
 

@@ -6,10 +6,12 @@
 
 namespace swish {
 
-class Gravity final : public ForceEffect {
+class Gravity final : public KnotForceEffect {
  public:
   Effect id() const override { return Effect::kGravity; }
-  void add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  void add_knot_forces(const Model& m, const State& s, ForceBuffers& buf, std::size_t begin,
+                       std::size_t end) const override;
+  void count_work(const Model& m, const State& s, Profile& profile) const override;
   void add_ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
   void add_energy(const Model& m, const State& s, Energy& e) const override;
 };

@@ -18,6 +18,7 @@ class MagnusLift final : public ForceEffect {
   double coefficient_kg = 0.001;  // S, kg: F = S (omega x v)
   Effect id() const override { return Effect::kMagnus; }
   void add_ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  bool acts_on_knots() const override { return false; }
 };
 
 }  // namespace swish

@@ -21,12 +21,15 @@ inline void ground_contact(double friction, const Eigen::Vector3d& v_slide, Eige
 
 }  // namespace
 
-void NetGround::add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const {
-  const Eigen::Index n = s.x.cols();
+void NetGround::add_knot_forces(const Model& m, const State& s, ForceBuffers& buf, std::size_t begin,
+                                std::size_t end) const {
   const double reach = m.ground_y_m + m.epsilon_m;
-  for (Eigen::Index p = 0; p < n; ++p)
+  for (auto p = static_cast<Eigen::Index>(begin); p < static_cast<Eigen::Index>(end); ++p)
     if (s.x(1, p) < reach && s.v(1, p) <= 0.0) ground_contact(m.friction, s.v.col(p), buf.f.col(p));
-  profile.count(Effect::kNetGround, n);
+}
+
+void NetGround::count_work(const Model& /*m*/, const State& s, Profile& profile) const {
+  profile.count(Effect::kNetGround, s.x.cols());
 }
 
 }  // namespace swish

@@ -14,11 +14,13 @@ namespace swish {
 // collision stage, with no such speed.)
 inline constexpr double kFrictionRegularization_m_s = 0.01;
 
-class NetGround final : public ForceEffect {
+class NetGround final : public KnotForceEffect {
  public:
   // Runs after every other effect on the knots: it cancels their sum.
   Effect id() const override { return Effect::kNetGround; }
-  void add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  void add_knot_forces(const Model& m, const State& s, ForceBuffers& buf, std::size_t begin,
+                       std::size_t end) const override;
+  void count_work(const Model& m, const State& s, Profile& profile) const override;
 };
 
 }  // namespace swish

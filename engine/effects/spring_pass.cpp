@@ -40,6 +40,35 @@ void spring_forces(const SpringSet& s, const double* x, const double* v, double*
   }
 }
 
+// Splits the springs among `parts` threads by their i end's particle range
+// (Team::begin/end), as runs of consecutive springs. A thread then computes
+// the springs its own gather reads, from the positions it last wrote: fewer
+// cache lines move between the cores than with each kind split by index.
+void split_springs(const Model& m, int parts, SpringRuns& runs) {
+  for (std::size_t k = 0; k < m.springs.size(); ++k) runs.sizes[k] = m.springs[k].size();
+  runs.parts = parts;
+  runs.of_part.assign(static_cast<std::size_t>(parts), {});
+  const std::size_t np = m.n_particles();
+  auto part_of = [&](std::int32_t p) {
+    // The largest t with begin(t) = np t / parts <= p.
+    const auto q = static_cast<std::size_t>(p);
+    int t = static_cast<int>(q * static_cast<std::size_t>(parts) / std::max<std::size_t>(np, 1));
+    while (t + 1 < parts && np * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(parts) <= q) ++t;
+    while (t > 0 && np * static_cast<std::size_t>(t) / static_cast<std::size_t>(parts) > q) --t;
+    return t;
+  };
+  for (std::size_t kind = 0; kind < m.springs.size(); ++kind) {
+    const SpringSet& set = m.springs[kind];
+    for (std::size_t k = 0; k < set.size();) {
+      const int t = part_of(set.i[k]);
+      std::size_t e = k + 1;
+      while (e < set.size() && part_of(set.i[e]) == t) ++e;
+      runs.of_part[static_cast<std::size_t>(t)].push_back({static_cast<std::uint8_t>(kind), k, e});
+      k = e;
+    }
+  }
+}
+
 // Adds each particle's spring forces to f, gathered over its adjacency in a
 // fixed order: the same sums whatever the order particles are visited in.
 void gather_range(const Model& m, const Eigen::Matrix3Xd& spring_f, Eigen::Matrix3Xd& f, std::size_t begin,
@@ -76,24 +105,54 @@ void gather_spring_values(const Model& m, const Eigen::Matrix3Xd& per_spring, Ei
       m.n_particles(), [&](std::size_t b, std::size_t e) { gather_range(m, per_spring, per_particle, b, e); }, 1024);
 }
 
-void spring_pass(const Model& m, const State& s, bool hooke, bool dashpot, ForceBuffers& buf, Profile& profile) {
+void split_spring_pass(const Model& m, int parts, ForceBuffers& buf) {
   buf.spring_f.resize(3, static_cast<Eigen::Index>(m.n_springs()));
-  double* out = buf.spring_f.data();
+  SpringRuns& runs = buf.runs;
+  bool same = runs.parts == parts;
+  for (std::size_t k = 0; k < m.springs.size(); ++k) same = same && runs.sizes[k] == m.springs[k].size();
+  if (!same) split_springs(m, parts, runs);
+}
+
+void spring_part(const Model& m, const State& s, bool hooke, bool dashpot, ForceBuffers& buf, int part) {
+  std::size_t offset[kSpringKinds + 1] = {0};
+  for (std::size_t k = 0; k < m.springs.size(); ++k) offset[k + 1] = offset[k] + m.springs[k].size();
+  for (const SpringRuns::Run& r : buf.runs.of_part[static_cast<std::size_t>(part)]) {
+    const SpringSet& set = m.springs[r.kind];
+    double* out = buf.spring_f.data() + 3 * offset[r.kind];
+    if (hooke && dashpot)
+      spring_forces<true, true>(set, s.x.data(), s.v.data(), out, r.begin, r.end);
+    else if (hooke)
+      spring_forces<true, false>(set, s.x.data(), s.v.data(), out, r.begin, r.end);
+    else
+      spring_forces<false, true>(set, s.x.data(), s.v.data(), out, r.begin, r.end);
+  }
+}
+
+void gather_spring_range(const Model& m, ForceBuffers& buf, std::size_t begin, std::size_t end) {
+  gather_range(m, buf.spring_f, buf.f, begin, end);
+}
+
+void count_spring_work(const Model& m, bool hooke, bool dashpot, Profile& profile) {
   for (const SpringSet& set : m.springs) {
-    parallel_for(set.size(), [&](std::size_t b, std::size_t e) {
-      if (hooke && dashpot)
-        spring_forces<true, true>(set, s.x.data(), s.v.data(), out, b, e);
-      else if (hooke)
-        spring_forces<true, false>(set, s.x.data(), s.v.data(), out, b, e);
-      else
-        spring_forces<false, true>(set, s.x.data(), s.v.data(), out, b, e);
-    });
-    out += 3 * set.size();
     const auto k = static_cast<std::int64_t>(set.size());
     if (hooke) profile.count(Effect::kSprings, k);
     if (dashpot) profile.count(Effect::kDampers, k);
   }
-  gather_spring_values(m, buf.spring_f, buf.f);
+}
+
+void spring_pass(const Model& m, const State& s, bool hooke, bool dashpot, ForceBuffers& buf, Profile& profile) {
+  const bool parallel = m.n_springs() >= kParallelSprings;
+  split_spring_pass(m, parallel ? thread_count() : 1, buf);
+  // One region: each thread its particles' springs, then (after the
+  // barrier: a gather reads its boundary's springs from the other side) its
+  // particles' gather.
+  parallel_team(parallel, [&](Team& team) {
+    spring_part(m, s, hooke, dashpot, buf, team.part());
+    team.barrier();
+    const std::size_t np = m.n_particles();
+    gather_range(m, buf.spring_f, buf.f, team.begin(np), team.end(np));
+  });
+  count_spring_work(m, hooke, dashpot, profile);
 }
 
 }  // namespace swish

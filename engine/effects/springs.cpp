@@ -10,6 +10,15 @@ void Springs::add_net_forces(const Model& m, const State& s, ForceBuffers& buf, 
   spring_pass(m, s, true, m.has(Effect::kDampers), buf, profile);
 }
 
+void Springs::add_knot_forces(const Model& m, const State& /*s*/, ForceBuffers& buf, std::size_t begin,
+                              std::size_t end) const {
+  gather_spring_range(m, buf, begin, end);
+}
+
+void Springs::count_work(const Model& m, const State& /*s*/, Profile& profile) const {
+  count_spring_work(m, true, m.has(Effect::kDampers), profile);
+}
+
 void Springs::add_linear_terms(const Model& m, LinearTerms& terms) const {
   terms.stiffness = true;
   for (int k = 0; k < kSpringKinds; ++k) terms.stiffness_n_m[k] += m.springs[k].stiffness_n_m;

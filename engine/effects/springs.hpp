@@ -16,11 +16,15 @@ inline double hooke_term(double ks, double l, double rest_m) { return -ks * (l -
 // The elastic energy of all the net's springs, J.
 double elastic_energy(const Model& m, const State& s);
 
-class Springs final : public ForceEffect {
+class Springs final : public KnotForceEffect {
  public:
   // The spring pass applies the force (with the dampers', when they are on).
   Effect id() const override { return Effect::kSprings; }
   void add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  // The gather of the spring pass's forces (split_spring_pass) onto knots [begin, end).
+  void add_knot_forces(const Model& m, const State& s, ForceBuffers& buf, std::size_t begin,
+                       std::size_t end) const override;
+  void count_work(const Model& m, const State& s, Profile& profile) const override;
   void add_linear_terms(const Model& m, LinearTerms& terms) const override;
   void add_energy(const Model& m, const State& s, Energy& e) const override;
 };

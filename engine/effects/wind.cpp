@@ -2,9 +2,14 @@
 
 namespace swish {
 
-void Wind::add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const {
-  buf.f.colwise() += m.wind_drag_n_s_m * m.wind_m_s;
-  buf.f -= m.wind_drag_n_s_m * s.v;
+void Wind::add_knot_forces(const Model& m, const State& s, ForceBuffers& buf, std::size_t begin,
+                           std::size_t end) const {
+  const auto b = static_cast<Eigen::Index>(begin), n = static_cast<Eigen::Index>(end - begin);
+  buf.f.middleCols(b, n).colwise() += m.wind_drag_n_s_m * m.wind_m_s;
+  buf.f.middleCols(b, n) -= m.wind_drag_n_s_m * s.v.middleCols(b, n);
+}
+
+void Wind::count_work(const Model& /*m*/, const State& s, Profile& profile) const {
   profile.count(Effect::kWind, s.x.cols());
 }
 

@@ -8,10 +8,12 @@
 
 namespace swish {
 
-class Wind final : public ForceEffect {
+class Wind final : public KnotForceEffect {
  public:
   Effect id() const override { return Effect::kWind; }
-  void add_net_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
+  void add_knot_forces(const Model& m, const State& s, ForceBuffers& buf, std::size_t begin,
+                       std::size_t end) const override;
+  void count_work(const Model& m, const State& s, Profile& profile) const override;
   void add_ball_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& profile) const override;
   void add_linear_terms(const Model& m, LinearTerms& terms) const override;
   bool puts_power_in() const override { return true; }

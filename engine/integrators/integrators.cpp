@@ -1,6 +1,7 @@
 #include "engine/integrators/integrators.hpp"
 
 #include "engine/derivative.hpp"
+#include "engine/parallel.hpp"
 
 namespace swish {
 
@@ -10,10 +11,17 @@ namespace {
 // positions (and orientations) from the new velocities.
 void symplectic_euler(const Model& m, State& s, double h, RkBuffers& b, Profile& prof) {
   evaluate(m, s, b.k[0], b.forces, prof);
-  s.v += h * b.k[0].v;
+  const Eigen::Matrix3Xd& a = b.k[0].v;
+  parallel_for(
+      static_cast<std::size_t>(s.x.cols()),
+      [&](std::size_t begin, std::size_t end) {
+        const auto i = static_cast<Eigen::Index>(begin), n = static_cast<Eigen::Index>(end - begin);
+        s.v.middleCols(i, n) += h * a.middleCols(i, n);
+        s.x.middleCols(i, n) += h * s.v.middleCols(i, n);
+      },
+      knot_grain(m));
   s.bv += h * b.k[0].bv;
   s.bw += h * b.k[0].bw;
-  s.x += h * s.v;
   s.bx += h * s.bv;
   rotate_orientations(s, h);
 }

@@ -27,6 +27,10 @@ void outside_forces(const Model& m, const State& s, ForceBuffers& buf, Profile& 
   }
 }
 
+// Knots per thread's share below which the local step runs on one thread:
+// a knot's right-hand side costs about 0.1 us, a hand-off about 1 us.
+constexpr std::size_t kKnotGrain = 1024;
+
 void per_spring_constants(const Model& m, const LinearTerms& terms, double h, LocalGlobalBuffers& b) {
   b.h2ks.clear();
   b.hkd.clear();
@@ -47,22 +51,25 @@ void fixed_rhs(const Model& m, const State& s, double h, double drag, LocalGloba
   const auto& knot_of = b.matrix.knot_of();
   const auto& row_of = b.matrix.row_of();
   b.base.resize(3, s.x.cols());
-  parallel_for(knot_of.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t r = begin; r < end; ++r) {
-      const std::int32_t p = knot_of[r];
-      const Eigen::Vector3d xp = s.x.col(p), vp = s.v.col(p);
-      Eigen::Vector3d acc = m.mass_kg[p] * (xp + h * vp) + h * drag * xp + h * h * (b.forces.f.col(p) + drag * vp);
-      for (auto e = static_cast<std::size_t>(m.adjacency_start[static_cast<std::size_t>(p)]);
-           e < static_cast<std::size_t>(m.adjacency_start[static_cast<std::size_t>(p) + 1]); ++e) {
-        const auto k = static_cast<std::size_t>(m.adjacency[e] >> 1);
-        const std::int32_t o = m.adjacency_other[e];
-        const Eigen::Vector3d xo = s.x.col(o);
-        if (row_of[static_cast<std::size_t>(o)] < 0) acc += (b.hkd[k] + b.h2ks[k]) * xo;
-        acc += b.hkd[k] * (xp - xo);
-      }
-      b.base.col(p) = acc;
-    }
-  });
+  parallel_for(
+      knot_of.size(),
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t r = begin; r < end; ++r) {
+          const std::int32_t p = knot_of[r];
+          const Eigen::Vector3d xp = s.x.col(p), vp = s.v.col(p);
+          Eigen::Vector3d acc = m.mass_kg[p] * (xp + h * vp) + h * drag * xp + h * h * (b.forces.f.col(p) + drag * vp);
+          for (auto e = static_cast<std::size_t>(m.adjacency_start[static_cast<std::size_t>(p)]);
+               e < static_cast<std::size_t>(m.adjacency_start[static_cast<std::size_t>(p) + 1]); ++e) {
+            const auto k = static_cast<std::size_t>(m.adjacency[e] >> 1);
+            const std::int32_t o = m.adjacency_other[e];
+            const Eigen::Vector3d xo = s.x.col(o);
+            if (row_of[static_cast<std::size_t>(o)] < 0) acc += (b.hkd[k] + b.h2ks[k]) * xo;
+            acc += b.hkd[k] * (xp - xo);
+          }
+          b.base.col(p) = acc;
+        }
+      },
+      kKnotGrain);
 }
 
 // Free knot p's right-hand side at the iterate x: the local step summed into
@@ -100,10 +107,13 @@ void iterate_once(const Model& m, const Eigen::Matrix3Xd& x, LocalGlobalBuffers&
                   bool hold = false) {
   const auto& knot_of = b.matrix.knot_of();
   b.rhs.resize(static_cast<Eigen::Index>(knot_of.size()), 3);
-  parallel_for(knot_of.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t r = begin; r < end; ++r)
-      b.rhs.row(static_cast<Eigen::Index>(r)) = rhs_at(m, x, b, knot_of[r]).transpose();
-  });
+  parallel_for(
+      knot_of.size(),
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t r = begin; r < end; ++r)
+          b.rhs.row(static_cast<Eigen::Index>(r)) = rhs_at(m, x, b, knot_of[r]).transpose();
+      },
+      kKnotGrain);
   b.matrix.solve(b.rhs);
   if (hold && !b.balls.empty()) {
     if (b.choose_holds) choose_holds(m, *b.start, b.h, b.longest_edge_m, b.matrix, b.rhs, b.balls, b.holds);

@@ -2,7 +2,10 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <stdexcept>
+
+#include "engine/parallel.hpp"
 
 namespace swish {
 
@@ -21,7 +24,52 @@ struct GlobalMatrix::Factor {
 
 namespace {
 
+// Eigen's CHOLMOD wrapper with its factor in reach, for solves of our own.
+class CholmodLdlt : public Eigen::CholmodSimplicialLDLT<Sparse> {
+ public:
+  cholmod_factor* factor() const { return m_cholmodFactor; }
+};
+
+// One thread's CHOLMOD solve: its own Common and reused workspace.
+class CholmodSolver {
+ public:
+  CholmodSolver() {
+    cholmod_start(&common_);
+    common_.print = 0;
+  }
+  ~CholmodSolver() {
+    for (cholmod_dense** d : {&x_, &y_, &e_})
+      if (*d != nullptr) cholmod_free_dense(d, &common_);
+    cholmod_finish(&common_);
+  }
+  CholmodSolver(const CholmodSolver&) = delete;
+  CholmodSolver& operator=(const CholmodSolver&) = delete;
+
+  // Solves A x = b in place for `cols` columns of n rows at b (column-major).
+  bool solve(cholmod_factor* l, double* b, std::size_t n, std::size_t cols) {
+    cholmod_dense view{};
+    view.nrow = n;
+    view.ncol = cols;
+    view.nzmax = n * cols;
+    view.d = n;
+    view.x = b;
+    view.xtype = CHOLMOD_REAL;
+    view.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, l, &view, nullptr, &x_, nullptr, &y_, &e_, &common_)) return false;
+    const auto* x = static_cast<const double*>(x_->x);
+    for (std::size_t c = 0; c < cols; ++c) std::copy(x + c * x_->d, x + c * x_->d + n, b + c * n);
+    return true;
+  }
+
+ private:
+  cholmod_common common_{};
+  cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
+};
+
 // CHOLMOD's simplicial LDL^T, silent (failures are reported by compute).
+// With two threads or more, x and y are solved on one and z on another:
+// CHOLMOD takes each column through the same operations however many are
+// solved together, so the bits do not depend on the thread count.
 class CholmodFactor final : public GlobalMatrix::Factor {
  public:
   CholmodFactor() { ldlt_.cholmod().print = 0; }
@@ -30,14 +78,33 @@ class CholmodFactor final : public GlobalMatrix::Factor {
     nonzeros_ = static_cast<Eigen::Index>(ldlt_.cholmod().lnz);
     return ldlt_.info() == Eigen::Success;
   }
-  void solve(B3& b) override { b = ldlt_.solve(b).eval(); }
+  void solve(B3& b) override;
   void solve_one(Eigen::VectorXd& b) override { b = ldlt_.solve(b).eval(); }
   Eigen::Index nonzeros() const override { return nonzeros_; }
 
  private:
-  Eigen::CholmodSimplicialLDLT<Sparse> ldlt_;
+  // Below this many rows the three columns are solved on one thread.
+  static constexpr Eigen::Index kParallelRows = 1024;
+  CholmodLdlt ldlt_;
   Eigen::Index nonzeros_ = 0;  // of L, from CHOLMOD's analysis
+  CholmodSolver solvers_[2];
 };
+
+void CholmodFactor::solve(B3& b) {
+  const auto n = static_cast<std::size_t>(b.rows());
+  bool ok = true;
+  if (thread_count() > 1 && b.rows() >= kParallelRows) {
+    bool ok1 = true;
+    parallel_team(true, [&](Team& team) {
+      if (team.part() == 0) ok = solvers_[0].solve(ldlt_.factor(), b.data(), n, 2);
+      if (team.part() == 1) ok1 = solvers_[1].solve(ldlt_.factor(), b.data() + 2 * n, n, 1);
+    });
+    ok = ok && ok1;
+  } else {
+    ok = solvers_[0].solve(ldlt_.factor(), b.data(), n, 3);
+  }
+  if (!ok) throw std::runtime_error("local_global: CHOLMOD could not solve with the global matrix");
+}
 
 // Eigen's SimplicialLDLT, its three columns solved together: x = P^T L^-T
 // D^-1 L^-1 P b, L unit lower (by columns, without its diagonal), each entry

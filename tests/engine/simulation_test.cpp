@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
+#include "engine/derivative.hpp"
 #include "engine/parallel.hpp"
 #include "engine/thrower.hpp"
 #include "scene/scene_loader.hpp"
@@ -48,6 +51,48 @@ TEST(Simulation, SameHashWhateverTheThreadCount) {
     set_thread_count(2);
     EXPECT_EQ(hashes[0], hashes[1]) << integ;
     EXPECT_EQ(hashes[0], hashes[2]) << integ;
+  }
+}
+
+// The knots' forces summed by each thread over its range of knots (nets of
+// kParallelSprings springs and more) are bit for bit those of one pass over
+// all knots, for every effect that acts on knots: a 64 x 64 cloth, moving at
+// random, a third of it below the ground, with wind, dampers alone or
+// springs alone, and the cell wind (summed all at once instead).
+TEST(Simulation, KnotForcesByThreadRangeAreThoseOfOnePass) {
+  const std::vector<std::vector<std::string>> variants = {
+      {"effects.wind=true", "effects.net_ground=true"},
+      {"effects.springs=false"},
+      {"effects.dampers=false", "effects.air_drag=false"},
+      {"effects.cell_wind=true"},
+  };
+  for (const auto& extra : variants) {
+    std::vector<std::string> sets = {"net.points=[64,64]", "world.ground_y_m=0.5"};
+    sets.insert(sets.end(), extra.begin(), extra.end());
+    const Scene sc = load_scene(kScenes + "cloth.toml", sets);
+    ASSERT_GE(sc.model.n_springs(), 8192u);
+    State s = initial_state(sc.model);
+    std::srand(7);
+    s.x += 0.02 * Eigen::Matrix3Xd::Random(3, s.x.cols());
+    s.v = Eigen::Matrix3Xd::Random(3, s.v.cols());
+    std::vector<Eigen::Matrix3Xd> forces;
+    std::vector<std::int64_t> springs_work;
+    for (int threads : {1, 2, 3}) {
+      set_thread_count(threads);
+      ForceBuffers buf;
+      Profile prof;
+      accumulate_forces(sc.model, s, buf, prof);
+      accumulate_forces(sc.model, s, buf, prof);  // again, with the buffers as a step leaves them
+      forces.push_back(buf.f);
+      springs_work.push_back(prof.of(Effect::kSprings) + prof.of(Effect::kDampers) + prof.of(Effect::kWind));
+    }
+    set_thread_count(2);
+    const std::string what = extra[0];
+    EXPECT_GT(forces[0].cwiseAbs().maxCoeff(), 0.0) << what;
+    for (std::size_t k = 1; k < forces.size(); ++k) {
+      EXPECT_EQ((forces[k] - forces[0]).cwiseAbs().maxCoeff(), 0.0) << what << ", " << k + 1 << " threads";
+      EXPECT_EQ(springs_work[k], springs_work[0]) << what;
+    }
   }
 }
 

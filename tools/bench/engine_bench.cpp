@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <string>
 
+#include "engine/derivative.hpp"
+#include "engine/parallel.hpp"
 #include "engine/simulation.hpp"
 #include "engine/solvers/global_matrix.hpp"
 #include "scene/scene_loader.hpp"
@@ -107,13 +109,16 @@ BENCHMARK(PeerNet)->Args({64, 10, 3})->Args({128, 20, 2})->Unit(benchmark::kSeco
 // The local-global step's global solve on the peer net at n x n knots and
 // dt 1/60 s, three right-hand sides: range(1) 0 is Eigen's SimplicialLDLT
 // with swish's three-column solve, 1 CHOLMOD's simplicial LDL^T (the one the
-// integrator uses). Run with --benchmark_enable_random_interleaving=true to
-// alternate the two.
+// integrator uses, on range(2) threads: x and y on one, z on the other). Run
+// with --benchmark_enable_random_interleaving=true to alternate them.
 void GlobalSolve(benchmark::State& st) {
   const auto n = st.range(0);
   const bool cholmod = st.range(1) == 1;
+  const int threads = static_cast<int>(st.range(2));
   st.SetLabel(std::string(cholmod ? "CHOLMOD " : "Eigen, three columns ") + std::to_string(n) + "x" +
-              std::to_string(n));
+              std::to_string(n) + ", " + std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
+  const int before = thread_count();
+  set_thread_count(threads);
   const Model m =
       load_scene(kScenes + "peer_net.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]"}).model;
   GlobalMatrix a(cholmod ? Factoriser::kCholmod : Factoriser::kEigen);
@@ -127,8 +132,89 @@ void GlobalSolve(benchmark::State& st) {
     benchmark::DoNotOptimize(x.data());
   }
   st.counters["nnz(L)"] = static_cast<double>(a.factor_nonzeros());
+  set_thread_count(before);
 }
-BENCHMARK(GlobalSolve)->ArgsProduct({{64, 128}, {0, 1}})->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(GlobalSolve)
+    ->Args({64, 0, 1})
+    ->Args({128, 0, 1})
+    ->ArgsProduct({{64, 128}, {1}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// One hand-off to the pool and back, range(0) threads: a parallel_for over
+// two chunks of nothing (range(1) 0) or a parallel_team with one barrier
+// (range(1) 1). What each parallel region of a step costs before its work.
+void HandOff(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(0));
+  const bool team = st.range(1) == 1;
+  st.SetLabel(std::string(team ? "parallel_team + barrier, " : "parallel_for, ") + std::to_string(threads) +
+              " threads");
+  const int before = thread_count();
+  set_thread_count(threads);
+  std::size_t sink = 0;
+  for (auto _ : st) {
+    if (team)
+      parallel_team(true, [&](Team& t) {
+        t.barrier();
+        if (t.part() == 0) ++sink;
+      });
+    else
+      parallel_for(
+          2,
+          [&](std::size_t b, std::size_t) {
+            if (b == 0) ++sink;
+          },
+          1);
+    benchmark::DoNotOptimize(sink);
+  }
+  set_thread_count(before);
+}
+BENCHMARK(HandOff)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// One force pass (accumulate_forces: gravity, springs and dampers, air drag)
+// over the cloth at range(0) x range(0) knots with range(1) threads.
+void ForcePass(benchmark::State& st) {
+  const auto n = st.range(0);
+  const int threads = static_cast<int>(st.range(1));
+  st.SetLabel(std::to_string(n) + "x" + std::to_string(n) + ", " + std::to_string(threads) + " threads");
+  const int before = thread_count();
+  set_thread_count(threads);
+  const Scene sc =
+      load_scene(kScenes + "cloth.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]"});
+  const State s = initial_state(sc.model);
+  ForceBuffers buf;
+  Profile prof;
+  for (auto _ : st) {
+    accumulate_forces(sc.model, s, buf, prof);
+    benchmark::DoNotOptimize(buf.f.data());
+  }
+  set_thread_count(before);
+}
+BENCHMARK(ForcePass)->ArgsProduct({{64, 128}, {1, 2}})->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The cloth at range(0) x range(0) knots under integrator range(1) with
+// range(2) threads. Run with --benchmark_enable_random_interleaving=true and
+// repetitions to alternate one and two threads in one run.
+void Threads(benchmark::State& st) {
+  const auto n = st.range(0);
+  const auto integ = static_cast<Integrator>(st.range(1));
+  const int threads = static_cast<int>(st.range(2));
+  st.SetLabel(std::string(integrator_name(integ)) + " " + std::to_string(n) + "x" + std::to_string(n) + ", " +
+              std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
+  const int before = thread_count();
+  set_thread_count(threads);
+  const Scene sc =
+      load_scene(kScenes + "cloth.toml", {"net.points=[" + std::to_string(n) + "," + std::to_string(n) + "]",
+                                          std::string("simulation.integrator=") + integrator_name(integ)});
+  run_scene(st, sc, 0.01);
+  set_thread_count(before);
+}
+BENCHMARK(Threads)
+    ->ArgsProduct({{64, 128},
+                   {static_cast<int>(Integrator::kSymplecticEuler), static_cast<int>(Integrator::kLocalGlobal)},
+                   {1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace swish
