@@ -34,15 +34,22 @@ contains out "simulate"
 expect 0 "check the basket" -- "$swish" check "$src/scenes/basket.toml"
 contains out "604 (92 pinned"
 contains out "explicit_euler"
-# local_global: check gives its convergence, and warns where the iterations
-# are too few (the peer net at 1/60 s), not where they are enough.
+# local_global: check gives its convergence and how far the settling net
+# strays from a converged solve, and warns where that is more than a tenth of
+# its motion (the peer net at 1/60 s with 3 or 10 iterations), not where the
+# iterations are enough (the basket at its 1 ms; the peer net with 60).
 expect 0 "check local_global, enough iterations" -- "$swish" check "$src/scenes/basket.toml" --probe 0 --set simulation.integrator=local_global
 contains out "local_global      any dt   <- this scene"
 contains out "iterations  10 a step"
-grep -q "iterations leave" "$tmp/err" && { echo "FAIL: warned with enough iterations"; cat "$tmp/err"; fail=1; }
-expect 0 "check local_global, too few" -- "$swish" check "$src/scenes/peer_net.toml" --probe 0 --set simulation.integrator=local_global --set simulation.dt_s=0.016666666666666666 --set simulation.iterations=3
-contains err "warning: local_global's 3 iterations leave about"
-contains err "set simulation.iterations towards"
+contains out "the net settling from rest, 0.2 s without balls: knots"
+grep -q "too few to converge" "$tmp/err" && { echo "FAIL: warned with enough iterations"; cat "$tmp/err"; fail=1; }
+for its in 3 10; do
+  expect 0 "check local_global, $its iterations at 1/60 s" -- "$swish" check "$src/scenes/peer_net.toml" --probe 0 --set simulation.integrator=local_global --set simulation.dt_s=0.016666666666666666 --set simulation.iterations=$its
+  contains err "warning: local_global's $its iterations at dt 0.01667 s are too few to converge: settling from rest, the net strays up to"
+  contains err "raise simulation.iterations or lower simulation.dt_s"
+done
+expect 0 "check local_global, 60 iterations at 1/60 s" -- "$swish" check "$src/scenes/peer_net.toml" --probe 0 --set simulation.integrator=local_global --set simulation.dt_s=0.016666666666666666 --set simulation.iterations=60
+grep -q "too few to converge" "$tmp/err" && { echo "FAIL: warned with 60 iterations"; cat "$tmp/err"; fail=1; }
 expect 0 "simulate the basket briefly" -- "$swish" simulate "$src/scenes/basket.toml" --seconds 0.2 -q
 contains out "hash"
 contains out "simulated   0.200 s in 200 steps"

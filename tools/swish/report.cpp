@@ -1,10 +1,12 @@
 #include "tools/swish/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
 #include "engine/integrators/local_global.hpp"
+#include "engine/simulation.hpp"
 
 namespace swish::cli {
 
@@ -71,6 +73,46 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   }
 }
 
+namespace {
+
+// The converged reference of the settle probe at most: with Chebyshev, this
+// many iterations are past what a user sees (the peer net at 1/60 s, whose plain
+// rate is 0.9977: its centre knot within 0.2 mm of 400 iterations' path,
+// where 30 iterations stray 2.3 mm).
+constexpr int kReferenceIterations = 100;
+// The settle probe: at most this long and this many steps.
+constexpr double kSettleSeconds = 1.0;
+constexpr double kSettleSteps = 200.0;
+
+// Steps the net alone from rest under the scene's iterations and under the
+// reference, side by side, and keeps the largest gap and motion.
+void settle_probe(const Model& scene_model, LocalGlobalReport& r) {
+  Model a = scene_model;
+  a.throws.clear();
+  a.monitor.enabled = false;  // a gap is what is measured; the run itself is check's business
+  Model b = a;
+  // Enough plain iterations to leave a thousandth of a step's error, at most
+  // the reference's count (with Chebyshev, which converges faster still).
+  const int enough =
+      r.rho > 0.0 && r.rho < 1.0 ? static_cast<int>(std::ceil(std::log(1e-3) / std::log(r.rho))) : kReferenceIterations;
+  b.lg_iterations = std::max(a.lg_iterations + 1, std::min(kReferenceIterations, enough));
+  b.lg_chebyshev = true;
+  r.reference_iterations = b.lg_iterations;
+  const auto steps = static_cast<int>(std::min(kSettleSteps, std::ceil(kSettleSeconds / a.dt_s)));
+  r.settle_s = steps * a.dt_s;
+  State sa = initial_state(a), sb = initial_state(b);
+  const Eigen::Matrix3Xd x0 = sb.x;
+  Simulation run_a(a, sa), run_b(b, sb);
+  for (int k = 0; k < steps; ++k) {
+    run_a.step(sa);
+    run_b.step(sb);
+    r.gap_m = std::max(r.gap_m, (sa.x - sb.x).colwise().norm().maxCoeff());
+    r.motion_m = std::max(r.motion_m, (sb.x - x0).colwise().norm().maxCoeff());
+  }
+}
+
+}  // namespace
+
 LocalGlobalReport local_global_report(const Model& m) {
   LocalGlobalReport r;
   if (m.integrator != Integrator::kLocalGlobal) return r;
@@ -78,6 +120,8 @@ LocalGlobalReport local_global_report(const Model& m) {
   r.rho = local_global_rate(m, m.dt_s);
   r.left = std::pow(r.rho, m.lg_iterations);
   r.needed = iterations_to_converge(r.rho);
+  // Iterations that leave a thousandth of each step's error or less need no probe.
+  if (m.n_particles() > 0 && r.left > 1e-3) settle_probe(m, r);
   return r;
 }
 
@@ -88,16 +132,22 @@ void print_local_global(std::ostream& out, const Model& m, const LocalGlobalRepo
       << "; each plain one shrinks a step's error by " << num(r.rho, 4) << " here (measured at rest, dt " << num(m.dt_s)
       << " s): " << m.lg_iterations << " leave " << num(100.0 * r.left, 3) << "% of it, " << r.needed
       << " would leave 10%\n";
+  if (r.settle_s > 0.0)
+    out << std::setw(12) << ""
+        << "the net settling from rest, " << num(r.settle_s, 3) << " s without balls: knots "
+        << num(1000.0 * r.gap_m, 3) << " mm at most from a converged solve's path (" << r.reference_iterations
+        << " iterations), against " << num(1000.0 * r.motion_m, 3) << " mm of motion\n";
 }
 
 std::string local_global_warning(const Model& m, const LocalGlobalReport& r) {
-  if (!r.applies || r.left <= 0.1) return "";
+  if (!r.applies || !(r.gap_m > 0.1 * r.motion_m)) return "";
   std::ostringstream o;
-  o << "warning: local_global's " << m.lg_iterations << " iterations leave about " << num(100.0 * r.left, 3)
-    << "% of each step's solve error at dt " << num(m.dt_s)
-    << " s (too few to converge): the net moves as if stiffer across its strings and softer along them, and a ball "
-       "sags less; set simulation.iterations towards "
-    << r.needed << " or lower simulation.dt_s (swish accuracy measures what the iterations cost and buy)";
+  o << "warning: local_global's " << m.lg_iterations << " iterations at dt " << num(m.dt_s)
+    << " s are too few to converge: settling from rest, the net strays up to " << num(1000.0 * r.gap_m, 3)
+    << " mm from a converged solve's path, " << num(100.0 * r.gap_m / r.motion_m, 3) << "% of its "
+    << num(1000.0 * r.motion_m, 3)
+    << " mm of motion (it moves as if stiffer across its strings and softer along them); raise "
+       "simulation.iterations or lower simulation.dt_s (swish accuracy measures what the iterations cost and buy)";
   return o.str();
 }
 

@@ -24,16 +24,23 @@ std::string stability_warning(const Model& model, const StabilityEstimate& est);
 // integrator is local_global): the plain iteration's rate rho at the scene's
 // dt, the share of a step's error its iterations leave, and the iterations
 // that would leave 10%.
+// What a user sees of it: the net alone (no balls) settling from rest for
+// settle_s, under the scene's iterations and under a converged solve
+// (reference_iterations, with Chebyshev): the knots' largest distance from
+// the converged path (gap_m) against the largest distance a knot moved on it
+// (motion_m).
 struct LocalGlobalReport {
   bool applies = false;
   double rho = 0.0, left = 0.0;
   int needed = 1;
+  double settle_s = 0.0, gap_m = 0.0, motion_m = 0.0;
+  int reference_iterations = 0;
 };
 LocalGlobalReport local_global_report(const Model& model);
 // Its line of swish check's report (nothing when it does not apply).
 void print_local_global(std::ostream& out, const Model& model, const LocalGlobalReport& report);
-// The warning check prints when the iterations leave more than 10% of the
-// error; empty otherwise.
+// The warning check prints when the settling net strays from the converged
+// path by more than a tenth of its motion; empty otherwise.
 std::string local_global_warning(const Model& model, const LocalGlobalReport& report);
 
 }  // namespace swish::cli
