@@ -34,13 +34,16 @@ target_compile_definitions(swish_engine_tests PRIVATE SWISH_SOURCE_DIR="${PROJEC
 gtest_discover_tests(swish_engine_tests DISCOVERY_TIMEOUT 60)
 
 # The stability suite (scenes/hard/ x every integrator); each pair writes its
-# cell of the README's table, which hard_cases.readme_table then checks.
+# cell of the README's table, which hard_cases.readme_table then checks. Its
+# tests are the longest (long_rest under implicit Euler about 4 min): COST
+# starts them first on a fresh clone, which has no timings of earlier runs,
+# so that none is left to run alone at the end.
 add_executable(swish_hard_cases_tests engine/hard_cases_test.cpp)
 target_link_libraries(swish_hard_cases_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_hard_cases_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(HARD_CASES_DIR ${CMAKE_BINARY_DIR}/hard-cases)
 gtest_discover_tests(swish_hard_cases_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT SWISH_HARD_CASES_DIR=${HARD_CASES_DIR} FIXTURES_SETUP hard_cases)
+                     PROPERTIES ENVIRONMENT SWISH_HARD_CASES_DIR=${HARD_CASES_DIR} FIXTURES_SETUP hard_cases COST 1000)
 add_test(NAME hard_cases.readme_table
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/hard_cases_table.sh ${HARD_CASES_DIR} ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_cases)
