@@ -9,7 +9,12 @@ namespace swish {
 
 namespace {
 
-constexpr int kMaxSweeps = 50;
+// Sweeps at most. A 20 kg ball on a 4 kg net pinned at its corners, under
+// local-global at dt 1/60 s and 10 iterations, leaves strings 21 % long, and
+// pulling them back to 10 % takes up to 84 sweeps (50 left some at 10.6 %);
+// sweeping forwards and backwards in turn took more (up to 122). Ordinary
+// steps need one or two.
+constexpr int kMaxSweeps = 200;
 constexpr double kSlack = 1e-3;  // a sweep ends the work once all are within (1 + max) (1 + slack)
 
 const SpringSet& strings(const Model& m) { return m.springs[static_cast<int>(SpringKind::kStructural)]; }

@@ -199,20 +199,18 @@ std::string pair_name(const ::testing::TestParamInfo<Pair>& param) {
 INSTANTIATE_TEST_SUITE_P(Suite, HardCases, ::testing::ValuesIn(all_pairs()), pair_name);
 
 // Local-global at dt 1/60 s on every hard case, at its default iterations
-// (10) and at one, stated beforehand: bounded on every one, but for two
-// measured in session 9 and left open (NOTES.md): the pile of 30 balls at one
-// iteration, which the monitor stops with its diagnosis (the balls' contacts
+// (10) and at one, stated beforehand: bounded on every one, but for the pile
+// of 30 balls at one iteration (measured in session 9, left open in
+// NOTES.md), which the monitor stops with its diagnosis (the balls' contacts
 // with each other are answered after the step, and at 1/60 s one iteration
-// leaves the net too stiff under them), and the 20 kg ball at ten, where the
-// collision stage, run after the strain limiter, stretches a string past its
-// bound.
+// leaves the net too stiff under them). The 20 kg ball at ten iterations
+// left strings 10.6 % long while the strain limiter stopped at 50 sweeps; it
+// needs up to 84 (session 11).
 class LocalGlobalAtLargeStep : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
 
 TEST_P(LocalGlobalAtLargeStep, OutcomeAsStated) {
   const auto [scene, iterations] = GetParam();
   const std::string name = std::string(scene) + "@" + std::to_string(iterations);
-  if (name == "heavy_ball@10")
-    GTEST_SKIP() << "known gap: the collision stage stretches a string past the strain bound";
   const Scene sc =
       load_scene(scene_path(scene), {"simulation.integrator=local_global", "simulation.dt_s=0.016666666666666666",
                                      "simulation.iterations=" + std::to_string(iterations)});
