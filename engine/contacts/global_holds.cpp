@@ -15,6 +15,22 @@ constexpr std::size_t kMaxHolds = 512;
 constexpr int kRounds = 50;
 constexpr double kGapTolerance_m = 1e-9;
 constexpr double kRegularize = 1e-6;
+// Projected Gauss-Seidel sweeps when the active set does not settle.
+constexpr int kFallbackSweeps = 200;
+
+// The complementarity problem by projected Gauss-Seidel from lambda = 0:
+// lambda_k = max(0, lambda_k - (gap + W lambda)_k / W_kk) in turn. Slow to
+// converge when one ball's compliance couples all its contacts, but every
+// sweep lowers 1/2 lambda' W lambda + gap' lambda from 0, so what it gives
+// cannot throw a ball; what it leaves inside, the collision stage answers.
+void projected_gauss_seidel(const Eigen::MatrixXd& w, const Eigen::VectorXd& gap, Eigen::Ref<Eigen::VectorXd> lambda) {
+  lambda.setZero();
+  for (int sweep = 0; sweep < kFallbackSweeps; ++sweep)
+    for (Eigen::Index k = 0; k < lambda.size(); ++k) {
+      const double residual = gap[k] + w.col(k).dot(lambda);
+      lambda[k] = std::max(0.0, lambda[k] - residual / w(k, k));
+    }
+}
 
 const Eigen::VectorXd& column_of(const GlobalMatrix& a, std::int32_t row, GlobalHolds& h) {
   auto it = h.cache.find(row);
@@ -117,7 +133,8 @@ void apply_holds(const std::vector<HeldBall>& balls, GlobalHolds& h, Eigen::Matr
   std::vector<std::uint8_t> active(static_cast<std::size_t>(n));
   for (Eigen::Index k = 0; k < n; ++k) active[static_cast<std::size_t>(k)] = lambda[k] > 0.0 || gap[k] < 0.0;
   std::vector<Eigen::Index> idx;
-  for (int round = 0; round < kRounds; ++round) {
+  bool settled = false;
+  for (int round = 0; round < kRounds && !settled; ++round) {
     idx.clear();
     for (Eigen::Index k = 0; k < n; ++k)
       if (active[static_cast<std::size_t>(k)]) idx.push_back(k);
@@ -147,9 +164,13 @@ void apply_holds(const std::vector<HeldBall>& balls, GlobalHolds& h, Eigen::Matr
         active[static_cast<std::size_t>(k)] = 1;
         changed = true;
       }
-    if (!changed) break;
+    settled = !changed;
   }
-  lambda = lambda.cwiseMax(0.0);
+  // An active set still changing after kRounds leaves a solve of the wrong
+  // set: clamping its negative forces to zero left the others unbalanced
+  // (30 balls in the basket at 1/60 s, one iteration: 131 holds, lambda
+  // from -1.6 to 2.4, a ball thrown at 243 m/s). Then the slow safe method.
+  if (!settled) projected_gauss_seidel(h.w, gap, lambda);
   for (Eigen::Index j = 0; j < n; ++j) {
     if (lambda[j] == 0.0) continue;
     const Hold& hd = h.holds[static_cast<std::size_t>(j)];

@@ -199,30 +199,22 @@ std::string pair_name(const ::testing::TestParamInfo<Pair>& param) {
 INSTANTIATE_TEST_SUITE_P(Suite, HardCases, ::testing::ValuesIn(all_pairs()), pair_name);
 
 // Local-global at dt 1/60 s on every hard case, at its default iterations
-// (10) and at one, stated beforehand: bounded on every one, but for the pile
-// of 30 balls at one iteration (measured in session 9, left open in
-// NOTES.md), which the monitor stops with its diagnosis (the balls' contacts
-// with each other are answered after the step, and at 1/60 s one iteration
-// leaves the net too stiff under them). The 20 kg ball at ten iterations
-// left strings 10.6 % long while the strain limiter stopped at 50 sweeps; it
-// needs up to 84 (session 11).
+// (10) and at one, stated beforehand: bounded on every one. Two were open
+// until session 11: the pile of 30 balls at one iteration (the holds'
+// active set did not settle in 50 rounds and a ball was thrown at 243 m/s;
+// projected Gauss-Seidel takes over then) and the 20 kg ball at ten (the
+// strain limiter stopped at 50 sweeps; it needs up to 84).
 class LocalGlobalAtLargeStep : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
 
 TEST_P(LocalGlobalAtLargeStep, OutcomeAsStated) {
   const auto [scene, iterations] = GetParam();
-  const std::string name = std::string(scene) + "@" + std::to_string(iterations);
   const Scene sc =
       load_scene(scene_path(scene), {"simulation.integrator=local_global", "simulation.dt_s=0.016666666666666666",
                                      "simulation.iterations=" + std::to_string(iterations)});
   const CaseRun run = run_case(sc);
   for (const auto& f : run.failures) EXPECT_NE(f, "non-finite state kept");
-  if (name == "pile@1") {
-    EXPECT_TRUE(run.stopped) << "expected the monitor to stop it";
-    EXPECT_NE(run.message.find("Remedy"), std::string::npos) << run.message;
-    return;
-  }
-  EXPECT_FALSE(run.stopped) << run.message;
-  for (const auto& f : run.failures) ADD_FAILURE() << f;
+  EXPECT_FALSE(run.stopped) << scene << " at " << iterations << " iterations: " << run.message;
+  for (const auto& f : run.failures) ADD_FAILURE() << scene << " at " << iterations << " iterations: " << f;
 }
 
 INSTANTIATE_TEST_SUITE_P(Suite, LocalGlobalAtLargeStep,
