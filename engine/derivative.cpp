@@ -10,8 +10,8 @@ namespace swish {
 
 namespace {
 
-// The knots' effects, each a KnotForceEffect (or none on the knots), or null
-// if one is not: it then adds all knots' forces at once.
+// The effects on the knots into `out`, each a KnotForceEffect; false if one
+// is not (the derivative then sums all knots' forces in one pass per effect).
 bool knot_effects(const Model& m, std::vector<const KnotForceEffect*>& out) {
   out.clear();
   for (const auto& effect : m.forces) {
