@@ -1,6 +1,6 @@
 # The accuracy study: a library, so that its logic has tests of its own.
 add_library(swish_accuracy STATIC accuracy/accuracy_study.cpp)
-target_link_libraries(swish_accuracy PUBLIC swish_engine PRIVATE swish_flags)
+target_link_libraries(swish_accuracy PUBLIC swish_engine PRIVATE swish_io swish_flags)
 
 # The comparison's plan, layout and tiling: a library for the same reason.
 find_package(nlohmann_json 3 REQUIRED)
@@ -45,7 +45,7 @@ if(PKG_CONFIG_FOUND)
 endif()
 if(BULLET_FOUND)
   add_executable(swish_peer_bench bench/peer_bench.cpp)
-  target_link_libraries(swish_peer_bench PRIVATE swish_engine swish_scene PkgConfig::BULLET swish_flags)
+  target_link_libraries(swish_peer_bench PRIVATE swish_engine swish_scene PkgConfig::BULLET CLI11::CLI11 swish_flags)
   target_compile_definitions(swish_peer_bench PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(swish_peer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 else()

@@ -130,19 +130,31 @@ constexpr int kPlainFirst = 2;
 // Iterations of the plain method run to measure its spectral radius.
 constexpr int kRhoProbe = 40;
 
+// Below this fraction of the positions' own size an update is rounding, not
+// convergence (about 500 ulps): the probe's ratios stop there.
+constexpr double kRoundingFloor = 1e-13;
+
 // The plain iteration's spectral radius from the step at hand: the ratio its
-// updates shrink by, over the probe's last ten iterations (on a copy).
+// updates shrink by, over the probe's last ten iterations (on a copy), or
+// over the ten before its updates reach rounding: where the iteration
+// converges within the probe, later ratios are rounding's (near 1 when
+// measured there, which made Chebyshev over-relax a fast iteration).
 double measure_rho(const Model& m, LocalGlobalBuffers& b) {
   Eigen::Matrix3Xd x = b.x, next = b.x;
   std::vector<double> change;
+  const double floor = kRoundingFloor * b.x.norm();
   for (int k = 0; k < kRhoProbe; ++k) {
     iterate_once(m, x, b, next);
     change.push_back((next - x).norm());
+    if (!(change.back() > floor)) break;
     x.swap(next);
   }
-  const double late = change.back(), early = change[change.size() - 11];
-  if (!(early > 0.0) || !(late > 0.0)) return 0.0;
-  return std::clamp(std::pow(late / early, 0.1), 0.0, 0.9999);
+  if (!(change.back() > floor)) change.pop_back();
+  if (change.size() < 2) return 0.0;
+  const std::size_t span = std::min<std::size_t>(10, change.size() - 1);
+  const double late = change.back(), early = change[change.size() - 1 - span];
+  if (!(early > 0.0)) return 0.0;
+  return std::clamp(std::pow(late / early, 1.0 / static_cast<double>(span)), 0.0, 0.9999);
 }
 
 // Whether some free knot is within reach of where a ball will be.

@@ -3,9 +3,12 @@
 #include "tools/accuracy/accuracy_study.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/engine/test_models.hpp"
@@ -37,6 +40,29 @@ TEST(AccuracyStudy, MeasuresEachIntegratorsOrderOnASpring) {
     if (r.integrator == Integrator::kRK4) {
       EXPECT_NEAR(r.evaluations_per_s, 4.0 / r.dt_s, 1e-6 / r.dt_s);
     }
+}
+
+// The plots' script names its files relative to its folder (the folder can
+// be moved and redrawn), and gnuplot runs without a shell: a folder or a
+// title with quotes and spaces is drawn like any other.
+TEST(AccuracyStudy, PlotsAnyFolderNameAndTheScriptMovesWithIt) {
+  const Model m = test::one_spring(1.0, 40.0, 0.4, 1.0, 0.1);
+  StudySpec spec = spring_spec();
+  spec.integrators = {Integrator::kSymplecticEuler, Integrator::kImplicitEuler};
+  spec.dts_s = {2e-3, 1e-3};
+  spec.seconds = 0.2;
+  const Study st = run_study(m, spec);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("swish plots 'quoted' " + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_plots(st, "it's a \"spring\"", dir.string());
+  for (const char* png : {"work_precision.png", "convergence.png"})
+    EXPECT_GT(std::filesystem::file_size(dir / png), 1000u) << png;
+  std::ifstream in(dir / "plots.gp");
+  const std::string script((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(script.find(dir.string()), std::string::npos) << script;
+  std::filesystem::remove_all(dir);
 }
 
 // The iterations knob: local-global at a fixed step for each count, plain

@@ -13,6 +13,7 @@
 
 #include "engine/energy.hpp"
 #include "engine/simulation.hpp"
+#include "io/process.hpp"
 
 namespace swish::accuracy {
 
@@ -268,8 +269,8 @@ std::vector<Series> write_series(const Study& st, const std::string& dir) {
         ++n;
       }
     if (n == 0) continue;
-    const std::string file = dir + "/" + integrator_name(integ) + ".dat";
-    std::ofstream(file) << data.str();
+    const std::string file = std::string(integrator_name(integ)) + ".dat";
+    std::ofstream(dir + "/" + file) << data.str();
     const double order = fitted_order(st, integ);
     series.push_back(
         {integ, file, std::string(integrator_name(integ)) + (std::isnan(order) ? "" : " (order " + g(order, 2) + ")")});
@@ -315,6 +316,13 @@ std::string reference_slopes(const Study& st) {
   return o.str();
 }
 
+// text as a gnuplot single-quoted string: a quote inside is doubled.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
 // Local-global's error against wall time per iteration count at the knob's
 // step, plain and Chebyshev, each point labelled with its count.
 void plot_knob(const Study& st, const std::string& title, const std::string& dir, std::ofstream& gp) {
@@ -324,17 +332,31 @@ void plot_knob(const Study& st, const std::string& title, const std::string& dir
     for (const Run& r : st.knob)
       if (r.chebyshev == (c == 1) && r.stable && r.rms_end_m > 0)
         data << std::setprecision(10) << r.wall_s << " " << r.rms_end_m << " " << r.iterations << "\n";
-    files[c] = dir + "/local_global_" + (c ? "chebyshev" : "plain") + ".dat";
-    std::ofstream(files[c]) << data.str();
+    files[c] = std::string("local_global_") + (c ? "chebyshev" : "plain") + ".dat";
+    std::ofstream(dir + "/" + files[c]) << data.str();
   }
   const double dt = st.knob.empty() ? 0.0 : st.knob.front().dt_s;
-  gp << "set output '" << dir << "/iterations.png'\nset title '" << title << ": local-global at dt " << g(dt)
-     << " s, 1 to " << st.knob.back().iterations << " iterations' noenhanced\nset xlabel 'wall time (s)'\n"
+  gp << "set output 'iterations.png'\nset title "
+     << quoted(title + ": local-global at dt " + g(dt) + " s, 1 to " + std::to_string(st.knob.back().iterations) +
+               " iterations")
+     << " noenhanced\nset xlabel 'wall time (s)'\n"
      << "set ylabel 'RMS position error at the end (m)'\nplot '" << files[0]
      << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#E69F00' title 'plain', '' using 1:2:3 with labels "
         "offset 0.8,0.8 notitle, '"
      << files[1] << "' using 1:2 with linespoints lw 2 pt 5 lc rgb '#0072B2' title 'Chebyshev', '' using 1:2:3 with "
      << "labels offset 0.8,-0.8 notitle\n";
+}
+
+// gnuplot on dir/plots.gp, run in dir (the script names its files relative
+// to it, so the folder can be moved and its plots redrawn), its messages in
+// dir/gnuplot.log. No shell: any folder name is safe.
+void run_gnuplot(const std::string& dir) {
+  const std::string gnuplot = io::find_program("gnuplot");
+  if (gnuplot.empty()) throw std::runtime_error("gnuplot not found on PATH (apt-get install gnuplot-nox)");
+  const io::Finished done = io::run_to_end({gnuplot, "-e", "cd " + quoted(dir), "plots.gp"});
+  std::ofstream(dir + "/gnuplot.log") << done.stderr_text;
+  if (done.code != 0)
+    throw std::runtime_error("gnuplot failed (exit " + std::to_string(done.code) + "); see " + dir + "/gnuplot.log");
 }
 
 }  // namespace
@@ -348,7 +370,7 @@ void write_plots(const Study& st, const std::string& title, const std::string& d
      << "set format x '10^{%L}'\nset format y '10^{%L}'\n";
   bool marked = false;  // the first cross carries the legend's entry
   auto plot = [&](const std::string& out, const std::string& xlabel, int xcol, bool convergence) {
-    gp << "set output '" << dir << "/" << out << "'\nset title '" << title << "' noenhanced\nset xlabel '" << xlabel
+    gp << "set output '" << out << "'\nset title " << quoted(title) << " noenhanced\nset xlabel '" << xlabel
        << "'\nset ylabel 'RMS position error at the end (m)'\nplot ";
     for (std::size_t k = 0; k < series.size(); ++k) {
       const Series& s = series[k];
@@ -358,8 +380,8 @@ void write_plots(const Study& st, const std::string& title, const std::string& d
          << " lc rgb '" << kColour[i] << "' title '" << name << "' noenhanced";
       const std::string mark = convergence ? instability_marks(st, s.integrator) : "";
       if (!mark.empty()) {
-        const std::string file = dir + "/" + integrator_name(s.integrator) + "_unstable.dat";
-        std::ofstream(file) << mark;
+        const std::string file = std::string(integrator_name(s.integrator)) + "_unstable.dat";
+        std::ofstream(dir + "/" + file) << mark;
         gp << ", '" << file << "' using 1:2 with points pt 2 ps 2.5 lw 2 lc rgb '" << kColour[i] << "' "
            << (marked ? "notitle" : "title 'unstable from here'");
         marked = true;
@@ -372,10 +394,7 @@ void write_plots(const Study& st, const std::string& title, const std::string& d
   plot("convergence.png", "time step dt (s)", 1, true);
   if (!st.knob.empty()) plot_knob(st, title, dir, gp);
   gp.close();
-  const std::string cmd = "gnuplot '" + script + "' 2> '" + dir + "/gnuplot.log'";
-  if (std::system(cmd.c_str()) != 0)
-    throw std::runtime_error("gnuplot failed (is it installed? apt-get install gnuplot-nox); see " + dir +
-                             "/gnuplot.log");
+  run_gnuplot(dir);
 }
 
 }  // namespace swish::accuracy

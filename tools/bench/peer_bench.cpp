@@ -17,6 +17,7 @@
 #include <BulletSoftBody/btSoftRigidDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -163,38 +164,31 @@ Outcome run_swish(const Config& c, double seconds) {
   return o;
 }
 
-std::vector<int> parse_sizes(const std::string& text) {
-  std::vector<int> out;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) out.push_back(std::stoi(part));
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   int rounds = 3;
   double seconds = 3.0;
-  std::string sizes = "64,128", markdown;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--rounds")
-      rounds = std::stoi(v);
-    else if (k == "--seconds")
-      seconds = std::stod(v);
-    else if (k == "--sizes")
-      sizes = v;
-    else if (k == "--markdown")
-      markdown = v;
-    else {
-      std::cerr << "swish_peer_bench: unknown option " << k << "\n";
-      return 2;
-    }
+  std::vector<int> sizes{64, 128};
+  std::string markdown;
+  CLI::App app{"Bullet's soft body against swish's local-global on the peer net, alternating, one thread each"};
+  app.add_option("--rounds", rounds, "rounds of every configuration; the minimum wall time counts")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--seconds", seconds, "simulated seconds per run")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--sizes", sizes, "knots per side, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(2, 1024))
+      ->capture_default_str();
+  app.add_option("--markdown", markdown, "also write the table to this file");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad input: 2, as swish's own
   }
   swish::set_thread_count(1);
   std::vector<Config> configs;
-  for (int n : parse_sizes(sizes)) {
+  for (int n : sizes) {
     configs.push_back({"Bullet", n, 0.001, 4});
     configs.push_back({"Bullet", n, 0.001, 10});
     for (double dt : {1.0 / 60.0, 1.0 / 30.0})

@@ -134,6 +134,39 @@ TEST(LocalGlobal, ChebyshevConvergesInFewerIterations) {
   }
 }
 
+// At small steps the plain iteration converges to rounding within the rate
+// probe's 40 iterations; the ratios measured there are rounding's (near 1),
+// and a rate of 0.9999 made Chebyshev over-relax a fast iteration: the basket
+// gained 1 J in 0.2 s of flight at dt 3.2e-4 s (10 iterations). So: the rate
+// grows with the step (a stiffer coupling converges slower), and at every
+// step Chebyshev's 10 iterations land at least as close as plain ones.
+TEST(LocalGlobal, RateGrowsWithTheStepDownToRounding) {
+  const Model m = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/basket.toml").model;
+  double last = -1.0;
+  for (double h : {3e-5, 1e-4, 3.1645569620253164e-4, 1e-3, 3e-3, 1e-2, 1.0 / 60.0}) {
+    const double rho = local_global_rate(m, h);
+    EXPECT_GE(rho, last) << "dt " << h;
+    EXPECT_LT(rho, 0.99) << "dt " << h;
+    last = rho;
+  }
+  EXPECT_LT(local_global_rate(m, 1e-4), 0.2);
+}
+
+TEST(LocalGlobal, ChebyshevIsNoWorseThanPlainAtAnyStep) {
+  const Model m = swinging_chain(16, 2.0);
+  for (double h : {1e-4, 3e-4, 1e-3, 1e-2, 1.0 / 30.0}) {
+    State s = initial_state(m);
+    for (int n = 0; n < 5; ++n) s = one_step(m, 200, false, s, h);
+    const State converged = one_step(m, 2000, false, s, h);
+    const double plain = (one_step(m, 10, false, s, h).x - converged.x).norm();
+    const double fast = (one_step(m, 10, true, s, h).x - converged.x).norm();
+    // Both at rounding's level count as equal: a billionth of the step's motion.
+    const double motion = (converged.x - s.x).norm();
+    EXPECT_LE(fast, plain + 1e-9 * motion)
+        << "dt " << h << ": plain " << plain << " m, Chebyshev " << fast << " m, of the step's " << motion << " m";
+  }
+}
+
 TEST(LocalGlobal, FactorsOncePerStepLength) {
   Model m = swinging_chain(8, 1.0);
   State s = initial_state(m);
