@@ -1,6 +1,8 @@
 #include "engine/effects/spring_pass.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/effects/dampers.hpp"
 #include "engine/effects/springs.hpp"
@@ -49,13 +51,13 @@ void split_springs(const Model& m, int parts, SpringRuns& runs) {
   runs.parts = parts;
   runs.of_part.assign(static_cast<std::size_t>(parts), {});
   const std::size_t np = m.n_particles();
+  // Part t's first particle is np t / parts (Team::begin); a particle's
+  // part is the last whose first is not past it.
+  std::vector<std::size_t> first(static_cast<std::size_t>(parts));
+  for (std::size_t t = 0; t < first.size(); ++t) first[t] = np * t / first.size();
   auto part_of = [&](std::int32_t p) {
-    // The largest t with begin(t) = np t / parts <= p.
-    const auto q = static_cast<std::size_t>(p);
-    int t = static_cast<int>(q * static_cast<std::size_t>(parts) / std::max<std::size_t>(np, 1));
-    while (t + 1 < parts && np * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(parts) <= q) ++t;
-    while (t > 0 && np * static_cast<std::size_t>(t) / static_cast<std::size_t>(parts) > q) --t;
-    return t;
+    return static_cast<int>(std::upper_bound(first.begin(), first.end(), static_cast<std::size_t>(p)) - first.begin()) -
+           1;
   };
   for (std::size_t kind = 0; kind < m.springs.size(); ++kind) {
     const SpringSet& set = m.springs[kind];
