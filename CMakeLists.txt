@@ -42,6 +42,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# bin/, share/swish/, share/doc/swish/ under the prefix (scene/data_dir.hpp
+# finds share/swish relative to the binary).
+include(GNUInstallDirs)
 
 add_subdirectory(engine)
 add_subdirectory(scene)
@@ -49,8 +52,34 @@ add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(tools)
 
+# cmake --install BUILD [--prefix P]: the binary, its data (the default
+# assets and the example scenes), the README and the LICENSE.
+install(TARGETS swish RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swish/assets)
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swish/scenes FILES_MATCHING PATTERN "*.toml")
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(SWISH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# cpack -G DEB (in BUILD): a Debian package of the install above under /usr;
+# its dependencies are the shared libraries the binary links (dpkg-shlibdeps)
+# and the programs swish runs: ffmpeg (--video), GNU parallel (compare),
+# gnuplot (accuracy's plots).
+set(CPACK_PACKAGE_NAME swish)
+set(CPACK_PACKAGE_VENDOR "the swish developers")
+set(CPACK_PACKAGE_CONTACT "the swish developers <swish@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "off-screen animations of balls thrown into mass-spring nets")
+set(CPACK_PACKAGE_DESCRIPTION
+    "swish simulates a mass-spring net (a basket, a goal net, a hammock, a cloth) catching balls, under six integrators, and renders it headless with OpenGL (OSMesa or EGL) to PNG frames and videos.")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "ffmpeg, parallel, gnuplot-nox | gnuplot")
+include(CPack)

@@ -1,5 +1,9 @@
 # The scene loader: the only code that knows TOML.
-add_library(swish_scene STATIC scene_loader.cpp table_reader.cpp overrides.cpp toml_guard.cpp nearest.cpp)
+add_library(swish_scene STATIC scene_loader.cpp table_reader.cpp overrides.cpp toml_guard.cpp nearest.cpp data_dir.cpp)
 target_include_directories(swish_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swish_scene PUBLIC swish_engine PRIVATE tomlplusplus::tomlplusplus swish_flags)
-target_compile_definitions(swish_scene PRIVATE SWISH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# Where the binary looks for its data (scene/data_dir.hpp): the install's
+# share/swish relative to its bin folder, then the source tree.
+file(RELATIVE_PATH SWISH_DATA_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DATADIR}/swish)
+target_compile_definitions(swish_scene PRIVATE SWISH_BUILD_DATA_DIR="${PROJECT_SOURCE_DIR}"
+                                               SWISH_DATA_FROM_BIN="${SWISH_DATA_FROM_BIN}")

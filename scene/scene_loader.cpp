@@ -10,6 +10,7 @@
 #include "engine/effects/magnus.hpp"
 #include "engine/limits.hpp"
 #include "engine/thrower.hpp"
+#include "scene/data_dir.hpp"
 #include "scene/overrides.hpp"
 #include "scene/table_reader.hpp"
 #include "scene/toml_guard.hpp"
@@ -317,13 +318,14 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
     v.fov_deg = t->number("fov_deg", v.fov_deg, Range{1.0, 170.0});
     t->finish();
   }
-  // A path the scene gives is relative to the scene file; by default the
-  // project's own assets/ folder is used, wherever the scene lives.
+  // A path the scene gives is relative to the scene file; by default
+  // swish's own assets/ folder is used, wherever the scene lives.
+  const DataDir data = find_data_dir();
   auto asset = [&](std::optional<TableReader>& t, const char* key, const char* def) {
-    if (!t || !t->has(key)) return AssetRef{std::string(SWISH_ASSETS_DIR) + "/" + def, std::string("render.") + key};
+    if (!t || !t->has(key)) return AssetRef{data.path + "/assets/" + def, "", data.how};
     std::string rel = t->text(key, def);
     const std::string path = rel.empty() || rel[0] == '/' ? rel : folder + rel;
-    return AssetRef{path, std::string("render.") + key};
+    return AssetRef{path, std::string("render.") + key, ""};
   };
   auto t = root.table("render");
   SceneAssets& a = scene.assets;

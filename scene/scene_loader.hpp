@@ -26,9 +26,11 @@ struct ViewSpec {
 };
 
 // An asset file the scene names: its path (resolved against the scene
-// file's folder) and the key that named it, for messages.
+// file's folder) and the key that named it, for messages; or, where the
+// scene names none, swish's own (key empty; `data` says where swish's data
+// folder came from: scene/data_dir.hpp).
 struct AssetRef {
-  std::string path, key;
+  std::string path, key, data;
 };
 
 struct SceneAssets {

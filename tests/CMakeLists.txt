@@ -74,6 +74,13 @@ add_test(NAME accuracy.basket_reduced COMMAND bash -c
 add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
 
+# cmake --install into a temporary prefix; the installed binary renders its
+# installed examples from another folder, moved or not, and SWISH_DATA_DIR.
+add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
+
+# cpack -G DEB: the package's dependencies and files, unpacked and run.
+add_test(NAME cli.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/deb_test.sh ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR})
+
 # The README's commands as a user types them (tests/cli/readme_test.sh says
 # what it shortens).
 add_test(NAME cli.readme COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh

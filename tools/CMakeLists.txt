@@ -23,11 +23,19 @@ add_executable(swish
   swish/report.cpp
   swish/stop_signals.cpp
   swish/outputs.cpp
+  swish/man_page.cpp
   swish/cmd_compare.cpp)
+target_compile_definitions(swish PRIVATE SWISH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_io swish_frame_loop swish_accuracy swish_compare CLI11::CLI11
                       nlohmann_json::nlohmann_json swish_flags)
 # The binary lands at the top of the build tree: build/swish.
 set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# swish(1), from the same option definitions as --help (swish --man).
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/swish.1 COMMAND swish --man > ${CMAKE_BINARY_DIR}/swish.1.part
+                   COMMAND ${CMAKE_COMMAND} -E rename ${CMAKE_BINARY_DIR}/swish.1.part ${CMAKE_BINARY_DIR}/swish.1
+                   DEPENDS swish VERBATIM)
+add_custom_target(swish_man ALL DEPENDS ${CMAKE_BINARY_DIR}/swish.1)
+install(FILES ${CMAKE_BINARY_DIR}/swish.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 if(SWISH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libbenchmark-dev nlohmann-json3-dev
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libassimp-dev libpng-dev libdeflate-dev ffmpeg gnuplot-nox parallel fonts-dejavu-core
+  dpkg-dev file
 )
 
 missing=()

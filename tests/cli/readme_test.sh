@@ -7,12 +7,16 @@
 #   - "tools/setup.sh && " is dropped (this build is set up; CI runs it);
 #   - the block that runs ctest is skipped (it is the suite this test is in);
 #   - every render and compare of a scene simulates 0.2 s
-#     (--set simulation.duration_s=0.2 after the scene), not the scene's 6 s.
+#     (--set simulation.duration_s=0.2 after the scene), not the scene's 6 s;
+#   - the install block installs from this build into a temporary prefix
+#     (not ~/.local), the package block packs this build into a temporary
+#     folder, and the installed binary must then render an installed scene.
 #
 #   tests/cli/readme_test.sh SWISH SOURCE_DIR
 set -u
 swish=$1
 src=$2
+real_build=$(cd "$(dirname "$swish")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$tmp/build"
@@ -36,7 +40,9 @@ for block in "$tmp"/block*.sh; do
     continue
   fi
   sed -i -e 's#tools/setup\.sh && ##' \
-    -e 's#\(build/swish \(render\|compare\) [^ ]*\.toml\)#\1 --set simulation.duration_s=0.2#' "$block"
+    -e 's#\(build/swish \(render\|compare\) [^ ]*\.toml\)#\1 --set simulation.duration_s=0.2#' \
+    -e "s#cmake --install build --prefix ~/.local#cmake --install '$real_build' --prefix '$tmp/prefix'#" \
+    -e "s#(cd build \&\& cpack -G DEB)#(cd '$real_build' \&\& cpack -G DEB -B '$tmp/pkg')#" "$block"
   echo "== $name"
   sed 's/^/   /' "$block"
   # A block's status is its last command's: within one, a command may fail
@@ -59,5 +65,15 @@ for block in "$tmp"/block*.sh; do
   done
   ran=$((ran + 1))
 done
+# The install block's binary renders an installed scene from elsewhere.
+if [ -x "$tmp/prefix/bin/swish" ]; then
+  if (cd "$tmp" && "$tmp/prefix/bin/swish" render "$tmp/prefix/share/swish/scenes/basket.toml" -o installed \
+    --seconds 0.1 --size 64x36 >/dev/null 2>&1) && [ -s "$tmp/installed/frame_00000.png" ]; then
+    echo "ok: the installed swish renders"
+  else
+    echo "FAIL: the installed swish does not render"
+    fail=1
+  fi
+fi
 [ "$ran" -gt 0 ] || { echo "FAIL: no README block ran"; fail=1; }
 exit $fail

@@ -16,6 +16,7 @@
 #include "render/gl_api.hpp"
 #include "scene/nearest.hpp"
 #include "tools/swish/commands.hpp"
+#include "tools/swish/man_page.hpp"
 #include "tools/swish/stop_signals.hpp"
 
 namespace swish::cli {
@@ -198,7 +199,7 @@ int main(int argc, char** argv) {
   CLI::App app{"swish: simulate mass-spring nets catching balls, headless"};
   app.name("swish");
   app.require_subcommand(1);
-  app.set_version_flag("--version", "swish 0.1.0");
+  app.set_version_flag("--version", "swish " SWISH_VERSION);
   app.footer(
       "Exit status: 0 ok, 1 stopped by the stability monitor, 2 bad input (nothing written), 3 other failure, "
       "4 snapshots differ, 130 interrupted, 143 terminated.");
@@ -213,6 +214,11 @@ int main(int argc, char** argv) {
   add(add_snapshot);
   add(add_accuracy);
   add(add_compare);
+  // The manual page, from these definitions (the build writes swish.1 with it).
+  if (argc == 2 && std::string(argv[1]) == "--man") {
+    std::cout << man_page(app, "swish " SWISH_VERSION, "");
+    return kExitOk;
+  }
   // An unknown subcommand is named, with the nearest known one.
   std::vector<std::string> names;
   for (const CLI::App* s : app.get_subcommands({})) names.push_back(s->get_name());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -16,6 +17,26 @@ std::string num(double v, int digits) {
   o << std::setprecision(digits) << v;
   return o.str();
 }
+
+namespace {
+
+// The assets the scene names (by key), and where swish's own came from.
+void print_assets(std::ostream& out, const SceneAssets& a) {
+  out << std::left << std::setw(12) << "assets";
+  std::string own, sep;
+  for (const AssetRef* r : {&a.ball_mesh, &a.ball_texture, &a.frame_mesh, &a.ground_texture}) {
+    if (r->key.empty()) {
+      own = std::filesystem::path(r->path).parent_path().parent_path().string() + " (" + r->data + ")";
+      continue;
+    }
+    out << sep << r->key << " = " << r->path;
+    sep = "; ";
+  }
+  if (!own.empty()) out << sep << (sep.empty() ? "swish's own" : "the rest swish's own") << ", data folder " << own;
+  out << "\n";
+}
+
+}  // namespace
 
 void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate& est) {
   const Model& m = scene.model;
@@ -48,6 +69,7 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   if (!m.capsules.empty())
     out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
   out << "\n";
+  print_assets(out, scene.assets);
   std::string on, off;
   for (int e = 0; e < kEffectCount; ++e) {
     std::string& list = m.on[e] ? on : off;
