@@ -12,8 +12,7 @@ namespace swish {
 
 struct DataDir {
   std::string path;  // the folder holding assets/ (where it was looked for last, when not found)
-  std::string how;   // where it came from, for messages: "SWISH_DATA_DIR", "beside the binary", ...
-  bool found = false;
+  std::string how;   // where it came from, for messages: "SWISH_DATA_DIR=...", "beside the binary", ...
 };
 
 DataDir find_data_dir();

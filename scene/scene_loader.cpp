@@ -322,7 +322,7 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
   // swish's own assets/ folder is used, wherever the scene lives.
   const DataDir data = find_data_dir();
   auto asset = [&](std::optional<TableReader>& t, const char* key, const char* def) {
-    if (!t || !t->has(key)) return AssetRef{data.path + "/assets/" + def, "", data.how};
+    if (!t || !t->has(key)) return AssetRef{data.path + "/assets/" + def, "", data.path + " (" + data.how + ")"};
     std::string rel = t->text(key, def);
     const std::string path = rel.empty() || rel[0] == '/' ? rel : folder + rel;
     return AssetRef{path, std::string("render.") + key, ""};

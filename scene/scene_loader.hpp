@@ -27,8 +27,8 @@ struct ViewSpec {
 
 // An asset file the scene names: its path (resolved against the scene
 // file's folder) and the key that named it, for messages; or, where the
-// scene names none, swish's own (key empty; `data` says where swish's data
-// folder came from: scene/data_dir.hpp).
+// scene names none, swish's own (key empty; `data` names swish's data
+// folder and how it was chosen: scene/data_dir.hpp).
 struct AssetRef {
   std::string path, key, data;
 };

@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
   add(add_compare);
   // The manual page, from these definitions (the build writes swish.1 with it).
   if (argc == 2 && std::string(argv[1]) == "--man") {
-    std::cout << man_page(app, "swish " SWISH_VERSION, "");
+    std::cout << man_page(app, "swish " SWISH_VERSION);
     return kExitOk;
   }
   // An unknown subcommand is named, with the nearest known one.

@@ -40,9 +40,9 @@ void options(std::ostringstream& o, const CLI::App& cmd) {
 
 }  // namespace
 
-std::string man_page(const CLI::App& app, const std::string& version, const std::string& date) {
+std::string man_page(const CLI::App& app, const std::string& version) {
   std::ostringstream o;
-  o << ".TH SWISH 1 \"" << date << "\" \"" << roff(version) << "\" \"User Commands\"\n"
+  o << ".TH SWISH 1 \"\" \"" << roff(version) << "\" \"User Commands\"\n"
     << ".SH NAME\nswish \\- " << roff(app.get_description().substr(app.get_description().find(": ") + 2)) << "\n"
     << ".SH SYNOPSIS\n.B swish\n\\fISUBCOMMAND\\fR \\fISCENE\\fR [\\fIOPTIONS\\fR]\n"
     << ".SH DESCRIPTION\nswish reads a scene file (TOML: a mass-spring net, the balls thrown into it, the frame,\n"

@@ -8,6 +8,6 @@
 
 namespace swish::cli {
 
-std::string man_page(const CLI::App& app, const std::string& version, const std::string& date);
+std::string man_page(const CLI::App& app, const std::string& version);
 
 }  // namespace swish::cli

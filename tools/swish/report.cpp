@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -26,7 +25,7 @@ void print_assets(std::ostream& out, const SceneAssets& a) {
   std::string own, sep;
   for (const AssetRef* r : {&a.ball_mesh, &a.ball_texture, &a.frame_mesh, &a.ground_texture}) {
     if (r->key.empty()) {
-      own = std::filesystem::path(r->path).parent_path().parent_path().string() + " (" + r->data + ")";
+      own = r->data;
       continue;
     }
     out << sep << r->key << " = " << r->path;
