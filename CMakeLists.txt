@@ -68,7 +68,9 @@ endif()
 # cpack -G DEB (in BUILD): a Debian package of the install above under /usr;
 # its dependencies are the shared libraries the binary links (dpkg-shlibdeps)
 # and the programs swish runs: ffmpeg (--video), GNU parallel (compare),
-# gnuplot (accuracy's plots).
+# gnuplot (accuracy's plots). OpenGL: Mesa's EGL and its llvmpipe driver are
+# needed (--gl egl, and auto's fallback); OSMesa, loaded at run time, is
+# recommended (auto's first choice, gone from Mesa 25.1 on).
 set(CPACK_PACKAGE_NAME swish)
 set(CPACK_PACKAGE_VENDOR "the swish developers")
 set(CPACK_PACKAGE_CONTACT "the swish developers <swish@localhost>")
@@ -81,5 +83,6 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_STRIP_FILES ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "ffmpeg, parallel, gnuplot-nox | gnuplot")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "ffmpeg, parallel, gnuplot-nox | gnuplot, libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
 include(CPack)

@@ -1,7 +1,7 @@
 # The renderer: view (State -> DrawList), GL context (OSMesa, EGL), renderer,
-# mesh and texture import. One file each includes OSMesa, EGL and assimp.
+# mesh and texture import. One file each includes EGL and assimp; OSMesa is
+# loaded at run time (dlopen), so the build needs no OSMesa headers.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(assimp CONFIG REQUIRED)
 
@@ -41,4 +41,4 @@ add_library(swish_render STATIC
   image_compare.cpp)
 target_include_directories(swish_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swish_render PUBLIC swish_engine swish_scene swish_io
-  PRIVATE PkgConfig::OSMESA PkgConfig::EGL assimp::assimp Threads::Threads swish_flags)
+  PRIVATE PkgConfig::EGL assimp::assimp Threads::Threads ${CMAKE_DL_LIBS} swish_flags)

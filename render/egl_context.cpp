@@ -20,7 +20,9 @@ class EglContext final : public GlContext {
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     const char* ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!get_platform_display || !ext || !std::strstr(ext, "EGL_MESA_platform_surfaceless"))
-      throw GlError("EGL has no surfaceless platform (EGL_MESA_platform_surfaceless); use --gl osmesa");
+      throw GlError(
+          "EGL has no surfaceless platform (EGL_MESA_platform_surfaceless); Debian: apt install libegl-mesa0 "
+          "libgl1-mesa-dri");
     display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, nullptr, nullptr))
       throw GlError("EGL could not initialise the surfaceless display");
@@ -46,6 +48,7 @@ class EglContext final : public GlContext {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_))
       throw GlError("EGL could not make its context current");
   }
+  GlBackend backend() const override { return GlBackend::kEgl; }
 
  private:
   EGLDisplay display_ = EGL_NO_DISPLAY;

@@ -54,7 +54,7 @@ add_test(NAME through_net.sample COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DI
 
 add_executable(swish_render_tests
   render/renderer_test.cpp render/view_test.cpp render/camera_test.cpp render/impostors_test.cpp
-  render/shadow_rects_test.cpp render/shader_program_test.cpp render/gl_objects_test.cpp
+  render/shadow_rects_test.cpp render/shader_program_test.cpp render/gl_objects_test.cpp render/gl_context_test.cpp
   render/asset_import_test.cpp render/image_compare_test.cpp
   io/text_io_test.cpp io/png_io_test.cpp)
 target_link_libraries(swish_render_tests PRIVATE swish_render swish_io GTest::gtest GTest::gtest_main swish_flags)
@@ -77,6 +77,10 @@ add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_t
 # cmake --install into a temporary prefix; the installed binary renders its
 # installed examples from another folder, moved or not, and SWISH_DATA_DIR.
 add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
+
+# --gl auto with OSMesa made unavailable: EGL, the same bytes.
+add_test(NAME cli.gl_auto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gl_auto_test.sh $<TARGET_FILE:swish>
+         ${PROJECT_SOURCE_DIR})
 
 # cpack -G DEB: the package's dependencies and files, unpacked and run.
 add_test(NAME cli.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/deb_test.sh ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR})

@@ -10,7 +10,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libsuitesparse-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev
-  libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  libosmesa6 libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libassimp-dev libpng-dev libdeflate-dev ffmpeg gnuplot-nox parallel fonts-dejavu-core
   dpkg-dev file
 )

@@ -18,9 +18,12 @@ deb=${debs[0]}
 [ -f "$deb" ] || deb=""
 [ -n "$deb" ] || { cat "$tmp/cpack.log"; fail "no swish_*.deb"; }
 depends=$(dpkg-deb -f "$deb" Depends)
-for p in ffmpeg parallel gnuplot libosmesa6 libegl1 libassimp5 libpng16-16 libcholmod3 libstdc++6; do
+for p in ffmpeg parallel gnuplot libegl1 libegl-mesa0 libgl1-mesa-dri libassimp5 libpng16-16 libcholmod3 libstdc++6; do
   [[ ",$depends," == *"$p"* ]] || fail "Depends lacks $p: $depends"
 done
+# OSMesa is loaded at run time: recommended, not a dependency.
+[[ "$depends" != *libosmesa* ]] || fail "Depends names OSMesa, which swish loads only when it is there: $depends"
+[ "$(dpkg-deb -f "$deb" Recommends)" = libosmesa6 ] || fail "Recommends is not libosmesa6"
 files=$(dpkg-deb -c "$deb")
 grep -q "\./usr/bin/swish$" <<<"$files" || fail "no /usr/bin/swish in the package"
 grep -q "\./usr/share/swish/assets/ball.obj$" <<<"$files" || fail "no assets in the package"

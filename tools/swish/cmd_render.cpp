@@ -175,7 +175,10 @@ int run_render(const RenderArgs& a) {
   std::cout << "frames      " << writer.written() << " (" << first << " to " << last << ") of " << width << " x "
             << height << " in " << a.out << "\n";
   std::cout << "wall        " << wall << " s (" << (wall > 0 ? rendered / wall : 0.0) << " frames/s)\n";
-  std::cout << "gl          " << renderer.gl_renderer() << ", " << renderer.gl_version() << "\n";
+  std::cout << "gl          " << render::gl_backend_name(in.ctx->backend()) << ": " << renderer.gl_renderer() << ", "
+            << renderer.gl_version();
+  if (!in.ctx->fallback_reason.empty()) std::cout << " (auto: " << in.ctx->fallback_reason << ")";
+  std::cout << "\n";
   return encode_if_asked(a, first, writer.written());
 }
 

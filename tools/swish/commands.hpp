@@ -34,7 +34,7 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args);
 // check and one default each. The default size differs by command (a frame
 // to publish, a snapshot, a tile), and so does the size's help text.
 struct FrameArgs {
-  std::string size, gl = "osmesa";
+  std::string size, gl = "auto";
   int fps = 30, samples = 4;
 };
 enum class WithSamples { kNo, kYes };

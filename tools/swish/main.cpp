@@ -45,7 +45,11 @@ void add_frame_args(CLI::App& cmd, FrameArgs& args, const std::string& default_s
                    "MSAA samples (1: none), at most what the GL gives (GL_MAX_SAMPLES; llvmpipe: 4)")
         ->check(CLI::Range(1, 16))
         ->default_val(4);
-  cmd.add_option("--gl", args.gl, "OpenGL backend")->check(CLI::IsMember({"osmesa", "egl"}))->default_val("osmesa");
+  cmd.add_option("--gl", args.gl,
+                 "OpenGL backend: auto (OSMesa where it is installed, else EGL surfaceless), osmesa or egl; the same "
+                 "pixels on one Mesa")
+      ->check(CLI::IsMember({"auto", "osmesa", "egl"}))
+      ->default_val("auto");
 }
 
 void add_seconds_arg(CLI::App& cmd, double& seconds) {
