@@ -12,6 +12,7 @@
 #include "engine/thrower.hpp"
 #include "scene/data_dir.hpp"
 #include "scene/overrides.hpp"
+#include "scene/scene_keys.hpp"
 #include "scene/table_reader.hpp"
 #include "scene/toml_guard.hpp"
 
@@ -30,17 +31,17 @@ void read_simulation(TableReader& root, Scene& scene) {
   auto t = root.table("simulation");
   if (!t) return;
   const auto names = names_of([](int i) { return integrator_name(static_cast<Integrator>(i)); }, kIntegratorCount);
-  const std::string integ = t->choice("integrator", integrator_name(m.integrator), names);
+  const std::string integ = t->choice("integrator");
   m.integrator = static_cast<Integrator>(std::find(names.begin(), names.end(), integ) - names.begin());
-  m.dt_s = t->number("dt_s", m.dt_s, Range::positive());
+  m.dt_s = t->number("dt_s");
   for (const char* key : {"dt_s", "duration_s"})
     if (t->has(key)) scene.located[std::string("simulation.") + key] = t->location(key);
   if (m.dt_s > 1.0) t->fail("dt_s", "a step of more than 1 s is not a time step");
-  scene.duration_s = t->number("duration_s", scene.duration_s, Range::non_negative());
-  m.cg_tolerance = t->number("cg_tolerance", m.cg_tolerance, Range{0.0, 1.0, true, true});
-  m.cg_max_iterations = t->integer("cg_max_iterations", m.cg_max_iterations, 1, 100000);
-  m.lg_iterations = t->integer("iterations", m.lg_iterations, 1, 10000);
-  m.lg_chebyshev = t->boolean("chebyshev", m.lg_chebyshev);
+  scene.duration_s = t->number("duration_s");
+  m.cg_tolerance = t->number("cg_tolerance");
+  m.cg_max_iterations = t->integer("cg_max_iterations");
+  m.lg_iterations = t->integer("iterations");
+  m.lg_chebyshev = t->boolean("chebyshev");
   t->finish();
 }
 
@@ -48,7 +49,7 @@ void read_effects(TableReader& root, Model& m) {
   std::vector<Effect> on;
   if (auto t = root.table("effects")) {
     for (int e = 0; e < kEffectCount; ++e)
-      if (t->boolean(effect_name(static_cast<Effect>(e)), false)) on.push_back(static_cast<Effect>(e));
+      if (t->boolean(effect_name(static_cast<Effect>(e)))) on.push_back(static_cast<Effect>(e));
     t->finish();
   }
   m.set_effects(on);
@@ -57,16 +58,16 @@ void read_effects(TableReader& root, Model& m) {
 void read_world(TableReader& root, Model& m) {
   auto t = root.table("world");
   if (!t) return;
-  m.gravity_m_s2 = t->vec3("gravity_m_s2", m.gravity_m_s2);
-  m.ground_y_m = t->number("ground_y_m", m.ground_y_m);
-  m.epsilon_m = t->number("epsilon_m", m.epsilon_m, Range::non_negative());
-  m.restitution = t->number("restitution", m.restitution, Range::unit());
-  m.friction = t->number("friction", m.friction, Range::non_negative());
-  m.rest_speed_m_s = t->number("rest_speed_m_s", m.rest_speed_m_s, Range::non_negative());
-  m.air_drag_n_s_m = t->number("air_drag_n_s_m", m.air_drag_n_s_m, Range::non_negative());
-  m.wind_m_s = t->vec3("wind_m_s", m.wind_m_s);
-  m.wind_drag_n_s_m = t->number("wind_drag_n_s_m", m.wind_drag_n_s_m, Range::non_negative());
-  m.ground_rolling_resistance = t->number("rolling_resistance", m.ground_rolling_resistance, Range::non_negative());
+  m.gravity_m_s2 = t->vec3("gravity_m_s2");
+  m.ground_y_m = t->number("ground_y_m");
+  m.epsilon_m = t->number("epsilon_m");
+  m.restitution = t->number("restitution");
+  m.friction = t->number("friction");
+  m.rest_speed_m_s = t->number("rest_speed_m_s");
+  m.air_drag_n_s_m = t->number("air_drag_n_s_m");
+  m.wind_m_s = t->vec3("wind_m_s");
+  m.wind_drag_n_s_m = t->number("wind_drag_n_s_m");
+  m.ground_rolling_resistance = t->number("rolling_resistance");
   t->finish();
 }
 
@@ -75,8 +76,7 @@ void read_magnus(TableReader& root, Model& m) {
   auto t = root.table("magnus");
   if (!t) return;
   MagnusLift* lift = find_effect<MagnusLift>(m);
-  const double s =
-      t->number("coefficient_kg", lift ? lift->coefficient_kg : MagnusLift().coefficient_kg, Range::non_negative());
+  const double s = t->number("coefficient_kg");
   if (lift) lift->coefficient_kg = s;
   t->finish();
 }
@@ -86,7 +86,7 @@ void read_cell_wind(TableReader& root, Model& m) {
   auto t = root.table("cell_wind");
   if (!t) return;
   CellWind* wind = find_effect<CellWind>(m);
-  const double c = t->number("drag_n_s_m3", wind ? wind->drag_n_s_m3 : CellWind().drag_n_s_m3, Range::non_negative());
+  const double c = t->number("drag_n_s_m3");
   if (wind) wind->drag_n_s_m3 = c;
   t->finish();
 }
@@ -94,32 +94,32 @@ void read_cell_wind(TableReader& root, Model& m) {
 void read_springs(TableReader& net, const char* kind, SpringParams& p) {
   auto t = net.table(kind);
   if (!t) return;
-  p.enabled = t->boolean("enabled", p.enabled);
-  p.stiffness_n_m = t->number("stiffness_n_m", p.stiffness_n_m, Range::non_negative());
-  p.damper_n_s_m = t->number("damper_n_s_m", p.damper_n_s_m, Range::non_negative());
+  p.enabled = t->boolean("enabled");
+  p.stiffness_n_m = t->number("stiffness_n_m");
+  p.damper_n_s_m = t->number("damper_n_s_m");
   t->finish();
 }
 
 // The net's shape: box or flat, where, how large, how many knots, which
 // faces and pins.
 void read_net_shape(TableReader& t, NetSpec& n) {
-  const std::string shape = t.choice("shape", "box", {"box", "flat"});
+  const std::string shape = t.choice("shape");
   n.shape = shape == "box" ? NetShape::kBox : NetShape::kFlat;
   const std::size_t dims = n.shape == NetShape::kBox ? 3 : 2;
   const char* dims_note = n.shape == NetShape::kBox ? "(x, y, z)" : "(x, z)";
-  n.origin_m = t.vec3("origin_m", n.origin_m);
+  n.origin_m = t.vec3("origin_m");
   if (n.shape == NetShape::kFlat) {
     n.faces.clear();
     n.pins = {"corners"};
   }
-  const std::vector<double> size =
-      t.numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, dims, dims, Range::positive());
+  const std::vector<double> size = dims == 3 ? t.numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, 3)
+                                             : t.numbers("size_m", {n.size_m.x(), n.size_m.z()}, 2);
   if (dims == 3)
     n.size_m = {size[0], size[1], size[2]};
   else
     n.size_m = {size[0], 0.0, size[1]};
   if (t.has("points")) {
-    const std::vector<double> pts = t.numbers("points", {}, dims, dims, Range{2.0, 4096.0});
+    const std::vector<double> pts = t.numbers("points", {}, dims);
     for (double p : pts)
       if (p != static_cast<int>(p)) t.fail("points", std::string("grid points ") + dims_note + " must be integers");
     if (dims == 3)
@@ -130,10 +130,10 @@ void read_net_shape(TableReader& t, NetSpec& n) {
     t.fail("points", "a flat net needs points = [nx, nz]");
   }
   if (n.shape == NetShape::kBox) {
-    n.faces = t.strings("faces", n.faces, face_names());
+    n.faces = t.strings("faces");
     if (n.faces.empty()) t.fail("faces", "a box net needs at least one face");
   } else if (t.has("faces")) {
-    t.fail("faces", "only a box net has faces");
+    t.strings("faces", {}, face_names());  // checked, and then ignored with a warning
   }
   n.pins = t.strings("pins", n.pins, pin_names(n.shape));
 }
@@ -150,11 +150,11 @@ struct Tie {
 std::vector<Tie> read_ties(TableReader& t) {
   std::vector<Tie> ties;
   for (TableReader& tie : t.tables("ties")) {
-    const std::vector<double> knots = tie.numbers("knots", {}, 2, 2, Range{0.0, 2147483647.0});
+    const std::vector<double> knots = tie.numbers("knots", {}, 2);
     for (double k : knots)
       if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
-    const double rest = tie.number("rest_m", -1.0, Range::non_negative());
-    const std::string kind = tie.choice("kind", "structural", {"structural", "shear", "bending"});
+    const double rest = tie.number("rest_m", -1.0);
+    const std::string kind = tie.choice("kind");
     const int kind_index = kind == "structural" ? 0 : kind == "shear" ? 1 : 2;
     tie.finish();
     if (knots[0] == knots[1]) tie.fail("knots", "a tie joins two different knots");
@@ -200,14 +200,13 @@ void read_net(TableReader& root, Scene& scene) {
   auto t = root.table("net");
   if (!t) root.fail("net", "a scene needs a [net] table");
   read_net_shape(*t, n);
-  n.particle_mass_kg = t->number("particle_mass_kg", n.particle_mass_kg, Range::positive());
-  n.total_mass_kg = t->number("total_mass_kg", 0.0, Range::positive());
+  n.particle_mass_kg = t->number("particle_mass_kg");
+  n.total_mass_kg = t->number("total_mass_kg", 0.0);
   if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
     t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
-  const bool cells = t->boolean("cells_collide", true);
-  scene.model.max_stretch = t->number("max_stretch", scene.model.max_stretch, Range::positive());
-  scene.model.net_rolling_resistance =
-      t->number("rolling_resistance", scene.model.net_rolling_resistance, Range::non_negative());
+  const bool cells = t->boolean("cells_collide");
+  scene.model.max_stretch = t->number("max_stretch");
+  scene.model.net_rolling_resistance = t->number("rolling_resistance");
   read_springs(*t, "structural", n.springs[0]);
   read_springs(*t, "shear", n.springs[1]);
   read_springs(*t, "bending", n.springs[2]);
@@ -215,8 +214,8 @@ void read_net(TableReader& root, Scene& scene) {
   t->finish();
 
   if (auto f = root.table("frame")) {
-    n.frame_radius_m = f->number("radius_m", n.frame_radius_m, Range::non_negative());
-    n.frame_leg_extension_m = f->number("leg_extension_m", n.frame_leg_extension_m, Range::non_negative());
+    n.frame_radius_m = f->number("radius_m");
+    n.frame_leg_extension_m = f->number("leg_extension_m");
     f->finish();
   }
 
@@ -239,10 +238,10 @@ struct BallDefaults {
 BallDefaults read_balls(TableReader& root, Model& m) {
   BallDefaults d;
   if (auto t = root.table("balls")) {
-    d.radius_m = t->number("radius_m", d.radius_m, Range::positive());
-    d.mass_kg = t->number("mass_kg", d.mass_kg, Range::positive());
-    m.ball_restitution = t->number("restitution", m.ball_restitution, Range::unit());
-    m.ball_friction = t->number("friction", m.ball_friction, Range::non_negative());
+    d.radius_m = t->number("radius_m");
+    d.mass_kg = t->number("mass_kg");
+    m.ball_restitution = t->number("restitution");
+    m.ball_friction = t->number("friction");
     t->finish();
   }
   return d;
@@ -267,17 +266,16 @@ void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
   std::vector<Throw> throws;
   if (auto t = root.table("thrower")) {
     ThrowerSpec spec;
-    spec.seed = static_cast<std::uint32_t>(t->integer("seed", 1, 0, 2147483647));
-    spec.count = t->integer("count", 1, 0, 100000);
-    spec.first_s = t->number("first_s", 0.0, Range::non_negative());
-    spec.interval_s = t->number("interval_s", 1.0, Range::positive());
+    spec.seed = static_cast<std::uint32_t>(t->integer("seed"));
+    spec.count = t->integer("count");
+    spec.first_s = t->number("first_s");
+    spec.interval_s = t->number("interval_s");
     spec.aim_m = t->vec3("aim_m", scene.net.origin_m);
     spec.radius_m = d.radius_m;
     spec.mass_kg = d.mass_kg;
-    spec.rule =
-        t->choice("rule", "aimed", {"aimed", "reference"}) == "aimed" ? ThrowRule::kAimed : ThrowRule::kReference;
-    spec.apex_above_target_m = t->number("apex_above_rim_m", spec.apex_above_target_m, Range::non_negative());
-    spec.flight_s = t->number("flight_s", 0.0, Range::positive());
+    spec.rule = t->choice("rule") == "aimed" ? ThrowRule::kAimed : ThrowRule::kReference;
+    spec.apex_above_target_m = t->number("apex_above_rim_m");
+    spec.flight_s = t->number("flight_s", 0.0);
     if (spec.rule == ThrowRule::kReference)
       for (const char* key : {"apex_above_rim_m", "flight_s"})
         if (t->has(key)) t->fail(key, "only the aimed rule takes it (thrower.rule = \"aimed\")");
@@ -295,13 +293,13 @@ void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
   }
   for (TableReader& t : root.tables("throws")) {
     Throw th;
-    th.time_s = t.number("time_s", 0.0, Range::non_negative());
+    th.time_s = t.number("time_s");
     th.position_m = t.vec3("position_m", Eigen::Vector3d::Zero());
     if (!t.has("position_m")) t.fail("position_m", "a throw needs a position_m");
-    th.velocity_m_s = t.vec3("velocity_m_s", Eigen::Vector3d::Zero());
-    th.spin_rad_s = t.vec3("spin_rad_s", Eigen::Vector3d::Zero());
-    th.radius_m = t.number("radius_m", d.radius_m, Range::positive());
-    th.mass_kg = t.number("mass_kg", d.mass_kg, Range::positive());
+    th.velocity_m_s = t.vec3("velocity_m_s");
+    th.spin_rad_s = t.vec3("spin_rad_s");
+    th.radius_m = t.number("radius_m", d.radius_m);
+    th.mass_kg = t.number("mass_kg", d.mass_kg);
     t.finish();
     throws.push_back(th);
   }
@@ -313,9 +311,9 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
   ViewSpec& v = scene.view;
   v.target_m = scene.net.origin_m;
   if (auto t = root.table("camera")) {
-    v.eye_m = t->vec3("eye_m", v.eye_m);
+    v.eye_m = t->vec3("eye_m");
     v.target_m = t->vec3("target_m", v.target_m);
-    v.fov_deg = t->number("fov_deg", v.fov_deg, Range{1.0, 170.0});
+    v.fov_deg = t->number("fov_deg");
     t->finish();
   }
   // A path the scene gives is relative to the scene file; by default
@@ -334,29 +332,46 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
   a.frame_mesh = asset(t, "frame_mesh", "cylinder.obj");
   a.ground_texture = asset(t, "ground_texture", "ground.png");
   if (!t) return;
-  v.draw_springs[0] = t->boolean("draw_structural", v.draw_springs[0]);
-  v.draw_springs[1] = t->boolean("draw_shear", v.draw_springs[1]);
-  v.draw_springs[2] = t->boolean("draw_bending", v.draw_springs[2]);
-  v.draw_knots = t->boolean("draw_knots", v.draw_knots);
-  v.string_radius_m = t->number("string_radius_m", v.string_radius_m, Range::positive());
-  v.knot_radius_m = t->number("knot_radius_m", v.knot_radius_m, Range::positive());
-  v.string_color = t->vec3("string_color", v.string_color, Range::unit());
-  v.knot_color = t->vec3("knot_color", v.knot_color, Range::unit());
-  v.frame_color = t->vec3("frame_color", v.frame_color, Range::unit());
-  v.ground_tile_m = t->number("ground_tile_m", v.ground_tile_m, Range::positive());
+  v.draw_springs[0] = t->boolean("draw_structural");
+  v.draw_springs[1] = t->boolean("draw_shear");
+  v.draw_springs[2] = t->boolean("draw_bending");
+  v.draw_knots = t->boolean("draw_knots");
+  v.string_radius_m = t->number("string_radius_m");
+  v.knot_radius_m = t->number("knot_radius_m");
+  v.string_color = t->vec3("string_color");
+  v.knot_color = t->vec3("knot_color");
+  v.frame_color = t->vec3("frame_color");
+  v.ground_tile_m = t->number("ground_tile_m");
   t->finish();
 }
 
 void read_monitor(TableReader& root, Model& m) {
   auto t = root.table("monitor");
   if (!t) return;
-  m.monitor.enabled = t->boolean("enabled", m.monitor.enabled);
-  m.monitor.max_speed_m_s = t->number("max_speed_m_s", m.monitor.max_speed_m_s, Range::positive());
-  m.monitor.energy_growth_j = t->number("energy_growth_j", m.monitor.energy_growth_j, Range::non_negative());
-  m.monitor.energy_growth_fraction =
-      t->number("energy_growth_fraction", m.monitor.energy_growth_fraction, Range::non_negative());
-  m.monitor.energy_every_steps = t->integer("energy_every_steps", m.monitor.energy_every_steps, 1, 1000000);
+  m.monitor.enabled = t->boolean("enabled");
+  m.monitor.max_speed_m_s = t->number("max_speed_m_s");
+  m.monitor.energy_growth_j = t->number("energy_growth_j");
+  m.monitor.energy_growth_fraction = t->number("energy_growth_fraction");
+  m.monitor.energy_every_steps = t->integer("energy_every_steps");
   t->finish();
+}
+
+// Warnings for keys the scene sets that do nothing for its net's shape.
+void warn_shape_keys(const toml::table& doc, const ReadContext& ctx, Scene& scene) {
+  const bool box = scene.net.shape == NetShape::kBox;
+  for (const SceneKey& k : scene_keys()) {
+    if (k.nets == NetUse::kAny || (k.nets == NetUse::kBox) == box) continue;
+    const toml::node* n = doc.at_path(k.path).node();
+    if (!n) continue;
+    std::string loc = ctx.file + ": ";
+    if (const std::string* o = ctx.override_of(k.path))
+      loc = *o + ": ";
+    else if (n->source().begin.line > 0)
+      loc = ctx.file + ":" + std::to_string(n->source().begin.line) + ":" + std::to_string(n->source().begin.column) +
+            ": ";
+    scene.warnings.push_back(loc + k.path + " does nothing on a " + (box ? "box" : "flat") + " net (" +
+                             (box ? "flat" : "box") + " nets only); ignored");
+  }
 }
 
 Scene load(toml::table& doc, const std::string& name, const std::vector<std::string>& overrides) {
@@ -379,6 +394,7 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   read_monitor(root, scene.model);
   read_view(root, scene, folder);
   root.finish();
+  warn_shape_keys(doc, ctx, scene);
   return scene;
 }
 

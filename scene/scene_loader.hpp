@@ -47,6 +47,9 @@ struct Scene {
   // Where some keys a command may blame were given: "simulation.dt_s" ->
   // "file:line:col: " or "--set ...: " (absent: the default).
   std::map<std::string, std::string> located;
+  // What the scene sets that does nothing ("file:line:col: net.faces does
+  // nothing on a flat net ..."), for the commands to print.
+  std::vector<std::string> warnings;
 };
 
 // Loads a scene, applying `overrides` ("key.path=value", as --set gives them)

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
-#include "scene/nearest.hpp"
+#include "scene/scene_keys.hpp"
 
 namespace swish {
 
@@ -129,32 +130,60 @@ double TableReader::read_number(const toml::node& n, const std::string& key, Ran
   return v;
 }
 
-double TableReader::number(const std::string& key, double def, Range range) {
-  const toml::node* n = get(key);
-  return n ? read_number(*n, key, range) : def;
+const SceneKey& TableReader::spec(const std::string& key, KeyType type) const {
+  const SceneKey* k = find_scene_key(full(key));
+  if (!k) throw std::logic_error("the scene loader reads " + full(key) + ", which scene/scene_keys.cpp does not list");
+  if (k->type != type)
+    throw std::logic_error("the scene loader reads " + full(key) + " as another type than scene/scene_keys.cpp says");
+  return *k;
 }
 
-int TableReader::integer(const std::string& key, int def, int lo, int hi) {
+template <typename T>
+static T default_of(const SceneKey& k) {
+  if (const T* v = std::get_if<T>(&k.def)) return *v;
+  throw std::logic_error(k.path + ": scene/scene_keys.cpp gives no default of this type; pass one");
+}
+
+double TableReader::number(const std::string& key) {
+  const SceneKey& k = spec(key, KeyType::kNumber);
   const toml::node* n = get(key);
-  if (!n) return def;
+  return n ? read_number(*n, key, k.range) : default_of<double>(k);
+}
+
+double TableReader::number(const std::string& key, double def) {
+  const SceneKey& k = spec(key, KeyType::kNumber);
+  const toml::node* n = get(key);
+  return n ? read_number(*n, key, k.range) : def;
+}
+
+int TableReader::integer(const std::string& key) {
+  const SceneKey& k = spec(key, KeyType::kInteger);
+  const toml::node* n = get(key);
+  if (!n) return default_of<int>(k);
   if (!n->is_integer()) throw SceneError(where(n, key) + full(key) + ": expected an integer, found " + type_name(*n));
   const std::int64_t v = n->value<std::int64_t>().value_or(0);
-  if (v < lo || v > hi)
-    throw SceneError(where(n, key) + full(key) + ": must be between " + std::to_string(lo) + " and " +
-                     std::to_string(hi) + ", got " + std::to_string(v));
+  if (v < k.lo || v > k.hi)
+    throw SceneError(where(n, key) + full(key) + ": must be between " + std::to_string(k.lo) + " and " +
+                     std::to_string(k.hi) + ", got " + std::to_string(v));
   return static_cast<int>(v);
 }
 
-bool TableReader::boolean(const std::string& key, bool def) {
+bool TableReader::boolean(const std::string& key) {
+  const SceneKey& k = spec(key, KeyType::kBoolean);
   const toml::node* n = get(key);
-  if (!n) return def;
+  if (!n) return default_of<bool>(k);
   if (!n->is_boolean())
     throw SceneError(where(n, key) + full(key) + ": expected true or false, found " + type_name(*n));
-  return n->value<bool>().value_or(def);
+  return n->value<bool>().value_or(false);
 }
 
-std::string TableReader::choice(const std::string& key, const std::string& def,
-                                const std::vector<std::string>& allowed) {
+std::string TableReader::choice(const std::string& key) {
+  const SceneKey& k = spec(key, KeyType::kChoice);
+  return read_choice(key, default_of<std::string>(k), k.choices);
+}
+
+std::string TableReader::read_choice(const std::string& key, const std::string& def,
+                                     const std::vector<std::string>& allowed) {
   const toml::node* n = get(key);
   if (!n) return def;
   if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
@@ -165,23 +194,27 @@ std::string TableReader::choice(const std::string& key, const std::string& def,
 }
 
 std::string TableReader::text(const std::string& key, const std::string& def) {
+  spec(key, KeyType::kText);
   const toml::node* n = get(key);
   if (!n) return def;
   if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
   return n->value<std::string>().value_or(def);
 }
 
-std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
-                                         std::size_t max_n, Range range) {
+std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& def, std::size_t n) {
+  const SceneKey& k = spec(key, KeyType::kNumbers);
+  return read_numbers(key, def, n, n, k.range);
+}
+
+std::vector<double> TableReader::read_numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
+                                              std::size_t max_n, Range range) {
   const toml::node* n = get(key);
-  const std::string count_needed =
-      min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
-  // A default of the wrong length means the key has none: it is required.
-  if (!n && def.size() < min_n) fail(key, "is needed: an array of " + count_needed + " numbers");
-  if (!n) return def;
-  const toml::array* a = n->as_array();
   const std::string count =
       min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
+  // A default of the wrong length means the key has none: it is required.
+  if (!n && def.size() < min_n) fail(key, "is needed: an array of " + count + " numbers");
+  if (!n) return def;
+  const toml::array* a = n->as_array();
   if (!a)
     throw SceneError(where(n, key) + full(key) + ": expected an array of " + count + " numbers, found " +
                      type_name(*n));
@@ -189,24 +222,43 @@ std::vector<double> TableReader::numbers(const std::string& key, const std::vect
     throw SceneError(where(n, key) + full(key) + ": expected " + count + " numbers, found " +
                      std::to_string(a->size()));
   std::vector<double> out;
-  for (std::size_t k = 0; k < a->size(); ++k) out.push_back(read_number(*a->get(k), key, range));
+  for (std::size_t i = 0; i < a->size(); ++i) out.push_back(read_number(*a->get(i), key, range));
   return out;
 }
 
-Eigen::Vector3d TableReader::vec3(const std::string& key, const Eigen::Vector3d& def, Range range) {
-  const auto v = numbers(key, {def.x(), def.y(), def.z()}, 3, 3, range);
+Eigen::Vector3d TableReader::vec3(const std::string& key) {
+  const SceneKey& k = spec(key, KeyType::kVec3);
+  const Eigen::Vector3d def = default_of<Eigen::Vector3d>(k);
+  const auto v = read_numbers(key, {def.x(), def.y(), def.z()}, 3, 3, k.range);
   return {v[0], v[1], v[2]};
+}
+
+Eigen::Vector3d TableReader::vec3(const std::string& key, const Eigen::Vector3d& def) {
+  const SceneKey& k = spec(key, KeyType::kVec3);
+  const auto v = read_numbers(key, {def.x(), def.y(), def.z()}, 3, 3, k.range);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<std::string> TableReader::strings(const std::string& key) {
+  const SceneKey& k = spec(key, KeyType::kStrings);
+  return read_strings(key, default_of<std::vector<std::string>>(k), k.choices);
 }
 
 std::vector<std::string> TableReader::strings(const std::string& key, const std::vector<std::string>& def,
                                               const std::vector<std::string>& allowed) {
+  spec(key, KeyType::kStrings);
+  return read_strings(key, def, allowed);
+}
+
+std::vector<std::string> TableReader::read_strings(const std::string& key, const std::vector<std::string>& def,
+                                                   const std::vector<std::string>& allowed) {
   const toml::node* n = get(key);
   if (!n) return def;
   const toml::array* a = n->as_array();
   if (!a) throw SceneError(where(n, key) + full(key) + ": expected an array of strings, found " + type_name(*n));
   std::vector<std::string> out;
-  for (std::size_t k = 0; k < a->size(); ++k) {
-    const toml::node* e = a->get(k);
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node* e = a->get(i);
     if (!e->is_string()) throw SceneError(where(e, key) + full(key) + ": expected strings, found " + type_name(*e));
     const std::string v = e->value<std::string>().value_or("");
     if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
@@ -241,17 +293,8 @@ void TableReader::finish() const {
   for (auto&& [k, node] : t_) {
     const std::string key(k.str());
     if (read_.count(key)) continue;
-    std::string best;
-    std::size_t best_d = 1000;
-    for (const auto& known : read_) {
-      const std::size_t d = edit_distance(key, known);
-      if (d < best_d) {
-        best_d = d;
-        best = known;
-      }
-    }
     std::string msg = "unknown key \"" + key + "\"" + (path_.empty() ? "" : " in [" + path_ + "]");
-    if (!best.empty() && best_d <= std::max<std::size_t>(2, key.size() / 3)) msg += "; did you mean \"" + best + "\"?";
+    if (const std::string best = suggest_key(path_, key); !best.empty()) msg += "; did you mean \"" + best + "\"?";
     std::string loc;
     if (const std::string* o = ctx_.override_of(full(key)))
       loc = *o + ": ";

@@ -1,7 +1,9 @@
 #pragma once
 // Reads one TOML table with location-aware errors: every value read is checked
 // for type and range, and finish() reports the keys nobody read, suggesting
-// the nearest known one.
+// the nearest known one. Every key read is one of the key table's
+// (scene/scene_keys.hpp), whose type, default and range it takes; reading a
+// key the table lacks is a programming error (std::logic_error).
 
 #include <toml++/toml.h>
 
@@ -15,6 +17,9 @@
 #include "scene/scene_error.hpp"  // IWYU pragma: export (what a reader throws)
 
 namespace swish {
+
+struct SceneKey;
+enum class KeyType : int;
 
 // What every reader of one document shares: file name, and which key paths
 // came from --set (for messages).
@@ -45,16 +50,21 @@ class TableReader {
  public:
   TableReader(const toml::table& t, std::string path, const ReadContext& ctx);
 
-  double number(const std::string& key, double def, Range range = Range::any());
-  int integer(const std::string& key, int def, int lo, int hi);
-  bool boolean(const std::string& key, bool def);
-  std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed);
-  // Any string.
+  // The key's value, or the table's default.
+  double number(const std::string& key);
+  int integer(const std::string& key);
+  bool boolean(const std::string& key);
+  std::string choice(const std::string& key);
+  Eigen::Vector3d vec3(const std::string& key);
+  std::vector<std::string> strings(const std::string& key);
+  // The key's value, or `def`: for keys whose default depends on the scene
+  // (the table describes it in words).
+  double number(const std::string& key, double def);
   std::string text(const std::string& key, const std::string& def);
-  Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& def, Range range = Range::any());
-  // An array of n numbers (n = 2 or 3).
-  std::vector<double> numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
-                              std::size_t max_n, Range range);
+  Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& def);
+  // An array of n numbers (the shape decides n; empty `def`: required);
+  // strings from `allowed` (the shape's own choices).
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& def, std::size_t n);
   std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& def,
                                    const std::vector<std::string>& allowed);
   // A sub-table; nullopt when absent. Marks the key read.
@@ -76,6 +86,14 @@ class TableReader {
 
  private:
   const toml::node* get(const std::string& key);
+  // The key table's entry for `key` of this table; throws std::logic_error
+  // when there is none or its type is not `type`.
+  const SceneKey& spec(const std::string& key, KeyType type) const;
+  std::vector<double> read_numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
+                                   std::size_t max_n, Range range);
+  std::vector<std::string> read_strings(const std::string& key, const std::vector<std::string>& def,
+                                        const std::vector<std::string>& allowed);
+  std::string read_choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed);
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   double read_number(const toml::node& n, const std::string& key, Range range) const;
   const toml::table& t_;

@@ -15,6 +15,7 @@ target_link_libraries(swish_frame_loop PUBLIC swish_render swish_scene PRIVATE s
 add_executable(swish
   swish/main.cpp
   swish/cmd_check.cpp
+  swish/cmd_keys.cpp
   swish/cmd_simulate.cpp
   swish/cmd_render.cpp
   swish/cmd_snapshot.cpp

@@ -98,7 +98,7 @@ Runner add_accuracy(CLI::App& app) {
       ->default_val("accuracy");
   return [a]() {
     a->apply();
-    const Scene scene = load_scene(a->scene, a->set);
+    const Scene scene = load_scene_warned(a->scene, a->set);
     accuracy::StudySpec spec;
     spec.integrators = parse_integrators(a->integrators);
     try {

@@ -25,7 +25,7 @@ Runner add_check(CLI::App& app) {
       ->check(finite_number(0.0, 1e9));
   return [args, probe_s]() {
     args->apply();
-    const Scene scene = load_scene(args->scene, args->set);
+    const Scene scene = load_scene_warned(args->scene, args->set);
     check_run_size(scene, scene.duration_s, "");
     const double seconds = std::min(*probe_s, scene.duration_s);
     Scene probe = scene;

@@ -118,7 +118,7 @@ double check_variants(const CompareArgs& a, const std::vector<compare::Vary>& va
   double seconds = a.seconds;
   for (const compare::Variant& v : variants) {
     try {
-      const Scene scene = load_scene(a.scene, v.set);
+      const Scene scene = load_scene_warned(a.scene, v.set);
       const double s = seconds < 0 ? scene.duration_s : seconds;
       check_run_size(scene, s, a.seconds >= 0 ? "--seconds " + num(a.seconds) : "");
       frame_count(s, a.fps, a.seconds >= 0 ? "--seconds " + num(a.seconds) : "simulation.duration_s");

@@ -67,7 +67,7 @@ struct RenderInputs {
 
 RenderInputs check_inputs(const RenderArgs& a) {
   RenderInputs in;
-  in.scene = load_scene(a.scene, a.set);
+  in.scene = load_scene_warned(a.scene, a.set);
   const Scene& scene = in.scene;
   std::tie(in.width, in.height) = parse_size(a.size);
   const int width = in.width, height = in.height;

@@ -160,7 +160,7 @@ Runner add_simulate(CLI::App& app) {
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   return [a]() {
     a->apply();
-    const Scene scene = load_scene(a->scene, a->set);
+    const Scene scene = load_scene_warned(a->scene, a->set);
     const Model& m = scene.model;
     const double seconds = a->seconds >= 0 ? a->seconds : scene.duration_s;
     check_run_size(scene, seconds, a->seconds >= 0 ? "--seconds " + num(a->seconds) : "");

@@ -141,7 +141,7 @@ bool check_frame(const SnapshotArgs& a, int k, const io::Image& img, const std::
 
 int run_snapshot(const SnapshotArgs& a) {
   a.apply();
-  const Scene scene = load_scene(a.scene, a.set);
+  const Scene scene = load_scene_warned(a.scene, a.set);
   const auto [width, height] = parse_size(a.size);
   const std::vector<int> frames =
       parse_frame_list(a.frames, frame_count(scene.duration_s, a.fps, "simulation.duration_s"));

@@ -30,6 +30,10 @@ struct SceneArgs {
 };
 void add_scene_args(CLI::App& cmd, SceneArgs& args);
 
+// load_scene, printing the scene's warnings (keys that do nothing) to
+// standard error, each once per process.
+Scene load_scene_warned(const std::string& path, const std::vector<std::string>& set);
+
 // The frame options render, snapshot and compare share: one text, one
 // check and one default each. The default size differs by command (a frame
 // to publish, a snapshot, a tile), and so does the size's help text.
@@ -52,6 +56,7 @@ Runner add_render(CLI::App& app);
 Runner add_snapshot(CLI::App& app);
 Runner add_accuracy(CLI::App& app);
 Runner add_compare(CLI::App& app);
+Runner add_keys(CLI::App& app);
 
 // A check for a floating-point option: a finite number from lo to hi (NaN,
 // inf and text refused with one short line that states the limits).

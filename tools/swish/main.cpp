@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "engine/limits.hpp"
@@ -159,6 +160,14 @@ std::pair<int, int> parse_size(const std::string& s) {
   throw SceneError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x720");
 }
 
+Scene load_scene_warned(const std::string& path, const std::vector<std::string>& set) {
+  Scene scene = load_scene(path, set);
+  static std::set<std::string> told;
+  for (const std::string& w : scene.warnings)
+    if (told.insert(w).second) std::cerr << "swish: warning: " << w << "\n";
+  return scene;
+}
+
 void SceneArgs::apply() const {
   if (threads > 0) swish::set_thread_count(threads);
   if (!memory_budget.empty())
@@ -218,6 +227,7 @@ int main(int argc, char** argv) {
   add(add_snapshot);
   add(add_accuracy);
   add(add_compare);
+  add(add_keys);
   // The manual page, from these definitions (the build writes swish.1 with it).
   if (argc == 2 && std::string(argv[1]) == "--man") {
     std::cout << man_page(app, "swish " SWISH_VERSION);
