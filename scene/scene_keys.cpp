@@ -115,8 +115,21 @@ void add_effects(std::vector<SceneKey>& k) {
       "no string stretches past (1 + net.max_stretch) times its rest length",
   };
   static_assert(std::size(kMeaning) == kEffectCount);
-  for (int e = 0; e < kEffectCount; ++e)
-    k.push_back(flag(std::string("effects.") + effect_name(static_cast<Effect>(e)), false, kMeaning[e]));
+  for (int i = 0; i < kEffectCount; ++i) {
+    const auto e = static_cast<Effect>(i);
+    const std::string path = std::string("effects.") + effect_name(e);
+    std::string with, without;
+    const bool on_with = effect_default(e, 2, true, &with), on_without = effect_default(e, 0, false, &without);
+    if (on_with == on_without)
+      k.push_back(flag(path, on_with, kMeaning[i]));
+    else
+      k.push_back(with_note(key(path, KeyType::kBoolean, "", std::monostate{}, kMeaning[i]),
+                            std::string("true when the scene has ") +
+                                (e == Effect::kBallBall    ? "two or more balls"
+                                 : e == Effect::kBallFrame ? "balls and a frame (frame.radius_m > 0)"
+                                                           : "balls") +
+                                ", else false"));
+  }
 }
 
 void add_world(std::vector<SceneKey>& k) {
@@ -308,6 +321,37 @@ std::size_t name_distance(const std::string& word, const std::string& name) {
 
 }  // namespace
 
+bool effect_default(Effect e, std::size_t balls, bool frame, std::string* why) {
+  std::string reason = "default";
+  bool on = false;
+  switch (e) {
+    case Effect::kGravity:
+    case Effect::kSprings:
+    case Effect::kDampers:
+    case Effect::kNetGround:
+      on = true;
+      break;
+    case Effect::kBallGround:
+    case Effect::kBallNet:
+    case Effect::kBallSpin:
+      on = balls > 0;
+      reason = on ? "default: the scene has balls" : "default: no balls";
+      break;
+    case Effect::kBallBall:
+      on = balls > 1;
+      reason = on ? "default: the scene has balls" : balls ? "default: one ball" : "default: no balls";
+      break;
+    case Effect::kBallFrame:
+      on = balls > 0 && frame;
+      reason = on ? "default: balls and a frame" : balls ? "default: no frame" : "default: no balls";
+      break;
+    default:
+      break;
+  }
+  if (why) *why = reason;
+  return on;
+}
+
 std::string SceneKey::section() const {
   const auto dot = path.find_last_of('.');
   return dot == std::string::npos ? "" : path.substr(0, dot);
@@ -404,7 +448,7 @@ const std::vector<SceneSection>& scene_sections() {
       {"net.ties[]", "extra springs between two chosen knots ([[net.ties]], any number)"},
       {"frame", "the frame's bars, which balls meet"},
       {"balls", "what every ball is made of, unless its throw says"},
-      {"thrower", "seeded throws, one ball every interval"},
+      {"thrower", "seeded throws, one ball every interval (a [thrower] table, even empty, throws count balls)"},
       {"throws[]", "throws given one by one ([[throws]], any number, with or beside the thrower)"},
       {"camera", "where the frames are seen from"},
       {"render", "the assets and what is drawn"},

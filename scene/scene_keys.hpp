@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "engine/model.hpp"
 #include "scene/table_reader.hpp"
 
 namespace swish {
@@ -55,6 +56,13 @@ struct SceneSection {
 };
 
 const std::vector<SceneKey>& scene_keys();
+
+// An effect's default when [effects] does not name it: gravity, springs,
+// dampers and net-ground contact on; the ball contacts and spin on when the
+// scene has the balls (two for ball_ball) and, for ball_frame, a frame they
+// can meet; drag, wind, Magnus, cell wind and the strain limit off. `why`
+// gets the reason in a few words ("default: 3 balls").
+bool effect_default(Effect e, std::size_t balls, bool frame, std::string* why = nullptr);
 const std::vector<SceneSection>& scene_sections();
 
 // The key at `path` ("throws.0.time_s" and "throws[].time_s" alike), or null.

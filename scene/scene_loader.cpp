@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "engine/effects/cell_wind.hpp"
@@ -45,14 +46,35 @@ void read_simulation(TableReader& root, Scene& scene) {
   t->finish();
 }
 
-void read_effects(TableReader& root, Model& m) {
-  std::vector<Effect> on;
+// [effects]: what the scene names; an effect it does not name takes its
+// default (scene_keys.hpp), which for the ball contacts depends on the balls.
+using NamedEffects = std::array<std::optional<bool>, kEffectCount>;
+
+NamedEffects read_effects(TableReader& root, const ReadContext& ctx, Scene& scene) {
+  NamedEffects named;
   if (auto t = root.table("effects")) {
-    for (int e = 0; e < kEffectCount; ++e)
-      if (t->boolean(effect_name(static_cast<Effect>(e)))) on.push_back(static_cast<Effect>(e));
+    for (int e = 0; e < kEffectCount; ++e) {
+      const std::string name = effect_name(static_cast<Effect>(e));
+      if (!t->has(name)) continue;
+      named[e] = t->boolean(name);
+      scene.effect_why[e] = ctx.override_of("effects." + name) ? "--set" : "the scene";
+    }
     t->finish();
   }
-  m.set_effects(on);
+  return named;
+}
+
+// The effects on, from what the scene names and the defaults for its balls
+// and frame.
+void set_effects(const NamedEffects& named, Scene& scene, std::size_t balls, bool frame) {
+  std::vector<Effect> on;
+  for (int e = 0; e < kEffectCount; ++e) {
+    std::string why;
+    const bool def = effect_default(static_cast<Effect>(e), balls, frame, &why);
+    if (!named[e]) scene.effect_why[e] = why;
+    if (named[e].value_or(def)) on.push_back(static_cast<Effect>(e));
+  }
+  scene.model.set_effects(on);
 }
 
 void read_world(TableReader& root, Model& m) {
@@ -384,13 +406,17 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   Scene scene;
   scene.path = name;
   read_simulation(root, scene);
-  read_effects(root, scene.model);
+  const NamedEffects effects = read_effects(root, ctx, scene);
+  // The aimed thrower needs gravity, drag and wind (no default of theirs
+  // depends on the balls); the ball contacts' defaults need the throws.
+  set_effects(effects, scene, 0, false);
   read_world(root, scene.model);
-  read_magnus(root, scene.model);
-  read_cell_wind(root, scene.model);
   read_net(root, scene);
   const BallDefaults d = read_balls(root, scene.model);
   read_throws(root, scene, d);
+  set_effects(effects, scene, scene.model.throws.size(), !scene.model.capsules.empty());
+  read_magnus(root, scene.model);
+  read_cell_wind(root, scene.model);
   read_monitor(root, scene.model);
   read_view(root, scene, folder);
   root.finish();

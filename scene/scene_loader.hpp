@@ -50,6 +50,9 @@ struct Scene {
   // What the scene sets that does nothing ("file:line:col: net.faces does
   // nothing on a flat net ..."), for the commands to print.
   std::vector<std::string> warnings;
+  // Why each effect is on or off: "the scene", "--set", "default",
+  // "default: no balls", ...
+  std::array<std::string, kEffectCount> effect_why;
 };
 
 // Loads a scene, applying `overrides` ("key.path=value", as --set gives them)

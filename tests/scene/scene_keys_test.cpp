@@ -69,7 +69,8 @@ TEST(SceneKeys, EveryDefaultWrittenOutLoadsAsLeftOut) {
   }
   text += "[[throws]]\nposition_m = [0.0, 3.0, 0.0]\n";
   const Scene written = load_scene_text(text, "scene.toml");
-  const Scene left_out = load_scene_text("[net]\n[[throws]]\nposition_m = [0.0, 3.0, 0.0]\n", "scene.toml");
+  // (A [thrower] table, even empty, throws: its count defaults to 1.)
+  const Scene left_out = load_scene_text("[net]\n[thrower]\n[[throws]]\nposition_m = [0.0, 3.0, 0.0]\n", "scene.toml");
   EXPECT_EQ(written.model.rest_position_m, left_out.model.rest_position_m);
   EXPECT_EQ(written.model.on, left_out.model.on);
   EXPECT_EQ(written.model.dt_s, left_out.model.dt_s);

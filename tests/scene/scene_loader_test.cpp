@@ -20,8 +20,6 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 
 const char* kMinimal = R"([simulation]
 dt_s = 0.001
-[effects]
-gravity = true
 [net]
 shape = "flat"
 size_m = [1.0, 1.0]
@@ -44,11 +42,37 @@ TEST(SceneLoader, ShippedScenesLoad) {
   EXPECT_EQ(hammock.model.springs[2].size(), 0u);  // bending left out
 }
 
-TEST(SceneLoader, OnlyNamedEffectsAreOn) {
-  const Scene s = load_scene_text(kMinimal, "scene.toml");
+TEST(SceneLoader, EffectsTheSceneDoesNotNameTakeTheirDefaults) {
+  // Named: as named. Not named: gravity, springs, dampers, net_ground on,
+  // the rest off (no balls).
+  const Scene s = load_scene_text(std::string(kMinimal) + "[effects]\nsprings = false\n", "scene.toml");
   EXPECT_TRUE(s.model.has(Effect::kGravity));
   EXPECT_FALSE(s.model.has(Effect::kSprings));
-  ASSERT_EQ(s.model.forces.size(), 1u);  // gravity: the Model holds only the effects named
+  EXPECT_TRUE(s.model.has(Effect::kDampers));
+  EXPECT_TRUE(s.model.has(Effect::kNetGround));
+  EXPECT_FALSE(s.model.has(Effect::kBallGround));
+  EXPECT_FALSE(s.model.has(Effect::kAirDrag));
+  ASSERT_EQ(s.model.forces.size(), 3u);  // gravity, dampers, net_ground: only the effects on are objects
+  EXPECT_EQ(s.effect_why[static_cast<int>(Effect::kSprings)], "the scene");
+  EXPECT_EQ(s.effect_why[static_cast<int>(Effect::kGravity)], "default");
+  EXPECT_EQ(s.effect_why[static_cast<int>(Effect::kBallNet)], "default: no balls");
+}
+
+TEST(SceneLoader, BallContactsAreOnByDefaultWhereTheSceneHasTheirParts) {
+  const std::string one = "[[throws]]\nposition_m = [0.0, 3.0, 0.0]\n";
+  const Scene a = load_scene_text(std::string(kMinimal) + one, "scene.toml");
+  for (Effect e : {Effect::kBallGround, Effect::kBallNet, Effect::kBallSpin}) EXPECT_TRUE(a.model.has(e));
+  EXPECT_FALSE(a.model.has(Effect::kBallBall));  // one ball
+  EXPECT_EQ(a.effect_why[static_cast<int>(Effect::kBallBall)], "default: one ball");
+  EXPECT_FALSE(a.model.has(Effect::kBallFrame));  // corners pinned: no frame
+  const Scene b = load_scene_text(std::string(kMinimal) + "pins = [\"border\"]\n" + one + one, "scene.toml");
+  EXPECT_TRUE(b.model.has(Effect::kBallBall));
+  EXPECT_TRUE(b.model.has(Effect::kBallFrame));
+  // --set names an effect as the file does.
+  const Scene c = load_scene_text(std::string(kMinimal) + one, "scene.toml", {"effects.ball_spin=false"});
+  EXPECT_FALSE(c.model.has(Effect::kBallSpin));
+  EXPECT_EQ(c.effect_why[static_cast<int>(Effect::kBallSpin)], "--set");
+  EXPECT_TRUE(c.model.has(Effect::kGravity));
 }
 
 TEST(SceneLoader, SyntaxErrorsAreLocated) {
@@ -58,7 +82,7 @@ TEST(SceneLoader, SyntaxErrorsAreLocated) {
 
 TEST(SceneLoader, UnknownKeysSuggestTheNearestKnownKey) {
   const std::string e = error_of(std::string(kMinimal) + "particle_mas_kg = 0.2\n");
-  EXPECT_EQ(e.rfind("scene.toml:9:1: ", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("scene.toml:7:1: ", 0), 0u) << e;
   EXPECT_NE(e.find("unknown key \"particle_mas_kg\" in [net]; did you mean \"particle_mass_kg\"?"), std::string::npos)
       << e;
   const std::string top = error_of(std::string("[simulaton]\n") + kMinimal);

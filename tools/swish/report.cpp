@@ -44,8 +44,18 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   const std::size_t np = m.n_particles(), pinned = m.n_pinned();
   double total_mass = 0.0;
   for (Eigen::Index p = 0; p < m.mass_kg.size(); ++p) total_mass += m.mass_kg[p];
-  row("net") << (scene.net.shape == NetShape::kBox ? "box" : "flat") << ", " << m.capsules.size()
-             << " frame capsules\n";
+  const NetSpec& n = scene.net;
+  const bool box = n.shape == NetShape::kBox;
+  auto vec = [](const Eigen::Vector3d& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; };
+  row("net") << (box ? "box" : "flat") << ", " << n.points[0] << " x "
+             << (box ? std::to_string(n.points[1]) + " x " : "") << n.points[2] << " knots, origin_m "
+             << vec(n.origin_m) << (box ? " (grid point nx/2, ny/2, nz/2)" : " (its centre)") << ", "
+             << m.capsules.size() << " frame capsules\n";
+  if (m.rest_position_m.cols() > 0) {
+    const Eigen::Vector3d lo = m.rest_position_m.rowwise().minCoeff(), hi = m.rest_position_m.rowwise().maxCoeff();
+    row("") << "bounds x " << num(lo.x()) << " to " << num(hi.x()) << ", y " << num(lo.y()) << " to " << num(hi.y())
+            << ", z " << num(lo.z()) << " to " << num(hi.z()) << " m (at rest)\n";
+  }
   row("particles") << np << " (" << pinned << " pinned, " << np - pinned << " free), " << num(total_mass)
                    << " kg in all, lightest " << num(m.mass_kg.size() ? m.mass_kg.minCoeff() : 0.0) << " kg\n";
   row("springs") << m.n_springs() << " in all\n";
@@ -69,13 +79,23 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
     out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
   out << "\n";
   print_assets(out, scene.assets);
-  std::string on, off;
-  for (int e = 0; e < kEffectCount; ++e) {
-    std::string& list = m.on[e] ? on : off;
-    list += (list.empty() ? "" : " ") + std::string(effect_name(static_cast<Effect>(e)));
-  }
-  row("effects on") << (on.empty() ? "(none)" : on) << "\n";
-  row("effects off") << (off.empty() ? "(none)" : off) << "\n";
+  // Each list grouped by why: named by the scene, by --set, or a default.
+  auto effects = [&](bool state) {
+    std::vector<std::pair<std::string, std::string>> groups;  // why -> names
+    for (int e = 0; e < kEffectCount; ++e) {
+      if (m.on[e] != state) continue;
+      const std::string& why = scene.effect_why[e];
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first == why; });
+      if (g == groups.end()) g = groups.insert(groups.end(), {why, ""});
+      g->second += (g->second.empty() ? "" : " ") + std::string(effect_name(static_cast<Effect>(e)));
+    }
+    std::string text;
+    for (const auto& [why, names] : groups)
+      text += (text.empty() ? "" : "; ") + names + (why.empty() ? "" : " (" + why + ")");
+    return text.empty() ? std::string("(none)") : text;
+  };
+  row("effects on") << effects(true) << "\n";
+  row("effects off") << effects(false) << "\n";
   row("integrator") << integrator_name(m.integrator) << ", dt " << num(m.dt_s) << " s, " << num(scene.duration_s)
                     << " s by default\n";
   row("stable dt") << "from the stiffest mode (at rest, and over the probe run unless --probe 0): omega "
