@@ -188,6 +188,7 @@ void add_net_shape(std::vector<SceneKey>& k) {
   k.push_back(with_note(number("net.total_mass_kg", "kg", std::monostate{}, Range::positive(),
                                "the net's mass, shared equally by its knots (instead of particle_mass_kg)"),
                         "none: particle_mass_kg"));
+  k.back().excludes = "particle_mass_kg";
   k.push_back(flag("net.cells_collide", true, "the cells are a surface: no ball slips through the mesh"));
   k.push_back(number("net.max_stretch", "", m.max_stretch, Range::positive(),
                      "effects.strain_limit: a string may reach (1 + this) times its rest length"));
@@ -248,6 +249,7 @@ void add_balls(std::vector<SceneKey>& k) {
   k.push_back(with_note(number("thrower.flight_s", "s", std::monostate{}, Range::positive(),
                                "aimed: time to the opening (instead of apex_above_rim_m)"),
                         "none: apex_above_rim_m"));
+  k.back().excludes = "apex_above_rim_m";
   k.push_back(number("throws[].time_s", "s", 0.0, Range::non_negative(), "when the ball enters"));
   k.push_back(
       with_note(vec3("throws[].position_m", "m", std::monostate{}, Range::any(), "where it enters"), "required"));

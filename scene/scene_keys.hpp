@@ -37,6 +37,7 @@ struct SceneKey {
   std::vector<std::string> choices;  // kChoice, kStrings
   std::string meaning;               // one line
   NetUse nets = NetUse::kAny;
+  std::string excludes;  // a key of the same section it cannot be given with ("particle_mass_kg")
   // The section's path ("net.structural", "throws[]") and last name.
   std::string section() const;
   std::string name() const;

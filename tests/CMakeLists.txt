@@ -29,6 +29,7 @@ add_executable(swish_engine_tests
   engine/effects/cell_wind_test.cpp
   scene/scene_loader_test.cpp
   scene/scene_keys_test.cpp
+  scene/starter_test.cpp
   scene/toml_guard_test.cpp)
 target_link_libraries(swish_engine_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_engine_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -82,6 +83,9 @@ add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_t
 # docs/scene-reference.md is the key table's current Markdown.
 add_test(NAME cli.scene_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scene_reference_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
+
+# swish new: the starters run and catch their balls.
+add_test(NAME cli.new COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_test.sh $<TARGET_FILE:swish>)
 
 # --gl auto with OSMesa made unavailable: EGL, the same bytes.
 add_test(NAME cli.gl_auto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gl_auto_test.sh $<TARGET_FILE:swish>

@@ -16,6 +16,7 @@ add_executable(swish
   swish/main.cpp
   swish/cmd_check.cpp
   swish/cmd_keys.cpp
+  swish/cmd_new.cpp
   swish/cmd_simulate.cpp
   swish/cmd_render.cpp
   swish/cmd_snapshot.cpp

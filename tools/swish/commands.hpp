@@ -57,6 +57,7 @@ Runner add_snapshot(CLI::App& app);
 Runner add_accuracy(CLI::App& app);
 Runner add_compare(CLI::App& app);
 Runner add_keys(CLI::App& app);
+Runner add_new(CLI::App& app);
 
 // A check for a floating-point option: a finite number from lo to hi (NaN,
 // inf and text refused with one short line that states the limits).

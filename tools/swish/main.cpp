@@ -228,6 +228,7 @@ int main(int argc, char** argv) {
   add(add_accuracy);
   add(add_compare);
   add(add_keys);
+  add(add_new);
   // The manual page, from these definitions (the build writes swish.1 with it).
   if (argc == 2 && std::string(argv[1]) == "--man") {
     std::cout << man_page(app, "swish " SWISH_VERSION);
