@@ -1,5 +1,7 @@
 #include "scene/overrides.hpp"
 
+#include <algorithm>
+
 #include "scene/scene_error.hpp"
 #include "scene/toml_guard.hpp"
 
@@ -18,6 +20,34 @@ std::vector<std::string> split_path(const std::string& key, const std::string& w
     start = dot + 1;
   }
   return parts;
+}
+
+bool is_index(const std::string& part) {
+  return !part.empty() && part.size() < 7 &&
+         std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Entry parts[k + 1] of the array of tables at parts[k] ("throws.0.time_s"):
+// an existing entry, or a new one just past the last.
+toml::table* array_entry(toml::array& a, const std::vector<std::string>& parts, std::size_t k,
+                         const std::string& where) {
+  const std::string& name = parts[k];
+  if (k + 2 >= parts.size() || !is_index(parts[k + 1]))
+    throw SceneError(where + ": \"" + name + "\" is an array of tables ([[" + name +
+                     "]]); set a key of one entry, as " + name + ".0." +
+                     (is_index(parts.back()) ? std::string("KEY") : parts.back()));
+  const std::size_t i = std::stoul(parts[k + 1]);
+  if (i > a.size())
+    throw SceneError(where + ": " + name + " has " + std::to_string(a.size()) + " entr" +
+                     (a.size() == 1 ? "y" : "ies") +
+                     (a.empty()       ? ""
+                      : a.size() == 1 ? " (" + name + ".0)"
+                                      : " (" + name + ".0 to " + name + "." + std::to_string(a.size() - 1) + ")") +
+                     "; " + name + "." + std::to_string(a.size()) + " adds one");
+  if (i == a.size()) a.push_back(toml::table{});
+  toml::node* e = a.get(i);
+  if (!e->is_table()) throw SceneError(where + ": " + name + "." + parts[k + 1] + " is a value, not a table");
+  return e->as_table();
 }
 
 // The value as TOML ("0.002", "[1, 2, 3]", "true", "\"rk4\""), else as a bare
@@ -48,9 +78,18 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
     toml::table* t = &root;
     for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
       toml::node* n = t->get(parts[k]);
+      const bool indexed = k + 2 < parts.size() && is_index(parts[k + 1]);
       if (!n) {
-        t->insert(parts[k], toml::table{});
+        if (indexed)
+          t->insert(parts[k], toml::array{});
+        else
+          t->insert(parts[k], toml::table{});
         n = t->get(parts[k]);
+      }
+      if (n->is_array()) {
+        t = array_entry(*n->as_array(), parts, k, where);
+        ++k;  // past the index
+        continue;
       }
       if (!n->is_table())
         throw SceneError(where + ": \"" + parts[k] + "\" is a value, not a table, so it has no key \"" + parts[k + 1] +

@@ -169,7 +169,9 @@ TEST_F(Comparison, AnUnstableVariantIsMarkedAndTheOthersFinish) {
   }
   EXPECT_EQ(stable, 2) << csv;
   EXPECT_EQ(unstable, 2) << csv;
-  EXPECT_NE(text_of(dir + "/grid.md").find("| damper 150, radius 0.8 | unstable at t = 0.02 s"), std::string::npos)
+  EXPECT_NE(
+      text_of(dir + "/grid.md").find("| structural damper 150 N s/m, balls radius 0.8 m | unstable at t = 0.02 s"),
+      std::string::npos)
       << text_of(dir + "/grid.md");
 
   // Frame 0 is the exploding variants' last good frame: unmarked there, held
@@ -181,8 +183,10 @@ TEST_F(Comparison, AnUnstableVariantIsMarkedAndTheOthersFinish) {
     EXPECT_LT(red_pixels(first, c, 1), 20) << "column " << c;
     EXPECT_GT(red_pixels(last, c, 1), 300) << "column " << c;
     EXPECT_LT(red_pixels(last, c, 0), 20) << "column " << c;
-    const Image held = read_png(
-        dir + "/variants/" + (c == 0 ? "02_damper_150_radius_0.3" : "03_damper_150_radius_0.8") + "/frame_00000.png");
+    const Image held =
+        read_png(dir + "/variants/" +
+                 (c == 0 ? "02_structural_damper_150_balls_radius_0.3" : "03_structural_damper_150_balls_radius_0.8") +
+                 "/frame_00000.png");
     // Outside the mark (the lower fifth), the held tile is still frame 0.
     EXPECT_LT(differing(last, c, 1, held, kTileH * 4 / 5), 0.002);
   }

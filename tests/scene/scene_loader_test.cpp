@@ -167,6 +167,30 @@ TEST(SceneLoader, RangeMessagesStateTheRealLimit) {
 // An error in a value a --set gave names that --set, also when the --set
 // gave a table or an array of tables holding it; a --set of a whole table
 // that the file has is refused.
+TEST(SceneLoader, SetAddressesArrayEntriesByIndex) {
+  const std::string two = std::string(kMinimal) +
+                          "[[throws]]\nposition_m = [0.0, 3.0, 0.0]\n[[throws]]\ntime_s = 1.0\n"
+                          "position_m = [1.0, 3.0, 0.0]\n";
+  const Scene s = load_scene_text(two, "scene.toml", {"throws.1.velocity_m_s=[0,-5,0]", "throws.0.mass_kg=2"});
+  ASSERT_EQ(s.model.throws.size(), 2u);
+  EXPECT_EQ(s.model.throws[1].velocity_m_s, Eigen::Vector3d(0.0, -5.0, 0.0));
+  EXPECT_EQ(s.model.throws[1].position_m, Eigen::Vector3d(1.0, 3.0, 0.0));  // the rest of the entry stays
+  EXPECT_EQ(s.model.throws[0].mass_kg, 2.0);
+  // One past the last adds an entry; a scene without any gets its first.
+  EXPECT_EQ(load_scene_text(two, "scene.toml", {"throws.2.position_m=[0,4,0]"}).model.throws.size(), 3u);
+  EXPECT_EQ(load_scene_text(kMinimal, "scene.toml", {"throws.0.position_m=[0,4,0]"}).model.throws.size(), 1u);
+  // Errors name the --set and say what would work.
+  EXPECT_NE(error_of(two, {"throws.5.time_s=1"})
+                .find("--set throws.5.time_s=1: throws has 2 entries (throws.0 to "
+                      "throws.1); throws.2 adds one"),
+            std::string::npos);
+  EXPECT_NE(error_of(two, {"throws.time_s=1"}).find("set a key of one entry, as throws.0.time_s"), std::string::npos);
+  EXPECT_NE(error_of(two, {"throws.1.velocity=[0,1,0]"}).find("did you mean \"velocity_m_s\"?"), std::string::npos);
+  EXPECT_NE(error_of(two, {"throws.1.time_s=-1"}).find("--set throws.1.time_s=-1: throws.1.time_s: must be"),
+            std::string::npos)
+      << error_of(two, {"throws.1.time_s=-1"});
+}
+
 TEST(SceneLoader, SetErrorsNameTheSet) {
   const std::string e = error_of(kMinimal, {"throws=[{time_s=-1, position_m=[0, 1, 0]}]"});
   EXPECT_EQ(e.rfind("--set throws=[{time_s=-1, position_m=[0, 1, 0]}]: throws.0.time_s", 0), 0u) << e;

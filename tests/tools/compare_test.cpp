@@ -39,18 +39,28 @@ TEST(Variants, EveryCombinationTheFirstVaryChangingSlowest) {
                                                 "simulation.dt_s=0.001"}));
   EXPECT_EQ(v[5].set,
             (std::vector<std::string>{"thrower.count=1", "simulation.integrator=rk4", "simulation.dt_s=0.01"}));
-  EXPECT_EQ(v[0].label, "explicit Euler, dt 0.001");
-  EXPECT_EQ(v[4].label, "RK4, dt 0.004");
+  EXPECT_EQ(v[0].label, "explicit Euler, dt 0.001 s");
+  EXPECT_EQ(v[4].label, "RK4, dt 0.004 s");
   EXPECT_EQ(v[4].name, "04_integrator_rk4_dt_0.004");
 }
 
 TEST(Variants, LabelsSayWhatChangedInWords) {
-  EXPECT_EQ(variants({}, {parse_vary("net.structural.damper_n_s_m=150")})[0].label, "damper 150");
+  // With the unit; a name several sections have, with its section.
+  EXPECT_EQ(variants({}, {parse_vary("net.structural.damper_n_s_m=150")})[0].label, "structural damper 150 N s/m");
+  EXPECT_EQ(variants({}, {parse_vary("balls.mass_kg=2")})[0].label, "balls mass 2 kg");
+  EXPECT_EQ(variants({}, {parse_vary("world.wind_m_s=[0,6,0]")})[0].label, "wind [0,6,0] m/s");
+  EXPECT_EQ(variants({}, {parse_vary("monitor.energy_every_steps=5")})[0].label, "energy every steps 5");
+  // The case: structural stiffness and shear damper, told by section.
+  const auto two =
+      variants({}, {parse_vary("net.structural.stiffness_n_m=2500"), parse_vary("net.shear.damper_n_s_m=5")});
+  EXPECT_EQ(two[0].label, "structural stiffness 2500 N/m, shear damper 5 N s/m");
+  // An entry of [[throws]].
+  EXPECT_EQ(variants({}, {parse_vary("throws.0.velocity_m_s=[0,-6,0]")})[0].label, "throw 0 velocity [0,-6,0] m/s");
   EXPECT_EQ(variants({}, {parse_vary("effects.ball_spin=false")})[0].label, "ball spin off");
   EXPECT_EQ(variants({}, {parse_vary("simulation.integrator=\"implicit_euler\"")})[0].label, "implicit Euler");
   // Two keys with one short name are told apart by their table.
   const auto both = variants({}, {parse_vary("net.shear.damper_n_s_m=5"), parse_vary("net.bending.damper_n_s_m=2")});
-  EXPECT_EQ(both[0].label, "shear damper 5, bending damper 2");
+  EXPECT_EQ(both[0].label, "shear damper 5 N s/m, bending damper 2 N s/m");
   EXPECT_EQ(both[0].name, "00_shear_damper_5_bending_damper_2");
 }
 

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace swish::cli::compare {
 
@@ -11,10 +12,16 @@ namespace swish::cli::compare {
 // "damper"); with parts 2, the part before it too ("structural damper").
 std::string short_name(const std::string& key, int parts = 1);
 
+// 2 when `key` reads with its owner on a tile: another of the `varied` keys
+// has its short name, the scene file has the name in another section too
+// ("structural stiffness", "balls restitution"), or it is an entry's
+// ("throw 0 velocity"); else 1.
+int label_parts(const std::string& key, const std::vector<std::string>& varied);
+
 // A value without the quotes a TOML string carries.
 std::string unquote(const std::string& v);
 
-// How a setting reads on a tile: "RK4", "damper 150", "ball spin off".
+// How a setting reads on a tile: "RK4", "damper 150 N s/m", "ball spin off".
 std::string describe(const std::string& key, const std::string& value, int parts);
 
 // A folder-name-safe copy: letters, digits, '.' and '-' kept, others '_'.

@@ -42,12 +42,7 @@ std::pair<int, int> layout(std::vector<Result>& results) {
                                                       : results[0].run.label;
     return {1, 1};
   }
-  // Two varied keys with one short name ("damper") read by their table too.
-  std::map<std::string, int> short_count;
-  for (const std::string& k : varied) ++short_count[short_name(k)];
-  auto text = [&](const std::string& k, const std::string& v) {
-    return describe(k, v, short_count[short_name(k)] > 1 ? 2 : 1);
-  };
+  auto text = [&](const std::string& k, const std::string& v) { return describe(k, v, label_parts(k, varied)); };
 
   std::vector<std::string> row_values, column_values;
   std::map<std::pair<int, int>, std::size_t> cell;

@@ -50,9 +50,8 @@ Vary parse_vary(const std::string& spec) {
 }
 
 std::vector<Variant> variants(const std::vector<std::string>& base_set, const std::vector<Vary>& varies) {
-  // Two varied keys with one short name ("damper") read by their table too.
-  std::map<std::string, int> short_count;
-  for (const Vary& v : varies) ++short_count[short_name(v.key)];
+  std::vector<std::string> keys;
+  for (const Vary& v : varies) keys.push_back(v.key);
   std::vector<Variant> out(1, Variant{base_set, "", ""});
   for (const Vary& v : varies) {
     std::vector<Variant> next;
@@ -60,7 +59,7 @@ std::vector<Variant> variants(const std::vector<std::string>& base_set, const st
       for (const std::string& value : v.values) {
         Variant x = done;
         x.set.push_back(v.key + "=" + value);
-        const int parts = short_count[short_name(v.key)] > 1 ? 2 : 1;
+        const int parts = label_parts(v.key, keys);
         x.label += (x.label.empty() ? "" : ", ") + describe(v.key, value, parts);
         x.name += "_" + folder_part(short_name(v.key, parts)) + "_" + folder_part(unquote(value));
         next.push_back(x);

@@ -35,17 +35,19 @@ std::string markdown_table(const std::vector<Result>& results) {
   return md;
 }
 
-void write_tables(const std::vector<Result>& results, const std::string& csv, const std::string& md) {
+void write_tables(const std::vector<Result>& results, const std::string& csv, const std::string& md, bool frames_kept) {
   std::string c =
       "setting,row,column,status,frames_written,steps,simulated_s,wall_s,simulation_ms_per_simulated_s,"
-      "final_energy_j,message,folder\n";
+      "final_energy_j,message";
+  c += frames_kept ? ",folder\n" : "\n";
   for (const Result& r : results) {
     std::ostringstream line;
     line.precision(10);
     line << csv_field(r.label) << ',' << r.row << ',' << r.column << ',' << r.run.status << ',' << r.run.frames_written
          << ',' << r.run.steps << ',' << r.run.simulated_s << ',' << r.run.wall_s << ','
-         << r.run.simulation_ms_per_simulated_s() << ',' << r.run.final_energy_j << ',' << csv_field(r.run.message)
-         << ',' << csv_field(r.dir) << '\n';
+         << r.run.simulation_ms_per_simulated_s() << ',' << r.run.final_energy_j << ',' << csv_field(r.run.message);
+    if (frames_kept) line << ',' << csv_field(r.dir);
+    line << '\n';
     c += line.str();
   }
   io::write_text_whole(csv, c);

@@ -96,7 +96,7 @@ int assemble_and_report(std::vector<compare::Result> results, const CompareArgs&
       progress->update(done);
     });
   }
-  compare::write_tables(results, beside(a.out, ".csv"), beside(a.out, ".md"));
+  compare::write_tables(results, beside(a.out, ".csv"), beside(a.out, ".md"), !a.keep.empty());
   std::cout << compare::markdown_table(results);
   std::cout << "video       " << a.out << " (" << rows << " x " << columns << " tiles of " << results[0].run.width
             << " x " << results[0].run.height << ", H.264, " << results[0].run.fps << " fps)\n";
