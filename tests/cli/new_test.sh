@@ -39,7 +39,7 @@ held = net == "goal" or y > -1.0 + 0.3 + 0.1
 print(f"{net}: ball ends at ({x:.3f}, {y:.3f}, {z:.3f}); net x {x0}..{x1}, z {z0}..{z1}")
 sys.exit(0 if inside and held else 1)
 PY
-  "$swish" render "$f" -o "$net.frames" --frames 30:30 --size 96x54 -q >"$net.render.log" 2>&1 ||
+  "$swish" render "$f" -o "$net.frames" --frames 30 --size 96x54 -q >"$net.render.log" 2>&1 ||
     { cat "$net.render.log"; fail "swish render $f"; }
   [ -s "$net.frames/frame_00030.png" ] || fail "no frame from $f"
 done

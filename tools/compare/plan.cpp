@@ -80,6 +80,7 @@ std::vector<std::string> render_command(const RenderSpec& spec, const Variant& v
     a.push_back("--set");
     a.push_back(s);
   }
+  if (!spec.memory_budget.empty()) a.insert(a.end(), {"--memory-budget", spec.memory_budget});
   if (spec.seconds >= 0) {
     std::ostringstream s;
     s << spec.seconds;

@@ -33,6 +33,7 @@ struct RenderSpec {
   double seconds = -1.0;
   int fps = 30, samples = 4;
   std::string size, gl;
+  std::string memory_budget;  // --memory-budget for every render, or ""
 };
 // The `swish render` command of one variant, writing its frames and
 // summary.json (with the variant's label) into `dir`.

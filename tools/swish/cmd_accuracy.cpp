@@ -25,6 +25,7 @@ struct AccuracyArgs : SceneArgs {
   std::string out = "accuracy";
   double seconds = 1.0;
   int repeats = 3, samples = 10;
+  bool force = false;
 };
 
 std::vector<Integrator> parse_integrators(const std::string& text) {
@@ -91,11 +92,13 @@ Runner add_accuracy(CLI::App& app) {
   cmd->add_option("--repeats", a->repeats, "Timed runs after the warm-up; the minimum counts")
       ->check(CLI::Range(1, 100))
       ->default_val(3);
-  cmd->add_option("--samples", a->samples, "Times at which errors are sampled")
+  cmd->add_option("--error-times", a->samples, "Times, evenly over --seconds, at which the errors are measured")
       ->check(CLI::Range(1, 1000))
       ->default_val(10);
   cmd->add_option("-o,--output", a->out, "Folder for runs.csv, table.md, work_precision.png, convergence.png")
       ->default_val("accuracy");
+  cmd->add_flag("--force", a->force,
+                "Write into an -o folder that is not empty (an earlier study's files are replaced)");
   return [a]() {
     a->apply();
     const Scene scene = load_scene_warned(a->scene, a->set);
@@ -117,7 +120,7 @@ Runner add_accuracy(CLI::App& app) {
     finest.model.integrator = Integrator::kRK4;
     finest.model.dt_s = *std::min_element(spec.dts_s.begin(), spec.dts_s.end()) / 4;
     check_run_size(finest, spec.seconds, "--dt " + a->dts + " --seconds " + num(a->seconds));
-    OutputFolder out("-o", a->out, true);
+    OutputFolder out("-o", a->out, a->force);
     out.keep();
     std::cerr << "swish accuracy: " << spec.integrators.size() * spec.dts_s.size() + 2 * spec.knob_iterations.size()
               << " runs of " << spec.seconds << " s, and two RK4 references\n";

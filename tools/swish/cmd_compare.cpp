@@ -36,10 +36,10 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CompareArgs : FrameArgs {
-  std::string scene, out, gif, keep;
+  std::string scene, out, gif, keep, memory_budget;
   std::vector<std::string> vary, set, assemble;
   double seconds = -1.0;
-  int jobs = 0;
+  int jobs = 0, threads = 0;
   bool plan = false, force = false, quiet = false, no_cost = false;
 };
 
@@ -137,7 +137,7 @@ double check_variants(const CompareArgs& a, const std::vector<compare::Vary>& va
 int run_plan(const Plan& plan, const CompareArgs& a, const std::string& root, int frames_each) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int jobs = std::min<int>(a.jobs > 0 ? a.jobs : cores, static_cast<int>(plan.commands.size()));
-  const int share = std::max(1, cores / jobs);
+  const int share = a.threads > 0 ? a.threads : std::max(1, cores / jobs);
   const std::size_t n = plan.commands.size();
   Progress progress("compare", static_cast<double>(frames_each) * static_cast<double>(n), "frames");
   struct Job {
@@ -222,6 +222,7 @@ compare::RenderSpec spec_of(const CompareArgs& a, double seconds) {
   spec.samples = a.samples;
   spec.size = a.size;
   spec.gl = a.gl;
+  spec.memory_budget = a.memory_budget;
   return spec;
 }
 
@@ -237,6 +238,9 @@ int print_plan(const Plan& plan, const CompareArgs& a) {
 }
 
 int run_compare(const CompareArgs& a) {
+  SceneArgs own;  // the memory budget, for the variants' checks here
+  own.memory_budget = a.memory_budget;
+  own.apply();
   // Everything that can be wrong with the input is found before any work.
   if (!a.gif.empty() && fs::path(a.gif).extension() != ".gif")
     throw SceneError("--gif " + a.gif + ": expected a file name ending in .gif");
@@ -314,6 +318,14 @@ Runner add_compare(CLI::App& app) {
   add_seconds_arg(*cmd, a->seconds);
   add_frame_args(*cmd, *a, "640x360", "Each tile's size WIDTHxHEIGHT", WithSamples::kYes);
   cmd->add_option("--jobs", a->jobs, "Variants rendered at once (default: one per core)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", a->threads,
+                  "Threads each variant's render may use (default: the cores shared among --jobs); results do not "
+                  "depend on it")
+      ->check(CLI::Range(0, 256));
+  cmd->add_option("--memory-budget", a->memory_budget,
+                  "Refuse a variant that would need more memory than this, e.g. 8G or 512M (default: a quarter of "
+                  "the machine's memory, or SWISH_MEMORY_BUDGET); each variant's render gets it too")
+      ->type_name("SIZE");
   cmd->add_option("--gif", a->gif, "Also write the comparison as a GIF (palettegen/paletteuse)");
   cmd->add_option("--keep-frames", a->keep, "Keep each variant's frames and summary.json in a folder of this one");
   cmd->add_flag("--plan", a->plan,

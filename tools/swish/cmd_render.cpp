@@ -32,35 +32,19 @@ struct RenderArgs : SceneArgs, FrameArgs {
   bool force = false, quiet = false;
 };
 
-// "A:B" -> frames A to B inclusive; "" -> all.
-std::pair<int, int> parse_frames(const std::string& s, int total) {
-  if (s.empty()) return {0, total - 1};
-  const auto colon = s.find(':');
-  try {
-    std::size_t a = 0, b = 0;
-    const int first = std::stoi(s.substr(0, colon), &a), last = std::stoi(s.substr(colon + 1), &b);
-    if (colon != std::string::npos && a == colon && b == s.size() - colon - 1 && first >= 0 && first <= last) {
-      if (last >= total) throw SceneError("--frames " + s + ": the run has frames 0:" + std::to_string(total - 1));
-      return {first, last};
-    }
-  } catch (const std::invalid_argument&) {
-  } catch (const std::out_of_range&) {
-  }
-  throw SceneError("--frames " + s + ": expected FIRST:LAST, e.g. 0:89");
-}
-
-// "12 whole frames (0 to 11)", "no frame".
-std::string frames_text(int first, int written) {
+// "12 whole frames (0 to 11)", "no frame": the first `written` of `frames`.
+std::string frames_text(const std::vector<int>& frames, int written) {
   if (written == 0) return "no frame";
-  return std::to_string(written) + " whole frame" + (written == 1 ? "" : "s") + " (" + std::to_string(first) + " to " +
-         std::to_string(first + written - 1) + ")";
+  return std::to_string(written) + " whole frame" + (written == 1 ? "" : "s") + " (" + std::to_string(frames[0]) +
+         " to " + std::to_string(frames[static_cast<std::size_t>(written) - 1]) + ")";
 }
 
 // Everything a run needs, found before any work and before anything is
 // written: what can be wrong with the input is reported first.
 struct RenderInputs {
   Scene scene;
-  int width = 0, height = 0, first = 0, last = 0;
+  int width = 0, height = 0;
+  std::vector<int> frames;  // to write, ascending
   std::unique_ptr<render::GlContext> ctx;
   render::RenderAssets assets;
 };
@@ -75,7 +59,13 @@ RenderInputs check_inputs(const RenderArgs& a) {
   const std::string seconds_option = a.seconds >= 0 ? "--seconds " + num(a.seconds) : "";
   check_run_size(scene, seconds, seconds_option);
   const int total = frame_count(seconds, a.fps, a.seconds >= 0 ? seconds_option : "simulation.duration_s");
-  std::tie(in.first, in.last) = parse_frames(a.frames, total);
+  const std::string source = a.seconds >= 0 ? seconds_option : "simulation.duration_s";
+  if (a.frames.empty())
+    for (int k = 0; k < total; ++k) in.frames.push_back(k);
+  else
+    in.frames = parse_frame_list(a.frames, total, source);
+  if (!a.video.empty() && in.frames.back() - in.frames.front() + 1 != static_cast<int>(in.frames.size()))
+    throw SceneError("--video " + a.video + ": a video needs consecutive frames; --frames " + a.frames + " has gaps");
   if (!a.video.empty() && io::find_ffmpeg().empty())
     throw SceneError("--video " + a.video +
                      ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
@@ -95,8 +85,8 @@ frames::RenderSummary summary_of(const RenderArgs& a, const RenderInputs& in) {
   summary.fps = a.fps;
   summary.width = in.width;
   summary.height = in.height;
-  summary.first_frame = in.first;
-  summary.frames_expected = in.last - in.first + 1;
+  summary.first_frame = in.frames.front();
+  summary.frames_expected = static_cast<int>(in.frames.size());
   return summary;
 }
 
@@ -118,7 +108,9 @@ int run_render(const RenderArgs& a) {
   a.apply();
   RenderInputs in = check_inputs(a);
   const Scene& scene = in.scene;
-  const int width = in.width, height = in.height, first = in.first, last = in.last;
+  const int width = in.width, height = in.height;
+  const std::vector<int>& frames = in.frames;
+  const int first = frames.front(), last = frames.back();
   OutputFolder folder("-o", a.out, a.force);
   // After the folder, which they may be in (swish compare puts the summary there).
   if (!a.video.empty()) check_output_file("--video", a.video, {".mp4"});
@@ -127,10 +119,8 @@ int run_render(const RenderArgs& a) {
 
   render::Renderer renderer(*in.ctx, in.assets, {width, height, a.samples, 2048});
   io::FrameWriter writer(a.out, 2, 4);
-  Progress progress("render", last - first + 1, "frames");
+  Progress progress("render", static_cast<int>(frames.size()), "frames");
   const auto start = std::chrono::steady_clock::now();
-  std::vector<int> frames;
-  for (int k = first; k <= last; ++k) frames.push_back(k);
   int rendered = 0;
   frames::RenderSummary summary = summary_of(a, in);
   frames::RunStats stats;
@@ -160,13 +150,13 @@ int run_render(const RenderArgs& a) {
         [&] { return caught_signal() == 0; }, &stats);
   } catch (const InstabilityError& e) {
     conclude("unstable", e.what());
-    std::cerr << "swish render: wrote " << frames_text(first, writer.written()) << " up to the last good state\n";
+    std::cerr << "swish render: wrote " << frames_text(frames, writer.written()) << " up to the last good state\n";
     throw;
   } catch (const StopRequested&) {
   }
   if (caught_signal() != 0) {
     conclude("interrupted", "");
-    std::cerr << "swish render: " << caught_what() << "; wrote " << frames_text(first, writer.written()) << " in "
+    std::cerr << "swish render: " << caught_what() << "; wrote " << frames_text(frames, writer.written()) << " in "
               << a.out << "\n";
     return 128 + caught_signal();
   }
@@ -195,7 +185,9 @@ Runner add_render(CLI::App& app) {
                  "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and "
                  "within the memory budget",
                  WithSamples::kYes);
-  cmd->add_option("--frames", a->frames, "Render only frames FIRST:LAST (inclusive; the simulation still runs from 0)");
+  cmd->add_option(
+      "--frames", a->frames,
+      "Render only these frames, e.g. 5 or 0,15,40:45 (ranges inclusive; the simulation still runs from 0)");
   cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
   cmd->add_option("--label", a->label,
                   "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");

@@ -32,43 +32,6 @@ struct SnapshotArgs : SceneArgs, FrameArgs {
   double channel = render::Tolerance{}.channel, fraction = render::Tolerance{}.fraction;
 };
 
-// "0,15,40:45" -> {0, 15, 40, 41, ..., 45}, sorted, unique, each below
-// `total` (the run's frame count).
-std::vector<int> parse_frame_list(const std::string& s, int total) {
-  std::vector<int> out;
-  std::stringstream in(s);
-  std::string part;
-  auto bad = [&] { return SceneError("--frames " + s + ": expected frame numbers and ranges, e.g. 0,15,40:45"); };
-  auto past = [&](int k) {
-    return SceneError("--frames " + s + ": frame " + std::to_string(k) + " is past the run, which has frames 0:" +
-                      std::to_string(total - 1) + " (simulation.duration_s at --fps)");
-  };
-  while (std::getline(in, part, ',')) {
-    const auto colon = part.find(':');
-    try {
-      std::size_t used = 0;
-      if (colon == std::string::npos) {
-        const int k = std::stoi(part, &used);
-        if (used != part.size() || k < 0) throw bad();
-        if (k >= total) throw past(k);
-        out.push_back(k);
-      } else {
-        std::size_t u2 = 0;
-        const int a = std::stoi(part.substr(0, colon), &used), b = std::stoi(part.substr(colon + 1), &u2);
-        if (used != colon || u2 != part.size() - colon - 1 || a < 0 || b < a) throw bad();
-        if (b >= total) throw past(b);
-        for (int k = a; k <= b; ++k) out.push_back(k);
-      }
-    } catch (const std::logic_error&) {
-      throw bad();
-    }
-  }
-  if (out.empty()) throw bad();
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 // DIR/frame_00015.png, then the accepted alternatives DIR/frame_00015_1.png, _2, ...
 std::vector<std::string> baselines_of(const std::string& dir, int k) {
   std::vector<std::string> out;
@@ -143,8 +106,8 @@ int run_snapshot(const SnapshotArgs& a) {
   a.apply();
   const Scene scene = load_scene_warned(a.scene, a.set);
   const auto [width, height] = parse_size(a.size);
-  const std::vector<int> frames =
-      parse_frame_list(a.frames, frame_count(scene.duration_s, a.fps, "simulation.duration_s"));
+  const std::vector<int> frames = parse_frame_list(
+      a.frames, frame_count(scene.duration_s, a.fps, "simulation.duration_s"), "simulation.duration_s");
   check_run_size(scene, static_cast<double>(frames.back()) / a.fps, "");
   const char* env = std::getenv("SWISH_UPDATE_SNAPSHOTS");
   const bool update = a.update || (env && std::string(env) == "1");

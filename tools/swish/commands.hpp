@@ -30,6 +30,11 @@ struct SceneArgs {
 };
 void add_scene_args(CLI::App& cmd, SceneArgs& args);
 
+// --frames as render and snapshot take it: "0,15,40:45" -> {0, 15, 40, 41,
+// ..., 45}, sorted, unique, each below `total` (the run's frame count, from
+// `source`: "--seconds 3" or "simulation.duration_s"). Throws SceneError.
+std::vector<int> parse_frame_list(const std::string& s, int total, const std::string& source);
+
 // load_scene, printing the scene's warnings (keys that do nothing) to
 // standard error, each once per process.
 Scene load_scene_warned(const std::string& path, const std::vector<std::string>& set);

@@ -160,6 +160,43 @@ std::pair<int, int> parse_size(const std::string& s) {
   throw SceneError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 1280x720");
 }
 
+// "0,15,40:45" -> {0, 15, 40, 41, ..., 45}, sorted, unique, each below
+// `total` (the run's frame count).
+std::vector<int> parse_frame_list(const std::string& s, int total, const std::string& source) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string part;
+  auto bad = [&] { return SceneError("--frames " + s + ": expected frame numbers and ranges, e.g. 0,15,40:45"); };
+  auto past = [&](int k) {
+    return SceneError("--frames " + s + ": frame " + std::to_string(k) + " is past the run, which has frames 0:" +
+                      std::to_string(total - 1) + " (" + source + " at --fps)");
+  };
+  while (std::getline(in, part, ',')) {
+    const auto colon = part.find(':');
+    try {
+      std::size_t used = 0;
+      if (colon == std::string::npos) {
+        const int k = std::stoi(part, &used);
+        if (used != part.size() || k < 0) throw bad();
+        if (k >= total) throw past(k);
+        out.push_back(k);
+      } else {
+        std::size_t u2 = 0;
+        const int a = std::stoi(part.substr(0, colon), &used), b = std::stoi(part.substr(colon + 1), &u2);
+        if (used != colon || u2 != part.size() - colon - 1 || a < 0 || b < a) throw bad();
+        if (b >= total) throw past(b);
+        for (int k = a; k <= b; ++k) out.push_back(k);
+      }
+    } catch (const std::logic_error&) {
+      throw bad();
+    }
+  }
+  if (out.empty()) throw bad();
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 Scene load_scene_warned(const std::string& path, const std::vector<std::string>& set) {
   Scene scene = load_scene(path, set);
   static std::set<std::string> told;
@@ -203,6 +240,20 @@ std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e) {
   return cmd + ": " + msg + " (see " + cmd + " --help)";
 }
 
+// One rule for an option given twice (wrapper scripts add their own): the
+// repeatable ones (--set, --vary, --trace, --assemble) collect every value,
+// any other takes the last. And every --help ends with the exit statuses (a
+// subcommand starts with the app's footer; one that sets its own gets them
+// after it).
+void apply_common_rules(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    for (CLI::Option* o : sub->get_options())
+      if (o->get_items_expected_max() <= 1) o->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    if (const std::string own = sub->get_footer(); own.find(app.get_footer()) == std::string::npos)
+      sub->footer(own + "\n\n" + app.get_footer());
+  }
+}
+
 }  // namespace
 
 }  // namespace swish::cli
@@ -215,7 +266,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "swish " SWISH_VERSION);
   app.footer(
       "Exit status: 0 ok, 1 stopped by the stability monitor, 2 bad input (nothing written), 3 other failure, "
-      "4 snapshots differ, 130 interrupted, 143 terminated.");
+      "4 snapshots differ, 130 interrupted, 143 terminated. An option given twice takes the last value, but for "
+      "the repeatable ones (--set, --vary, --trace), which take every value.");
   std::map<CLI::App*, Runner> runners;
   auto add = [&](Runner (*f)(CLI::App&)) {
     Runner r = f(app);
@@ -229,6 +281,7 @@ int main(int argc, char** argv) {
   add(add_compare);
   add(add_keys);
   add(add_new);
+  apply_common_rules(app);
   // The manual page, from these definitions (the build writes swish.1 with it).
   if (argc == 2 && std::string(argv[1]) == "--man") {
     std::cout << man_page(app, "swish " SWISH_VERSION);

@@ -55,13 +55,19 @@ std::string man_page(const CLI::App& app, const std::string& version) {
   for (const CLI::App* sub : app.get_subcommands({})) {
     o << ".SS " << roff(sub->get_name()) << "\n" << roff(sub->get_description()) << "\n";
     options(o, *sub);
-    if (!sub->get_footer().empty() && sub->get_footer() != app.get_footer())
-      o << ".PP\n" << roff(sub->get_footer()) << "\n";
+    // A subcommand's own footer, before the exit statuses every --help ends with.
+    std::string own = sub->get_footer();
+    if (const std::string all = app.get_footer(); own.size() >= all.size() && own.ends_with(all))
+      own.resize(own.size() - all.size());
+    while (!own.empty() && own.back() == '\n') own.pop_back();
+    if (!own.empty()) o << ".PP\n" << roff(own) << "\n";
   }
   o << ".SH EXIT STATUS\n"
     << roff(app.get_footer()) << "\n"
     << ".SH ENVIRONMENT\n"
     << ".TP\n.B SWISH_DATA_DIR\nThe folder holding swish's assets/ (default: ../share/swish beside the binary).\n"
+    << ".TP\n.B SWISH_OSMESA_LIBRARY\nThe OSMesa library that \\-\\-gl auto and osmesa load (default: "
+       "libOSMesa.so.8).\n"
     << ".TP\n.B SWISH_MEMORY_BUDGET\nThe memory budget when \\-\\-memory\\-budget is not given (e.g. 8G).\n"
     << ".TP\n.B SWISH_UPDATE_SNAPSHOTS\nSet to 1: swish snapshot rewrites its baselines (as \\-\\-update).\n"
     << ".SH FILES\n.TP\n.I share/swish/scenes/\nThe example scenes (basket.toml is the reference).\n"
