@@ -84,6 +84,10 @@ add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_t
 add_test(NAME cli.scene_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scene_reference_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
 
+# Trajectories read by Python's csv module against free flight's closed form.
+add_test(NAME cli.trajectory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/trajectory_test.sh $<TARGET_FILE:swish>
+         ${PROJECT_SOURCE_DIR})
+
 # The command line's rules across subcommands.
 add_test(NAME cli.consistency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consistency_test.sh $<TARGET_FILE:swish>
          ${PROJECT_SOURCE_DIR})

@@ -28,12 +28,11 @@ for net in box goal flat hammock; do
   [ -n "${z1:-}" ] || { cat "$net.check.log"; fail "no bounds row in check's output"; }
   "$swish" simulate "$f" --csv "$net.csv" --trace ball:0 --every 100 -q >"$net.sim.log" 2>&1 ||
     { cat "$net.sim.log"; fail "swish simulate $f"; }
-  last=$(tail -n 1 "$net.csv")
-  python3 - "$net" "$last" "$x0" "$x1" "$z0" "$z1" <<'PY' || fail "$net: the ball does not end in the net"
-import sys
-net, last = sys.argv[1], sys.argv[2].split(",")
+  python3 - "$net" "$net.csv" "$x0" "$x1" "$z0" "$z1" <<'PY' || fail "$net: the ball does not end in the net"
+import csv, sys
+net, last = sys.argv[1], list(csv.DictReader(open(sys.argv[2], newline="")))[-1]
 x0, x1, z0, z1 = map(float, sys.argv[3:7])
-x, y, z = map(float, last[-3:])
+x, y, z = (float(last[f"ball0_{a}_m"]) for a in "xyz")
 inside = x0 < x < x1 and z0 < z < z1
 held = net == "goal" or y > -1.0 + 0.3 + 0.1
 print(f"{net}: ball ends at ({x:.3f}, {y:.3f}, {z:.3f}); net x {x0}..{x1}, z {z0}..{z1}")

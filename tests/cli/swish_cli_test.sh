@@ -56,7 +56,7 @@ contains out "simulated   0.200 s in 200 steps"
 
 # The CSV is written whole, and only on success.
 expect 0 "simulate with a CSV" -- "$swish" simulate "$src/scenes/basket.toml" --seconds 0.1 -q --csv "$tmp/t.csv" --trace ball:0 --trace particle:3
-[ "$(head -1 "$tmp/t.csv")" = "t_s,ball0_x,ball0_y,ball0_z,particle3_x,particle3_y,particle3_z" ] || { echo "FAIL: CSV header"; fail=1; }
+[ "$(head -1 "$tmp/t.csv")" = "t_s,ball0_x_m,ball0_y_m,ball0_z_m,ball0_vx_m_s,ball0_vy_m_s,ball0_vz_m_s,ball0_wx_rad_s,ball0_wy_rad_s,ball0_wz_rad_s,ball0_qw,ball0_qx,ball0_qy,ball0_qz,particle3_x_m,particle3_y_m,particle3_z_m,particle3_vx_m_s,particle3_vy_m_s,particle3_vz_m_s" ] || { echo "FAIL: CSV header"; fail=1; }
 [ "$(wc -l < "$tmp/t.csv")" -eq 12 ] || { echo "FAIL: CSV rows"; fail=1; }
 cp "$tmp/t.csv" "$tmp/good.csv"
 expect 1 "an unstable run exits 1" -- "$swish" simulate "$src/scenes/basket.toml" --set net.structural.damper_n_s_m=150 -q --csv "$tmp/t.csv" --trace ball:0
