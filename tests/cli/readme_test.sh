@@ -11,6 +11,10 @@
 #   - the install block installs from this build into a temporary prefix
 #     (not ~/.local), the package block packs this build into a temporary
 #     folder, and the installed binary must then render an installed scene.
+# A ```text block that holds "$ command" lines is a transcript: its commands
+# run in order in one shell, and each one's output must be the lines after
+# it (spaces and line breaks aside: the README wraps them). Other ```text
+# blocks (a diagram) are not commands.
 #
 #   tests/cli/readme_test.sh SWISH SOURCE_DIR
 set -u
@@ -74,6 +78,35 @@ if [ -x "$tmp/prefix/bin/swish" ]; then
     echo "FAIL: the installed swish does not render"
     fail=1
   fi
+fi
+# The transcripts.
+if ! python3 - "$src/README.md" "$tmp" <<'PY'; then
+import re, subprocess, sys
+readme, tmp = sys.argv[1], sys.argv[2]
+blocks = re.findall(r"^```text\n(.*?)^```", open(readme).read(), re.S | re.M)
+bad = 0
+for n, block in enumerate(blocks):
+    steps = []  # (command, expected output)
+    for line in block.splitlines():
+        if line.startswith("$ "):
+            steps.append([line[2:], []])
+        elif steps:
+            steps[-1][1].append(line)
+    if not steps:
+        continue
+    script = "".join(f"{c} 2>&1; rc=$?; printf '\\n@@step@@\\n'; (exit $rc)\n" for c, _ in steps)
+    out = subprocess.run(["bash", "-c", script], cwd=tmp, capture_output=True, text=True).stdout
+    got = out.split("\n@@step@@\n")
+    for (cmd, want), have in zip(steps, got):
+        norm = lambda t: " ".join(t.split())
+        if norm(have) != norm("\n".join(want)):
+            print(f"FAIL: transcript {n}: $ {cmd}\n  README: {norm(chr(10).join(want))}\n  got:    {norm(have)}")
+            bad = 1
+        else:
+            print(f"ok: transcript {n}: $ {cmd}")
+sys.exit(bad)
+PY
+  fail=1
 fi
 [ "$ran" -gt 0 ] || { echo "FAIL: no README block ran"; fail=1; }
 exit $fail
