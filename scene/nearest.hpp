@@ -11,7 +11,8 @@ namespace swish {
 std::size_t edit_distance(const std::string& a, const std::string& b);
 
 // The nearest of `known` to `word`, or "" when none is within a third of
-// the word's length (at least 2 edits).
+// the word's length (at least 2 edits). A known name's stems before each
+// '_' count as it ("stifness" finds "stiffness_n_m").
 std::string nearest(const std::string& word, const std::vector<std::string>& known);
 
 }  // namespace swish

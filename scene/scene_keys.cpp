@@ -312,15 +312,6 @@ std::vector<SceneKey> build_keys() {
   return k;
 }
 
-// The names a misspelt key is measured against: the key's name and its
-// stems before each '_' ("stiffness_n_m": "stiffness", "stiffness_n").
-std::size_t name_distance(const std::string& word, const std::string& name) {
-  std::size_t best = edit_distance(word, name);
-  for (std::size_t u = name.find('_'); u != std::string::npos; u = name.find('_', u + 1))
-    best = std::min(best, edit_distance(word, name.substr(0, u)));
-  return best;
-}
-
 }  // namespace
 
 bool effect_default(Effect e, std::size_t balls, bool frame, std::string* why) {
@@ -459,6 +450,12 @@ const std::vector<SceneSection>& scene_sections() {
   return sections;
 }
 
+std::string scene_section_list() {
+  std::string names;
+  for (const SceneSection& sec : scene_sections()) names += (names.empty() ? "" : ", ") + sec.path;
+  return names;
+}
+
 std::string canonical_key_path(const std::string& path) {
   std::string out;
   std::size_t start = 0;
@@ -494,14 +491,7 @@ std::string suggest_key(const std::string& section, const std::string& name) {
     if (next.size() > 2 && next.compare(next.size() - 2, 2, "[]") == 0) next.resize(next.size() - 2);
     if (std::find(known.begin(), known.end(), next) == known.end()) known.push_back(next);
   }
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, name.size() / 3) + 1;
-  for (const std::string& k : known)
-    if (const std::size_t d = name_distance(name, k); d < best_d) {
-      best_d = d;
-      best = k;
-    }
-  if (!best.empty()) return best;
+  if (std::string best = nearest(name, known); !best.empty()) return best;
   for (const SceneKey& k : scene_keys())
     if (k.name() == name) return k.path;
   return "";
@@ -532,11 +522,7 @@ std::string describe_keys(const std::string& section) {
       o << "\n  " << std::string(width + 2, ' ') << k.meaning << "\n";
     }
   }
-  if (!any) {
-    std::string names;
-    for (const SceneSection& sec : secs) names += (names.empty() ? "" : ", ") + sec.path;
-    throw std::invalid_argument("no section \"" + section + "\" (sections: " + names + ")");
-  }
+  if (!any) throw std::invalid_argument("no section \"" + section + "\" (sections: " + scene_section_list() + ")");
   return o.str();
 }
 

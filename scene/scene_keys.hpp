@@ -65,6 +65,8 @@ const std::vector<SceneKey>& scene_keys();
 // gets the reason in a few words ("default: 3 balls").
 bool effect_default(Effect e, std::size_t balls, bool frame, std::string* why = nullptr);
 const std::vector<SceneSection>& scene_sections();
+// "simulation, effects, ..., monitor": the sections' paths, for messages.
+std::string scene_section_list();
 
 // The key at `path` ("throws.0.time_s" and "throws[].time_s" alike), or null.
 const SceneKey* find_scene_key(const std::string& path);

@@ -179,17 +179,12 @@ bool TableReader::boolean(const std::string& key) {
 
 std::string TableReader::choice(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kChoice);
-  return read_choice(key, default_of<std::string>(k), k.choices);
-}
-
-std::string TableReader::read_choice(const std::string& key, const std::string& def,
-                                     const std::vector<std::string>& allowed) {
   const toml::node* n = get(key);
-  if (!n) return def;
+  if (!n) return default_of<std::string>(k);
   if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
   const std::string v = n->value<std::string>().value_or("");
-  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
-    throw SceneError(where(n, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(allowed));
+  if (std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
+    throw SceneError(where(n, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(k.choices));
   return v;
 }
 

@@ -93,7 +93,6 @@ class TableReader {
                                    std::size_t max_n, Range range);
   std::vector<std::string> read_strings(const std::string& key, const std::vector<std::string>& def,
                                         const std::vector<std::string>& allowed);
-  std::string read_choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed);
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   double read_number(const toml::node& n, const std::string& key, Range range) const;
   const toml::table& t_;

@@ -18,12 +18,7 @@ namespace {
 
 const std::string kScenes = std::string(SWISH_SOURCE_DIR) + "/scenes/";
 
-std::uint64_t run_hash(const Scene& sc, double seconds) {
-  State s = initial_state(sc.model);
-  Simulation sim(sc.model, s);
-  sim.run_until(s, seconds);
-  return state_hash(s);
-}
+std::uint64_t run_hash(const Scene& sc, double seconds) { return test::hash_after(sc.model, seconds); }
 
 TEST(Simulation, SameSceneSameHash) {
   const Scene a = load_scene(kScenes + "basket.toml");

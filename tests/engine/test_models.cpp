@@ -1,6 +1,15 @@
 #include "tests/engine/test_models.hpp"
 
+#include "engine/simulation.hpp"
+
 namespace swish::test {
+
+std::uint64_t hash_after(const Model& m, double seconds) {
+  State s = initial_state(m);
+  Simulation sim(m, s);
+  sim.run_until(s, seconds);
+  return state_hash(s);
+}
 
 Model particles(const Eigen::Matrix3Xd& x, double mass_kg, const std::vector<Effect>& effects) {
   Model m;

@@ -16,6 +16,9 @@ Model one_spring(double mass_kg, double k, double c, double rest_m, double x0_m)
 // An empty world (no net particles) with balls thrown as given.
 Model balls_only(const std::vector<Throw>& throws, const std::vector<Effect>& effects);
 
+// The state hash after simulating `m` from its initial state for `seconds`.
+std::uint64_t hash_after(const Model& m, double seconds);
+
 // Every integrator, for parameterised tests.
 std::vector<Integrator> all_integrators();
 

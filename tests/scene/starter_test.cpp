@@ -5,20 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/simulation.hpp"
-#include "engine/state.hpp"
 #include "scene/scene_keys.hpp"
 #include "scene/scene_loader.hpp"
+#include "tests/engine/test_models.hpp"
 
 namespace swish {
 namespace {
-
-std::uint64_t hash_after(const Scene& scene, double seconds) {
-  State s = initial_state(scene.model);
-  Simulation sim(scene.model, s);
-  sim.run_until(s, seconds);
-  return state_hash(s);
-}
 
 TEST(Starter, EveryKeyOfTheTableIsInEachStarter) {
   for (const std::string& net : starter_nets()) {
@@ -38,7 +30,7 @@ TEST(Starter, EachLoadsAndItsDefaultsWrittenOutChangeNothing) {
     EXPECT_TRUE(left.warnings.empty()) << net << ": " << left.warnings.front();
     EXPECT_FALSE(left.model.throws.empty()) << net << " throws no ball";
     EXPECT_EQ(left.model.on, written.model.on) << net;
-    EXPECT_EQ(hash_after(left, 0.05), hash_after(written, 0.05)) << net;
+    EXPECT_EQ(test::hash_after(left.model, 0.05), test::hash_after(written.model, 0.05)) << net;
   }
 }
 

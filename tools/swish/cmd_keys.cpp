@@ -16,19 +16,13 @@ struct KeysArgs {
   bool markdown = false;
 };
 
-std::string section_names() {
-  std::string names;
-  for (const SceneSection& s : scene_sections()) names += (names.empty() ? "" : ", ") + s.path;
-  return names;
-}
-
 }  // namespace
 
 Runner add_keys(CLI::App& app) {
   auto a = std::make_shared<KeysArgs>();
   CLI::App* cmd = app.add_subcommand(
       "keys", "Print every scene key with its type, unit, default, range and meaning (docs/scene-reference.md)");
-  cmd->add_option("section", a->section, "Only this section and its sub-sections (" + section_names() + ")");
+  cmd->add_option("section", a->section, "Only this section and its sub-sections (" + scene_section_list() + ")");
   cmd->add_flag("--markdown", a->markdown, "As Markdown, every section (how docs/scene-reference.md is made)");
   return [a]() {
     if (a->markdown) {

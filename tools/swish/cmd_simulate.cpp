@@ -87,6 +87,12 @@ void put(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
+// A comma and the number: one CSV field after the first.
+void field(std::string& out, double v) {
+  out += ',';
+  put(out, v);
+}
+
 // The CSV, one row per sampled time, units in every column's name; to a file
 // written whole (io::WholeFile: it gets its name only when the run ends well,
 // so a failed or interrupted run never leaves a half file or replaces a good
@@ -115,10 +121,7 @@ class CsvTrajectory {
     for (const auto& t : traced_) {
       if (t.kind == Traced::kEnergy) {
         const Energy e = energy(model_, s);
-        for (double v : {e.kinetic_j, e.gravitational_j, e.spring_j, e.total()}) {
-          out_ += ',';
-          put(out_, v);
-        }
+        for (double v : {e.kinetic_j, e.gravitational_j, e.spring_j, e.total()}) field(out_, v);
         continue;
       }
       const bool ball = t.kind == Traced::kBall;
@@ -128,11 +131,11 @@ class CsvTrajectory {
       }
       const auto& x = ball ? s.bx : s.x;
       const auto& v = ball ? s.bv : s.v;
-      for (int k = 0; k < 3; ++k) (out_ += ','), put(out_, x(k, t.index));
-      for (int k = 0; k < 3; ++k) (out_ += ','), put(out_, v(k, t.index));
+      for (int k = 0; k < 3; ++k) field(out_, x(k, t.index));
+      for (int k = 0; k < 3; ++k) field(out_, v(k, t.index));
       if (ball) {
-        for (int k = 0; k < 3; ++k) (out_ += ','), put(out_, s.bw(k, t.index));
-        for (int k = 0; k < 4; ++k) (out_ += ','), put(out_, s.bq(k, t.index));
+        for (int k = 0; k < 3; ++k) field(out_, s.bw(k, t.index));
+        for (int k = 0; k < 4; ++k) field(out_, s.bq(k, t.index));
       }
     }
     out_ += '\n';
