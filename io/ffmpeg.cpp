@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/frame_files.hpp"
 #include "io/process.hpp"
 #include "io/text_io.hpp"
 
@@ -43,37 +42,6 @@ void run_ffmpeg(const FfmpegJob& job, const std::string& needed_by, const std::s
     throw std::runtime_error("ffmpeg failed to encode " + what + " (exit " + std::to_string(f.code) + ")" +
                              (why.empty() ? "" : ": " + why));
   }
-}
-
-void encode_video(const std::string& frames_dir, int first, int count, int fps, const std::string& out,
-                  const std::function<bool()>& stop) {
-  WholeFile file(out);
-  FfmpegJob job;
-  job.args = {"-framerate",
-              std::to_string(fps),
-              "-start_number",
-              std::to_string(first),
-              "-i",
-              frames_dir + "/" + kFrameFilePattern,
-              "-frames:v",
-              std::to_string(count),
-              "-vf",
-              "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-              "-c:v",
-              "libx264",
-              "-pix_fmt",
-              "yuv420p",
-              "-r",
-              std::to_string(fps),
-              "-threads",
-              "2",
-              "-f",
-              "mp4",
-              "/dev/fd/3"};
-  job.output_fd = file.fd();
-  job.stop = stop;
-  run_ffmpeg(job, "--video", out);
-  file.commit();
 }
 
 }  // namespace swish::io

@@ -29,9 +29,4 @@ struct FfmpegJob {
 // error lines, and process.hpp's Stopped when `stop` asked it to end.
 void run_ffmpeg(const FfmpegJob& job, const std::string& needed_by, const std::string& what);
 
-// Encodes `count` frames DIR/frame_%05d.png from `first` into `out` (H.264,
-// yuv420p, even dimensions, at fps), written whole.
-void encode_video(const std::string& frames_dir, int first, int count, int fps, const std::string& out,
-                  const std::function<bool()>& stop = {});
-
 }  // namespace swish::io

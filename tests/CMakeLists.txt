@@ -168,3 +168,7 @@ set_tests_properties(bad_input.signals PROPERTIES RUN_SERIAL TRUE)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SWISH_SANITIZE)
   add_test(NAME state_hashes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine/state_hashes.sh $<TARGET_FILE:swish>)
 endif()
+
+# Videos by extension, alone or beside PNGs, and the default quality's PSNR.
+add_test(NAME cli.video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_test.sh $<TARGET_FILE:swish>
+         ${PROJECT_SOURCE_DIR})

@@ -225,6 +225,15 @@ signals)
   sleep 1.5
   stop_within INT 0.5 130
   absent "$tmp/t.csv"; no_part "$tmp"
+  # A video alone, stopped: ffmpeg ended with it, no file and no part left.
+  "$swish" render "$basket" --seconds 20 --size 320x180 -q --video "$tmp/s.webm" >"$tmp/out" 2>"$tmp/err" &
+  pid=$!
+  sleep 2
+  stop_within INT 0.5 130
+  says "no video written"; absent "$tmp/s.webm"; no_part "$tmp"
+  sleep 0.2
+  # (the bracket keeps grep's own command line from matching)
+  grep -qs "$tmp/[s].webm" /proc/[0-9]*/cmdline && { echo "FAIL: ffmpeg outlived swish"; fail=1; }
   started "$tmp/s3" "$swish" render "$basket" -o "$tmp/s3" --seconds 20 -q
   sleep 1
   kill -KILL "$pid"; wait "$pid" 2>/dev/null
@@ -269,6 +278,27 @@ outputs)
     run 2 "--video '$bad'" -- "$swish" render "$basket" -o "$tmp/v" --seconds 0.1 -q --video "$bad"
     says "--video $bad"; absent "$tmp/v"
   done
+  # Video settings that cannot be: refused before any work, nothing written.
+  for case in "--video $tmp/v.mpg|--video $tmp/v.mpg: swish writes .mp4" "--video $tmp/v|--video $tmp/v: swish writes" \
+    "--video $tmp/v.mp4 --crf 52|--crf 52: H.264 in MP4 takes 0 (best) to 51" \
+    "--video $tmp/v.webm --crf 64|--crf: Value 64 not in range" \
+    "--video $tmp/v.mov --crf 10|--crf 10: ProRes 422 HQ in QuickTime (.mov) takes no --crf" \
+    "--video $tmp/v.gif --preset fast|--preset fast: GIF, a palette for each frame (.gif) takes no --preset" \
+    "--video $tmp/v.mkv --preset quick|--preset quick: not a preset" \
+    "--crf 20|--crf sets the quality of the --video, and no --video was given" \
+    "--preset slow|--preset sets the quality"; do
+    IFS='|' read -r opts msg <<<"$case"
+    # shellcheck disable=SC2086
+    run 2 "render -o with $opts" -- "$swish" render "$basket" -o "$tmp/v" --seconds 0.1 -q $opts
+    says "$msg"; absent "$tmp/v" "$tmp/v.mpg" "$tmp/v.mp4" "$tmp/v.webm" "$tmp/v.mov" "$tmp/v.gif" "$tmp/v.mkv"
+  done
+  run 2 "render with neither -o nor --video" -- "$swish" render "$basket" --seconds 0.1 -q
+  says "nothing to write: give -o DIR"
+  for case in "$tmp/missing/v.webm|its folder" "$tmp/file/v.gif|is not a folder" "$tmp/v.avi|swish writes .mp4, .mkv"; do
+    IFS='|' read -r path msg <<<"$case"
+    run 2 "--video '$path' alone" -- "$swish" render "$basket" --seconds 0.1 -q --video "$path"
+    says "--video $path"; says "$msg"
+  done
   for bad in "$tmp" "$tmp/missing/s.json" "$tmp/file/s.json"; do
     run 2 "--summary '$bad'" -- "$swish" render "$basket" -o "$tmp/v" --seconds 0.1 -q --summary "$bad"
     says "--summary $bad"; absent "$tmp/v"
@@ -280,7 +310,7 @@ outputs)
   run 2 "snapshot --baseline under a file" -- "$swish" snapshot "$basket" --baseline "$tmp/file/b" --update
   says "--baseline"
   run 2 "compare -o with another extension" -- "$swish" compare "$basket" --vary thrower.seed=1,2 -o "$tmp/c.avi"
-  says "-o $tmp/c.avi: the file name must end in .mp4"
+  says "-o $tmp/c.avi: swish writes .mp4, .mkv, .webm, .mov, .gif"
   mkdir -p "$tmp/keep"
   flock "$tmp/keep" sleep 10 &
   holder=$!

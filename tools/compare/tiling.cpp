@@ -10,6 +10,7 @@
 #include "engine/limits.hpp"
 #include "io/ffmpeg.hpp"
 #include "io/frame_files.hpp"
+#include "io/video_format.hpp"
 #include "scene/scene_error.hpp"
 #include "tools/compare/labels.hpp"
 
@@ -139,14 +140,23 @@ class Captions {
   std::string font_;
 };
 
+// The format `out`'s extension names (checked before any work).
+const io::VideoFormat& video_format_of(const std::string& out) {
+  const io::VideoFormat* f = io::video_format_for(out);
+  if (f == nullptr) throw std::logic_error("compare: " + out + " is not a video file name");
+  return *f;
+}
+
 // Runs ffmpeg on `args` (the inputs and the filter graph) into `out`, and
 // the GIF from it when asked; each written under a part name, then renamed.
 void encode(std::vector<std::string> args, const std::string& work, const std::string& out, const std::string& gif,
             int total, int fps, const std::function<void(int, int)>& progress) {
   const std::string ext = fs::path(out).extension().string();
   const std::string tmp = out + ".part" + (ext.empty() ? ".mp4" : ext);
-  args.insert(args.end(), {"-map", "[out]", "-frames:v", std::to_string(total), "-c:v", "libx264", "-pix_fmt",
-                           "yuv420p", "-r", std::to_string(fps), "-threads", "2", tmp});
+  args.insert(args.end(), {"-map", "[out]", "-frames:v", std::to_string(total)});
+  const io::VideoOutput output = io::video_output(video_format_of(out), {fps, -1, ""});
+  args.insert(args.end(), output.args.begin(), output.args.end());
+  args.push_back(tmp);
   try {
     run_ffmpeg(args, work, out, [&](int done) {
       if (progress) progress(done, total);
@@ -219,7 +229,7 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
       graph += (k ? "|" : "") + std::to_string(static_cast<int>(k) % columns * w) + "_" +
                std::to_string(static_cast<int>(k) / columns * h);
   }
-  graph += ",pad=ceil(iw/2)*2:ceil(ih/2)*2,format=yuv420p[out]\n";
+  graph += "," + io::video_output(video_format_of(out), {a.run.fps, -1, ""}).filter + "[out]\n";
   args.insert(args.end(), {"-filter_complex_script", captions.file("graph.txt", graph)});
   encode(std::move(args), work.path, out, gif, total, a.run.fps, progress);
 }

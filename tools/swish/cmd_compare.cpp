@@ -17,6 +17,7 @@
 #include "io/frame_files.hpp"
 #include "io/process.hpp"
 #include "io/text_io.hpp"
+#include "io/video_format.hpp"
 #include "scene/scene_loader.hpp"
 #include "tools/compare/layout.hpp"
 #include "tools/compare/plan.hpp"
@@ -77,7 +78,10 @@ void make_parent(const std::string& option, const std::string& file) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (!fs::is_directory(parent)) throw SceneError(option + " " + file + ": cannot make the folder " + parent.string());
-  check_output_file(option, file, {option == "--gif" ? ".gif" : ".mp4"});
+  if (option == "-o" && io::video_format_for(file) == nullptr)
+    throw SceneError("-o " + file + ": swish writes " + io::video_extensions() +
+                     " (the container and codec follow the extension)");
+  check_output_file(option, file, option == "--gif" ? std::vector<std::string>{".gif"} : std::vector<std::string>{});
 }
 
 // The summary tables beside the video: OUT.mp4 -> OUT.csv, OUT.md.
@@ -314,7 +318,11 @@ Runner add_compare(CLI::App& app) {
   cmd->add_option("--set", a->set, "A scene value every variant shares, e.g. --set thrower.count=1")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
-  cmd->add_option("-o,--output", a->out, "The video (H.264 .mp4); the tables go beside it as .csv and .md")->required();
+  cmd->add_option(
+         "-o,--output", a->out,
+         "The video; its extension picks the format as render's --video does (.mp4, .mkv, .webm, .mov, .gif); the "
+         "tables go beside it as .csv and .md")
+      ->required();
   add_seconds_arg(*cmd, a->seconds);
   add_frame_args(*cmd, *a, "640x360", "Each tile's size WIDTHxHEIGHT", WithSamples::kYes);
   cmd->add_option("--jobs", a->jobs, "Variants rendered at once (default: one per core)")->check(CLI::PositiveNumber);

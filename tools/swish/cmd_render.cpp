@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include "engine/limits.hpp"
@@ -11,6 +12,7 @@
 #include "io/ffmpeg.hpp"
 #include "io/frame_writer.hpp"
 #include "io/process.hpp"
+#include "io/video_encoder.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
 #include "scene/scene_loader.hpp"
@@ -27,9 +29,12 @@ namespace swish::cli {
 namespace {
 
 struct RenderArgs : SceneArgs, FrameArgs {
-  std::string out, frames, video, summary, label;
+  std::string out, frames, video, summary, label, preset;
+  int crf = -1;
   double seconds = -1.0;
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, out_given = false;
+
+  io::VideoSettings video_settings() const { return {fps, crf, preset}; }
 };
 
 // "12 whole frames (0 to 11)", "no frame": the first `written` of `frames`.
@@ -45,9 +50,33 @@ struct RenderInputs {
   Scene scene;
   int width = 0, height = 0;
   std::vector<int> frames;  // to write, ascending
+  const io::VideoFormat* video = nullptr;
   std::unique_ptr<render::GlContext> ctx;
   render::RenderAssets assets;
 };
+
+// What -o, --video, --crf and --preset ask for, and whether it can be done.
+void check_outputs(const RenderArgs& a, RenderInputs& in) {
+  if (!a.out_given && a.video.empty())
+    throw SceneError("nothing to write: give -o DIR for PNG frames, --video FILE for a video, or both");
+  if (a.video.empty()) {
+    if (a.crf >= 0 || !a.preset.empty())
+      throw SceneError(std::string(a.crf >= 0 ? "--crf" : "--preset") +
+                       " sets the quality of the --video, and no --video was given");
+    return;
+  }
+  in.video = io::video_format_for(a.video);
+  if (in.video == nullptr)
+    throw SceneError("--video " + a.video + ": swish writes " + io::video_extensions() +
+                     " (the container and codec follow the extension)");
+  const std::string problem = io::video_settings_problem(*in.video, a.video_settings());
+  if (!problem.empty()) throw SceneError(problem);
+  if (in.frames.back() - in.frames.front() + 1 != static_cast<int>(in.frames.size()))
+    throw SceneError("--video " + a.video + ": a video needs consecutive frames; --frames " + a.frames + " has gaps");
+  if (io::find_ffmpeg().empty())
+    throw SceneError("--video " + a.video +
+                     ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+}
 
 RenderInputs check_inputs(const RenderArgs& a) {
   RenderInputs in;
@@ -64,11 +93,7 @@ RenderInputs check_inputs(const RenderArgs& a) {
     for (int k = 0; k < total; ++k) in.frames.push_back(k);
   else
     in.frames = parse_frame_list(a.frames, total, source);
-  if (!a.video.empty() && in.frames.back() - in.frames.front() + 1 != static_cast<int>(in.frames.size()))
-    throw SceneError("--video " + a.video + ": a video needs consecutive frames; --frames " + a.frames + " has gaps");
-  if (!a.video.empty() && io::find_ffmpeg().empty())
-    throw SceneError("--video " + a.video +
-                     ": needs the ffmpeg program, which is not on PATH (apt-get install ffmpeg)");
+  check_outputs(a, in);
   check_frame_memory(width, height, a.samples, "--size " + a.size);
   in.ctx = render::make_gl_context(render::parse_gl_backend(a.gl));
   const GlLimitsSeen gl = check_gl_options(*in.ctx, width, height, a.samples);
@@ -90,86 +115,112 @@ frames::RenderSummary summary_of(const RenderArgs& a, const RenderInputs& in) {
   return summary;
 }
 
-// After the frames: the video, when asked for.
-int encode_if_asked(const RenderArgs& a, int first, int written) {
-  if (a.video.empty()) return kExitOk;
-  try {
-    io::encode_video(a.out, first, written, a.fps, a.video, [] { return stop_requested() != 0; });
-  } catch (const io::Stopped&) {
-    std::cerr << "swish render: " << caught_what() << " while encoding; no video written (the frames are in " << a.out
-              << ")\n";
-    return 128 + caught_signal();
+// Where a run's frames go: PNG files in -o's folder, the --video's encoder, or both.
+struct Sinks {
+  std::optional<OutputFolder> folder;
+  std::optional<io::FrameWriter> writer;
+  std::unique_ptr<io::VideoEncoder> video;
+  int rendered = 0;
+
+  int written() const { return writer ? writer->written() : 0; }
+  // Frames done: drawn, and encoded when there is a video.
+  int done() { return video ? std::min(rendered, video->encoded()) : rendered; }
+  void take(int k, io::Image img) {
+    if (writer) {
+      if (video) video->submit(img);  // a copy: the PNG writer keeps the image
+      writer->submit(k, std::move(img));
+    } else if (video) {
+      video->submit(std::move(img));
+    }
+    ++rendered;
   }
-  std::cout << "video       " << a.video << " (H.264, " << a.fps << " fps)\n";
-  return kExitOk;
+};
+
+// What the run says it wrote, on standard output.
+void print_written(const RenderArgs& a, const RenderInputs& in, const Sinks& sinks, double wall,
+                   const std::string& gl_line) {
+  const std::vector<int>& frames = in.frames;
+  if (sinks.writer)
+    std::cout << "frames      " << sinks.written() << " (" << frames.front() << " to " << frames.back() << ") of "
+              << in.width << " x " << in.height << " in " << a.out << "\n";
+  if (sinks.video)
+    std::cout << "video       " << a.video << " (" << io::video_summary(*in.video, a.video_settings()) << ", "
+              << sinks.rendered << " frames of " << in.width << " x " << in.height << ")\n";
+  std::cout << "wall        " << wall << " s (" << (wall > 0 ? sinks.rendered / wall : 0.0) << " frames/s, drawing"
+            << (sinks.writer ? ", PNG" : "") << (sinks.video ? ", video" : "") << " included)\n";
+  std::cout << "gl          " << gl_line << "\n";
 }
 
 int run_render(const RenderArgs& a) {
   a.apply();
   RenderInputs in = check_inputs(a);
   const Scene& scene = in.scene;
-  const int width = in.width, height = in.height;
   const std::vector<int>& frames = in.frames;
-  const int first = frames.front(), last = frames.back();
-  OutputFolder folder("-o", a.out, a.force);
+  Sinks sinks;
+  if (a.out_given) sinks.folder.emplace("-o", a.out, a.force);
   // After the folder, which they may be in (swish compare puts the summary there).
-  if (!a.video.empty()) check_output_file("--video", a.video, {".mp4"});
+  if (!a.video.empty()) check_output_file("--video", a.video);
   if (!a.summary.empty()) check_output_file("--summary", a.summary);
-  folder.clear_earlier_run({a.summary});
+  if (sinks.folder) sinks.folder->clear_earlier_run({a.summary});
 
-  render::Renderer renderer(*in.ctx, in.assets, {width, height, a.samples, 2048});
-  io::FrameWriter writer(a.out, 2, 4);
+  render::Renderer renderer(*in.ctx, in.assets, {in.width, in.height, a.samples, 2048});
+  if (sinks.folder) sinks.writer.emplace(a.out, 2, 4);
+  if (in.video)
+    sinks.video = std::make_unique<io::VideoEncoder>(a.video, *in.video, a.video_settings(), in.width, in.height);
   Progress progress("render", static_cast<int>(frames.size()), "frames");
   const auto start = std::chrono::steady_clock::now();
-  int rendered = 0;
   frames::RenderSummary summary = summary_of(a, in);
   frames::RunStats stats;
   // Ends the run: every queued frame on disk, the summary written.
   auto conclude = [&](const std::string& status, const std::string& message) {
     progress.finish();
-    writer.finish();
+    if (sinks.writer) sinks.writer->finish();
     summary.status = status;
     summary.message = message;
-    summary.frames_written = writer.written();
+    summary.frames_written = sinks.written();
     summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.steps = stats.steps;
     summary.simulated_s = stats.t_s;
     summary.simulation_wall_s = stats.simulation_wall_s;
     summary.final_energy_j = stats.energy_j;
-    if (summary.frames_written > 0) folder.keep();
+    if (summary.frames_written > 0) sinks.folder->keep();
     if (!a.summary.empty()) frames::write_render_summary(a.summary, summary);
   };
+  const std::string no_video = sinks.video ? "; no video written" : "";
   try {
     frames::render_frames(
         scene, renderer, a.fps, frames,
         [&](int k, io::Image img) {
-          writer.submit(k, std::move(img));
-          ++rendered;
-          if (!a.quiet) progress.update(rendered);
+          sinks.take(k, std::move(img));
+          if (!a.quiet) progress.update(sinks.done());
         },
         [&] { return caught_signal() == 0; }, &stats);
+    if (sinks.video && caught_signal() == 0)
+      sinks.video->finish([&](int encoded) {
+        if (!a.quiet) progress.update(encoded);
+      });
   } catch (const InstabilityError& e) {
     conclude("unstable", e.what());
-    std::cerr << "swish render: wrote " << frames_text(frames, writer.written()) << " up to the last good state\n";
+    std::cerr << "swish render: wrote " << frames_text(frames, sinks.written()) << " up to the last good state"
+              << no_video << "\n";
     throw;
   } catch (const StopRequested&) {
+  } catch (const std::runtime_error& e) {
+    conclude("failed", e.what());
+    throw;
   }
   if (caught_signal() != 0) {
     conclude("interrupted", "");
-    std::cerr << "swish render: " << caught_what() << "; wrote " << frames_text(frames, writer.written()) << " in "
-              << a.out << "\n";
+    std::cerr << "swish render: " << caught_what() << "; wrote " << frames_text(frames, sinks.written())
+              << (sinks.writer ? " in " + a.out : "") << no_video << "\n";
     return 128 + caught_signal();
   }
   conclude("ok", "");
-  const double wall = summary.wall_s;
-  std::cout << "frames      " << writer.written() << " (" << first << " to " << last << ") of " << width << " x "
-            << height << " in " << a.out << "\n";
-  std::cout << "wall        " << wall << " s (" << (wall > 0 ? rendered / wall : 0.0) << " frames/s)\n";
-  std::cout << "gl          " << render::gl_backend_name(in.ctx->backend()) << ": " << renderer.gl_renderer() << ", "
-            << renderer.gl_version();
-  if (!in.ctx->fallback_reason.empty()) std::cout << " (auto: " << in.ctx->fallback_reason << ")";
-  std::cout << "\n";
-  return encode_if_asked(a, first, writer.written());
+  std::string gl_line = std::string(render::gl_backend_name(in.ctx->backend())) + ": " + renderer.gl_renderer() + ", " +
+                        renderer.gl_version();
+  if (!in.ctx->fallback_reason.empty()) gl_line += " (auto: " + in.ctx->fallback_reason + ")";
+  print_written(a, in, sinks, summary.wall_s, gl_line);
+  return kExitOk;
 }
 
 }  // namespace
@@ -179,7 +230,9 @@ Runner add_render(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("render", "Render PNG frames of a scene headless (OpenGL under OSMesa), optionally a video");
   add_scene_args(*cmd, *a);
-  cmd->add_option("-o,--output", a->out, "Folder for frame_00000.png, ...")->required();
+  CLI::Option* out =
+      cmd->add_option("-o,--output", a->out,
+                      "Folder for the PNG frames frame_00000.png, ... (without it, --video alone: no PNG is written)");
   add_seconds_arg(*cmd, a->seconds);
   add_frame_args(*cmd, *a, "1280x720",
                  "Frame size WIDTHxHEIGHT, at most the GL's largest renderbuffer and viewport (llvmpipe: 16384) and "
@@ -188,7 +241,17 @@ Runner add_render(CLI::App& app) {
   cmd->add_option(
       "--frames", a->frames,
       "Render only these frames, e.g. 5 or 0,15,40:45 (ranges inclusive; the simulation still runs from 0)");
-  cmd->add_option("--video", a->video, "Also encode the frames to this video file (H.264 .mp4) with ffmpeg");
+  cmd->add_option("--video", a->video,
+                  "Encode the frames into this video with ffmpeg while they are drawn; the extension picks the "
+                  "format: .mp4 (H.264), .mkv (H.264), .webm (VP9), .mov (ProRes 422 HQ), .gif (a palette for "
+                  "each frame, at most 50 fps)");
+  cmd->add_option("--crf", a->crf,
+                  "The video's quality, lower is better: H.264 0 to 51 (default 18), VP9 0 to 63 (default 24); "
+                  "the defaults keep 1-pixel strings visible at 640x360")
+      ->check(CLI::Range(0, 63));
+  cmd->add_option("--preset", a->preset,
+                  std::string("The encoder's speed against file size: ultrafast ... veryslow (default ") +
+                      io::kDefaultPreset + "; x264's names, mapped onto VP9's speeds)");
   cmd->add_option("--label", a->label,
                   "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
   cmd->add_option("--summary", a->summary,
@@ -198,7 +261,10 @@ Runner add_render(CLI::App& app) {
                 "Replace the earlier run in a folder that is not empty (its frames are removed once every input is "
                 "checked, so the folder holds this run alone)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
-  return [a] { return run_render(*a); };
+  return [a, out] {
+    a->out_given = out->count() > 0;
+    return run_render(*a);
+  };
 }
 
 }  // namespace swish::cli
