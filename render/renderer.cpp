@@ -350,6 +350,7 @@ Renderer::Renderer(const GlContext& ctx, const RenderAssets& assets, RenderOptio
     : impl_(std::make_unique<Impl>(ctx, assets, options)) {}
 Renderer::~Renderer() = default;
 Image Renderer::draw(const DrawList& list, FrameTimings* timings) { return impl_->draw(list, timings); }
+double Renderer::aspect() const { return static_cast<double>(impl_->opt.width) / impl_->opt.height; }
 std::string Renderer::gl_renderer() const { return reinterpret_cast<const char*>(impl_->gl.GetString(GL_RENDERER)); }
 std::string Renderer::gl_version() const { return reinterpret_cast<const char*>(impl_->gl.GetString(GL_VERSION)); }
 

@@ -46,6 +46,9 @@ class Renderer {
   // Draws one frame and reads it back.
   Image draw(const DrawList& list, FrameTimings* timings = nullptr);
 
+  // The frame's width / height.
+  double aspect() const;
+
   // GL_RENDERER and GL_VERSION of the context.
   std::string gl_renderer() const;
   std::string gl_version() const;

@@ -10,6 +10,7 @@
 #include "engine/model.hpp"
 #include "engine/net_builder.hpp"
 #include "engine/thrower.hpp"
+#include "scene/camera_fit.hpp"
 #include "scene/nearest.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -265,9 +266,13 @@ void add_balls(std::vector<SceneKey>& k) {
 void add_view(std::vector<SceneKey>& k) {
   const ViewSpec v;
   const Model m;
-  k.push_back(vec3("camera.eye_m", "m", v.eye_m, Range::any(), "the camera's position"));
-  k.push_back(
-      with_note(vec3("camera.target_m", "m", std::monostate{}, Range::any(), "the point it looks at"), "net.origin_m"));
+  k.push_back(with_note(vec3("camera.eye_m", "m", std::monostate{}, Range::any(), "the camera's position"),
+                        "fitted: the net, the frame and the throws' flights in view from camera.view"));
+  k.push_back(with_note(vec3("camera.target_m", "m", std::monostate{}, Range::any(), "the point it looks at"),
+                        "fitted with the eye; net.origin_m when eye_m is given"));
+  k.push_back(choice("camera.view", v.camera_view, camera_view_names(),
+                     "the direction a fitted eye looks from: three_quarter (from +x +z, 30 degrees above), front "
+                     "(from +z), side (from +x), top; nothing when eye_m is given"));
   k.push_back(number("camera.fov_deg", "degrees", v.fov_deg, Range{1.0, 170.0}, "vertical field of view"));
   const char* const kAssets[][3] = {{"ball_mesh", "ball.obj", "the balls' mesh (any format assimp reads)"},
                                     {"ball_texture", "ball.png", "the balls' texture (PNG)"},

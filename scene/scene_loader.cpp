@@ -11,6 +11,7 @@
 #include "engine/effects/magnus.hpp"
 #include "engine/limits.hpp"
 #include "engine/thrower.hpp"
+#include "scene/camera_fit.hpp"
 #include "scene/data_dir.hpp"
 #include "scene/overrides.hpp"
 #include "scene/scene_keys.hpp"
@@ -333,10 +334,19 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
   ViewSpec& v = scene.view;
   v.target_m = scene.net.origin_m;
   if (auto t = root.table("camera")) {
-    v.eye_m = t->vec3("eye_m");
+    v.fit_eye = !t->has("eye_m");
+    v.fit_target = v.fit_eye && !t->has("target_m");
+    v.eye_m = t->vec3("eye_m", v.eye_m);
     v.target_m = t->vec3("target_m", v.target_m);
     v.fov_deg = t->number("fov_deg");
+    v.camera_view = t->choice("view");
+    if (!v.fit_eye && t->has("view"))
+      scene.warnings.push_back(t->location("view") + "camera.view does nothing when camera.eye_m is given");
     t->finish();
+  }
+  if (v.fit_eye) {
+    v.framing = framing_points(scene.model, scene.duration_s);
+    v = framed_view(v, 16.0 / 9.0);
   }
   // A path the scene gives is relative to the scene file; by default
   // swish's own assets/ folder is used, wherever the scene lives.

@@ -23,6 +23,13 @@ struct ViewSpec {
   double string_radius_m = 0.012, knot_radius_m = 0.02;
   Eigen::Vector3d string_color{0.93, 0.93, 0.88}, knot_color{0.85, 0.25, 0.15}, frame_color{0.72, 0.74, 0.78};
   double ground_tile_m = 2.0;  // one repeat of the ground texture per this many metres
+  // The default camera (scene/camera_fit.hpp): where camera.eye_m is not
+  // given, the eye (and unless given the target) is fitted to `framing`
+  // from `camera_view`'s direction; eye_m and target_m then hold the fit
+  // for a 16:9 frame, and framed_view() refits them to the frame drawn.
+  std::string camera_view = "three_quarter";
+  bool fit_eye = true, fit_target = true;
+  Eigen::Matrix3Xd framing;  // the net at rest, the frame, the throws' flights
 };
 
 // An asset file the scene names: its path (resolved against the scene

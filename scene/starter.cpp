@@ -29,9 +29,7 @@ const std::vector<Starter>& starters() {
         {"net.pins", "[\"top_rim\", \"vertical_edges\"]"},
         {"frame.leg_extension_m", "1.0"},
         {"thrower.count", "1"},
-        {"thrower.seed", "1"},
-        {"camera.eye_m", "[4.5, 3.2, 4.5]"},
-        {"camera.target_m", "[0.0, 0.5, 0.0]"}}},
+        {"thrower.seed", "1"}}},
       {"goal",
        "a football goal: a box net open at the front, and a shot into it",
        {{"simulation.duration_s", "2.0"},
@@ -48,7 +46,7 @@ const std::vector<Starter>& starters() {
         {"balls.mass_kg", "0.43"},
         {"throws[].position_m", "[-9.0, -0.89, 0.3]"},
         {"throws[].velocity_m_s", "[16.0, 5.5, 0.5]"},
-        {"camera.eye_m", "[-6.5, 2.0, 5.0]"},
+        {"camera.eye_m", "[-6.5, 2.0, 5.0]"},  // into the open front (-x), which no named view faces
         {"camera.target_m", "[0.0, 0.5, 0.0]"}}},
       {"flat",
        "a trampoline: a flat net pinned along its border, and a ball dropped on it",
@@ -62,8 +60,7 @@ const std::vector<Starter>& starters() {
         {"net.structural.damper_n_s_m", "5.0"},
         {"net.shear.damper_n_s_m", "5.0"},
         {"net.bending.damper_n_s_m", "5.0"},
-        {"throws[].position_m", "[0.0, 1.5, 0.0]"},
-        {"camera.eye_m", "[2.6, 2.0, 2.6]"}}},
+        {"throws[].position_m", "[0.0, 1.5, 0.0]"}}},
       {"hammock",
        "a hammock: a flat net hung from two bars, and a ball dropped in it",
        {{"simulation.duration_s", "3.0"},
@@ -76,8 +73,7 @@ const std::vector<Starter>& starters() {
         {"net.structural.damper_n_s_m", "5.0"},
         {"net.shear.damper_n_s_m", "5.0"},
         {"net.bending.damper_n_s_m", "5.0"},
-        {"throws[].position_m", "[0.0, 2.5, 0.0]"},
-        {"camera.eye_m", "[2.4, 2.4, 2.4]"}}},
+        {"throws[].position_m", "[0.0, 2.5, 0.0]"}}},
   };
   return s;
 }

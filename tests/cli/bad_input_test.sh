@@ -387,7 +387,7 @@ loader)
     run 2 "non-ASCII outside a string: $(printf "$text")" -- "$swish" check "$tmp/u.toml"
     says "u.toml:1:"
   done
-  { printf '# Ein Korb f\xc3\xbcr B\xc3\xa4lle \xe2\x80\x94 a comment\n'; cat "$basket"; printf '[camera]\nfov_deg = 40 # \xc2\xb0\n'; } >"$tmp/ok.toml"
+  { printf '# Ein Korb f\xc3\xbcr B\xc3\xa4lle \xe2\x80\x94 a comment\n'; cat "$basket"; printf '[render]\nknot_radius_m = 0.02 # \xc2\xb0\n'; } >"$tmp/ok.toml"
   run 0 "non-ASCII in comments is fine" -- "$swish" check "$tmp/ok.toml" --probe 0
   run 2 "non-ASCII in a string is read as text" -- "$swish" check "$basket" --probe 0 --set 'simulation.integrator="rk\u00e9"'
   says "is not one of"

@@ -6,6 +6,7 @@
 #include "engine/monitor.hpp"
 #include "engine/simulation.hpp"
 #include "render/view.hpp"
+#include "scene/camera_fit.hpp"
 
 namespace swish::frames {
 
@@ -20,6 +21,7 @@ void render_frames(const Scene& scene, render::Renderer& renderer, int fps, cons
   auto record = [&] {
     if (stats) *stats = {s.steps, s.t_s, energy(m, s).total(), sim_wall_s};
   };
+  const ViewSpec view = framed_view(scene.view, renderer.aspect());
   for (int k : frames) {
     if (keep_going && !keep_going()) break;
     const auto t0 = std::chrono::steady_clock::now();
@@ -31,7 +33,7 @@ void render_frames(const Scene& scene, render::Renderer& renderer, int fps, cons
       throw;
     }
     sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    frame(k, renderer.draw(render::make_draw_list(m, s, scene.view)));
+    frame(k, renderer.draw(render::make_draw_list(m, s, view)));
   }
   record();
 }

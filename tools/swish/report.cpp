@@ -35,6 +35,18 @@ void print_assets(std::ostream& out, const SceneAssets& a) {
   out << "\n";
 }
 
+// The camera a frame is drawn from, and where it came from.
+void print_camera(std::ostream& out, const ViewSpec& v) {
+  auto vec = [](const Eigen::Vector3d& x) { return "(" + num(x.x()) + ", " + num(x.y()) + ", " + num(x.z()) + ")"; };
+  out << std::left << std::setw(12) << "camera"
+      << "eye " << vec(v.eye_m) << " m, target " << vec(v.target_m) << " m, fov " << num(v.fov_deg) << " degrees: "
+      << (v.fit_eye
+              ? "fitted from " + v.camera_view + " to the net, the frame and the throws' flights" +
+                    (v.fit_target ? "" : " about the scene's target") + " (for 16:9; refitted to the frame's aspect)"
+              : std::string("the scene's eye_m"))
+      << "\n";
+}
+
 }  // namespace
 
 void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate& est) {
@@ -56,6 +68,7 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
     row("") << "bounds x " << num(lo.x()) << " to " << num(hi.x()) << ", y " << num(lo.y()) << " to " << num(hi.y())
             << ", z " << num(lo.z()) << " to " << num(hi.z()) << " m (at rest)\n";
   }
+  print_camera(out, scene.view);
   row("particles") << np << " (" << pinned << " pinned, " << np - pinned << " free), " << num(total_mass)
                    << " kg in all, lightest " << num(m.mass_kg.size() ? m.mass_kg.minCoeff() : 0.0) << " kg\n";
   row("springs") << m.n_springs() << " in all\n";
