@@ -151,6 +151,20 @@ class BoxIds {
   std::int64_t count_ = 0;
 };
 
+// Legs for a flat net's frame: one straight down to `floor_y` from each
+// distinct end of the bars, after them (the bars keep their indices); an end
+// at or below the floor gets none.
+void add_legs(std::vector<Capsule>& capsules, double floor_y) {
+  std::vector<Eigen::Vector3d> ends;
+  const std::size_t bars = capsules.size();
+  for (std::size_t k = 0; k < bars; ++k)
+    for (const Eigen::Vector3d& e : {capsules[k].a, capsules[k].b}) {
+      if (e.y() <= floor_y || std::find(ends.begin(), ends.end(), e) != ends.end()) continue;
+      ends.push_back(e);
+      capsules.push_back({Eigen::Vector3d(e.x(), floor_y, e.z()), e, capsules[k].radius_m});
+    }
+}
+
 // The frame of a box: a capsule along each of its 12 edges whose points all
 // exist and are pinned; vertical edges reach down by the leg extension.
 void add_box_frame(const NetSpec& spec, const BoxIds& at, NetGeometry& g) {
@@ -284,6 +298,7 @@ NetGeometry build_flat(const NetSpec& spec) {
     edge(nx - 1, 0, 0, 1, nz);
     edge(0, 0, 1, 0, nx);
     edge(0, nz - 1, 1, 0, nx);
+    if (spec.frame_legs) add_legs(g.capsules, spec.legs_to_y_m);
   }
   return g;
 }

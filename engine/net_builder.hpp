@@ -40,6 +40,8 @@ struct NetSpec {
   std::array<SpringParams, kSpringKinds> springs;
   double frame_radius_m = 0.05;        // 0: no frame capsules
   double frame_leg_extension_m = 0.5;  // box: vertical frame edges extended downwards
+  bool frame_legs = true;              // flat: a leg from each end of the frame's bars down to legs_to_y_m
+  double legs_to_y_m = -1.0;           // where flat nets' legs end: the ground (the loader sets it)
 };
 
 struct NetGeometry {

@@ -223,6 +223,10 @@ void add_springs(std::vector<SceneKey>& k) {
   k.push_back(for_nets(number("frame.leg_extension_m", "m", n.frame_leg_extension_m, Range::non_negative(),
                               "the box's vertical frame edges reach this far below the net"),
                        NetUse::kBox));
+  k.push_back(for_nets(flag("frame.legs", n.frame_legs,
+                            "a leg from each end of the frame's bars down to the ground (false: the bars "
+                            "float, as if hung from above)"),
+                       NetUse::kFlat));
 }
 
 void add_balls(std::vector<SceneKey>& k) {

@@ -239,8 +239,10 @@ void read_net(TableReader& root, Scene& scene) {
   if (auto f = root.table("frame")) {
     n.frame_radius_m = f->number("radius_m");
     n.frame_leg_extension_m = f->number("leg_extension_m");
+    n.frame_legs = f->boolean("legs");
     f->finish();
   }
+  n.legs_to_y_m = scene.model.ground_y_m;
 
   NetGeometry g = build_checked(*t, n, ties);
   Model& m = scene.model;

@@ -65,7 +65,7 @@ const std::vector<Starter>& starters() {
        "a hammock: a flat net hung from two bars, and a ball dropped in it",
        {{"simulation.duration_s", "3.0"},
         {"net.shape", "\"flat\""},
-        {"net.origin_m", "[0.0, 1.0, 0.0]"},
+        {"net.origin_m", "[0.0, 0.0, 0.0]"},
         {"net.size_m", "[2.0, 1.0]"},
         {"net.points", "[21, 11]"},
         {"net.pins", "[\"edge_x-\", \"edge_x+\"]"},
@@ -73,7 +73,7 @@ const std::vector<Starter>& starters() {
         {"net.structural.damper_n_s_m", "5.0"},
         {"net.shear.damper_n_s_m", "5.0"},
         {"net.bending.damper_n_s_m", "5.0"},
-        {"throws[].position_m", "[0.0, 2.5, 0.0]"}}},
+        {"throws[].position_m", "[0.0, 1.5, 0.0]"}}},
   };
   return s;
 }

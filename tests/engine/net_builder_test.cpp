@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 namespace swish {
@@ -98,7 +99,42 @@ TEST(NetBuilder, HammockPinsTwoEdgesAndGetsTwoBars) {
   s.pins = {"edge_x-", "edge_x+"};
   const NetGeometry g = build_net(s);
   EXPECT_EQ(pinned(g), 22u);
-  EXPECT_EQ(g.capsules.size(), 2u);
+  ASSERT_EQ(g.capsules.size(), 6u);  // two bars, a leg from each of their four ends
+  s.frame_legs = false;
+  EXPECT_EQ(build_net(s).capsules.size(), 2u);
+}
+
+// A flat net's legs: straight down from each distinct end of the bars to the
+// floor, the bars first and unchanged; none from an end at or below it.
+TEST(NetBuilder, FlatFramesStandOnLegsToTheFloor) {
+  NetSpec s;
+  s.shape = NetShape::kFlat;
+  s.origin_m = {1.0, 0.5, -2.0};
+  s.size_m = {3, 0, 2};
+  s.points = {7, 1, 5};
+  s.pins = {"border"};
+  s.frame_radius_m = 0.04;
+  s.legs_to_y_m = -0.75;
+  const NetGeometry g = build_net(s);
+  ASSERT_EQ(g.capsules.size(), 8u);  // four bars, four corners
+  for (std::size_t k = 4; k < 8; ++k) {
+    const Capsule& leg = g.capsules[k];
+    EXPECT_EQ(leg.a.y(), -0.75);
+    EXPECT_EQ(leg.b.y(), 0.5);
+    EXPECT_EQ(leg.a.x(), leg.b.x());
+    EXPECT_EQ(leg.a.z(), leg.b.z());
+    EXPECT_EQ(std::abs(leg.b.x() - 1.0), 1.5);
+    EXPECT_EQ(std::abs(leg.b.z() + 2.0), 1.0);
+    EXPECT_EQ(leg.radius_m, 0.04);
+    for (std::size_t j = 4; j < k; ++j) EXPECT_NE(g.capsules[j].b, leg.b);
+  }
+  s.frame_legs = false;
+  const NetGeometry bars = build_net(s);
+  ASSERT_EQ(bars.capsules.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(bars.capsules[k].a, g.capsules[k].a);
+  s.frame_legs = true;
+  s.legs_to_y_m = 0.5;  // the floor at the frame's height: nothing to stand on
+  EXPECT_EQ(build_net(s).capsules.size(), 4u);
 }
 
 TEST(NetBuilder, RejectsEmptyNets) {

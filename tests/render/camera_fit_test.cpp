@@ -85,9 +85,9 @@ Eigen::Vector2d net_size(const Scene& s, double aspect) {
 }
 
 // From the default view the net's width covers a third to nine tenths of the
-// frame's; from every named view its larger side covers a third of that
-// side of the frame (a hammock seen from its end is narrow), and every
-// point fitted to is inside.
+// frame's; from every named view its larger side covers a fifth of that
+// side of the frame (a hammock seen from its end is narrow, under the
+// frame's legs and the ball's drop), and every point fitted to is inside.
 TEST(CameraFit, ShippedScenesAndStartersFillASensiblePartOfTheFrame) {
   std::vector<std::pair<std::string, Scene>> scenes;
   for (const char* name : {"cloth", "goal_net", "hammock", "peer_net", "swing"})
@@ -106,7 +106,7 @@ TEST(CameraFit, ShippedScenesAndStartersFillASensiblePartOfTheFrame) {
           EXPECT_GE(size.x(), 1.0 / 3.0) << what;
           EXPECT_LE(size.x(), 0.9) << what;
         }
-        EXPECT_GE(size.maxCoeff(), 1.0 / 3.0) << what;
+        EXPECT_GE(size.maxCoeff(), 0.2) << what;
         EXPECT_LE(extent(framed_view(s.view, aspect), aspect, s.view.framing).maxCoeff(), 0.9 + 1e-6) << what;
       }
     }
