@@ -23,14 +23,14 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
     if (side.squaredNorm() < 1e-12f) continue;
     side.normalize();
     const Vec3 toward = side.cross(axis.normalized());
-    const Vec3 w = s.radius * side, zero = Vec3::Zero();
+    const Vec3 w = s.radius * side, zero = Vec3::Zero(), t = s.radius * toward;
     // Two triangles: a-w, a+w, b+w / a-w, b+w, b-w.
-    vertex(s.a - w, side, zero, toward, -1, 0, s.color);
-    vertex(s.a + w, side, zero, toward, 1, 0, s.color);
-    vertex(s.b + w, side, zero, toward, 1, 0, s.color);
-    vertex(s.a - w, side, zero, toward, -1, 0, s.color);
-    vertex(s.b + w, side, zero, toward, 1, 0, s.color);
-    vertex(s.b - w, side, zero, toward, -1, 0, s.color);
+    vertex(s.a - w, w, zero, t, -1, 0, s.color);
+    vertex(s.a + w, w, zero, t, 1, 0, s.color);
+    vertex(s.b + w, w, zero, t, 1, 0, s.color);
+    vertex(s.a - w, w, zero, t, -1, 0, s.color);
+    vertex(s.b + w, w, zero, t, 1, 0, s.color);
+    vertex(s.b - w, w, zero, t, -1, 0, s.color);
   }
   for (const Knot& k : list.knots) {
     const Vec3 to = view_dir(k.center);
@@ -38,13 +38,13 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
     if (right.squaredNorm() < 1e-12f) right = Vec3::UnitX();
     right.normalize();
     const Vec3 up = to.cross(right);
-    const Vec3 r = k.radius * right, u = k.radius * up;
-    vertex(k.center - r - u, right, up, to, -1, -1, k.color);
-    vertex(k.center + r - u, right, up, to, 1, -1, k.color);
-    vertex(k.center + r + u, right, up, to, 1, 1, k.color);
-    vertex(k.center - r - u, right, up, to, -1, -1, k.color);
-    vertex(k.center + r + u, right, up, to, 1, 1, k.color);
-    vertex(k.center - r + u, right, up, to, -1, 1, k.color);
+    const Vec3 r = k.radius * right, u = k.radius * up, t = k.radius * to;
+    vertex(k.center - r - u, r, u, t, -1, -1, k.color);
+    vertex(k.center + r - u, r, u, t, 1, -1, k.color);
+    vertex(k.center + r + u, r, u, t, 1, 1, k.color);
+    vertex(k.center - r - u, r, u, t, -1, -1, k.color);
+    vertex(k.center + r + u, r, u, t, 1, 1, k.color);
+    vertex(k.center - r + u, r, u, t, -1, 1, k.color);
   }
 }
 

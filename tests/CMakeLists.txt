@@ -129,8 +129,10 @@ foreach(kind structural shear bending)
            --set render.draw_${kind}=true --set camera.eye_m=[5.5,3.5,5.5])
 endforeach()
 # The comparison can fail: a camera moved by 20 cm must be reported (exit 4).
+# It never updates (SWISH_UPDATE_SNAPSHOTS=1 would write the moved camera's
+# frame over the basket's baseline).
 add_test(NAME snapshot.reports_a_moved_camera COMMAND bash -c
-         "$<TARGET_FILE:swish> snapshot ${BASKET} --baseline ${SNAP}/basket --frames 4 --report ${REPORTS}/moved --set camera.eye_m=[8.2,6,8]; test $? -eq 4 && test -f ${REPORTS}/moved/frame_00004.png")
+         "env -u SWISH_UPDATE_SNAPSHOTS $<TARGET_FILE:swish> snapshot ${BASKET} --baseline ${SNAP}/basket --frames 4 --report ${REPORTS}/moved --set camera.eye_m=[8.2,6,8]; test $? -eq 4 && test -f ${REPORTS}/moved/frame_00004.png")
 # Snapshot tests run the real binary one after another (they share the report folder).
 set_tests_properties(snapshot.basket snapshot.structural_alone snapshot.shear_alone snapshot.bending_alone
                      snapshot.reports_a_moved_camera PROPERTIES RUN_SERIAL FALSE)

@@ -32,8 +32,10 @@ TEST(Impostors, AStringsQuadSpansItsLengthAndDiameterSquareToTheEye) {
     EXPECT_NEAR(std::abs(p.y()), 0.05f, 1e-6f);
     EXPECT_NEAR(p.z(), 0.0f, 1e-6f);
     EXPECT_TRUE(std::abs(p.x()) < 1e-6f || std::abs(p.x() - 2.0f) < 1e-6f);
-    // The tube's front faces the eye as seen from the string's middle.
-    EXPECT_GT(toward(out, k).dot((eye - 0.5f * (a + b)).normalized()), 0.9999f);
+    // The tube's front faces the eye as seen from the string's middle, a
+    // radius away from the quad (the fragment's depth comes from it).
+    EXPECT_GT(toward(out, k).normalized().dot((eye - 0.5f * (a + b)).normalized()), 0.9999f);
+    EXPECT_NEAR(toward(out, k).norm(), 0.05f, 1e-6f);
   }
 }
 
@@ -52,7 +54,8 @@ TEST(Impostors, AKnotsQuadIsCentredOnItAndFacesTheEyeOrTheSun) {
       mean += p / 6.0f;
       EXPECT_NEAR((p - c).norm(), 0.1f * std::sqrt(2.0f), 1e-5f);  // a corner of a square of side 0.2
       EXPECT_NEAR((p - c).dot(to), 0.0f, 1e-5f);
-      EXPECT_GT(toward(out, k).dot(to), 0.9999f);
+      EXPECT_GT(toward(out, k).normalized().dot(to), 0.9999f);
+      EXPECT_NEAR(toward(out, k).norm(), 0.1f, 1e-6f);
     }
     EXPECT_LT((mean - c).norm(), 1e-5f);
   }
