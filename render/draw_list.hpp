@@ -46,6 +46,10 @@ struct Knot {
   Eigen::Vector3f center;
   float radius;
   Eigen::Vector3f color;
+  // A net's knot is drawn no larger than this (the strings' radius) while
+  // the strings are under a pixel or so wide, so that it does not dot the
+  // picture; 0 (a frame joint): never shrinks.
+  float shrink_to = 0.0f;
 };
 
 struct DrawList {

@@ -8,9 +8,10 @@ using Vec3 = Eigen::Vector3f;
 
 void build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out) {
   out.clear();
+  float shrink_to = 0.0f;
   auto vertex = [&](const Vec3& p, const Vec3& e1, const Vec3& e2, const Vec3& e3, float x, float y, const Vec3& c) {
     out.insert(out.end(), {p.x(), p.y(), p.z(), e1.x(), e1.y(), e1.z(), e2.x(), e2.y(), e2.z(), e3.x(), e3.y(), e3.z(),
-                           x, y, c.x(), c.y(), c.z()});
+                           x, y, c.x(), c.y(), c.z(), shrink_to});
   };
   auto view_dir = [&](const Vec3& p) {
     return facing.directional ? facing.toward : Vec3((facing.toward - p).normalized());
@@ -33,6 +34,7 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
     vertex(s.b - w, w, zero, t, -1, 0, s.color);
   }
   for (const Knot& k : list.knots) {
+    shrink_to = k.shrink_to;
     const Vec3 to = view_dir(k.center);
     Vec3 right = Vec3::UnitY().cross(to);
     if (right.squaredNorm() < 1e-12f) right = Vec3::UnitX();

@@ -83,9 +83,9 @@ struct Renderer::Impl {
     impostor_vbo = GlObject(gl, GlKind::kBuffer);
     gl.BindVertexArray(impostor_vao.id());
     gl.BindBuffer(GL_ARRAY_BUFFER, impostor_vbo.id());
-    const int sizes[6] = {3, 3, 3, 3, 2, 3};
+    const int sizes[7] = {3, 3, 3, 3, 2, 3, 1};
     int offset = 0;
-    for (int a = 0; a < 6; ++a) {
+    for (int a = 0; a < 7; ++a) {
       gl.EnableVertexAttribArray(static_cast<GLuint>(a));
       gl.VertexAttribPointer(static_cast<GLuint>(a), sizes[a], GL_FLOAT, GL_FALSE, kImpostorFloats * 4,
                              reinterpret_cast<void*>(static_cast<std::size_t>(offset) * 4));
@@ -287,7 +287,18 @@ struct Renderer::Impl {
     use_lit(programs.mesh, list, f, 0);
     draw_meshes(list, programs.mesh, false);
     use_lit(programs.impostor, list, f, 0);
+    // A pixel's size in the world at eye depth w is w times this.
+    const float fov = list.camera.fov_deg * 3.14159265f / 180.0f;
+    set(programs.impostor, "u_pixel_per_w", 2.0f * std::tan(0.5f * fov) / static_cast<float>(opt.height));
+    set(programs.impostor, "u_single_sample", opt.samples <= 1 ? 1 : 0);
+    // Strings and knots thinner than a pixel are drawn a pixel and a half
+    // wide and cover only their share of its samples (impostor.vert).
+    // The alpha written stays 1 (frames are opaque).
+    gl.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
     draw_impostors(list, {list.camera.eye, false});
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   }
 
   // Pass 5, resolve: the samples averaged into the single-sampled target.

@@ -52,9 +52,12 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
       d.segments.push_back(
           {f(s.x.col(set.i[n])), f(s.x.col(set.j[n])), static_cast<float>(v.string_radius_m), f(v.string_color)});
   }
+  const bool strings = std::find(v.draw_springs.begin(), v.draw_springs.end(), true) != v.draw_springs.end();
+  const float string_radius = strings ? static_cast<float>(v.string_radius_m) : 0.0f;
   for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
     grow(f(s.x.col(p)), 0.0f);
-    if (v.draw_knots) d.knots.push_back({f(s.x.col(p)), static_cast<float>(v.knot_radius_m), f(v.knot_color)});
+    if (v.draw_knots)
+      d.knots.push_back({f(s.x.col(p)), static_cast<float>(v.knot_radius_m), f(v.knot_color), string_radius});
   }
   // The frame: a cylinder mesh per capsule, and a sphere impostor (like the
   // knots) at each distinct end, where capsules meet. Spheres as meshes cost

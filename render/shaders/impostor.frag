@@ -4,8 +4,20 @@
 // knot at a frame joint stays inside the joint, and a string enters a bar
 // where it meets it.
 in vec3 v_world; in vec3 v_e1; in vec3 v_e2; in vec3 v_e3; in vec2 v_coord; in vec3 v_color; in vec4 v_light;
+in float v_coverage;  // the share of the drawn quad's width (area, a knot's) it covers
 uniform mat4 u_view_proj;
+uniform int u_single_sample;  // 1: no multisampling (--samples 1)
 out vec4 color;
+// A 4 x 4 ordered dither in (0, 1): alpha-to-coverage turns alpha into whole
+// samples (4 of them), so a string covering 0.1 of the drawn width would
+// cover one sample or none everywhere; dithered by a quarter, the samples
+// covered average the share over neighbouring pixels, and the same pixels
+// get the same (determinism).
+float dither(vec2 p) {
+  const float m[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0, 3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
+  ivec2 q = ivec2(p) & 3;
+  return (m[q.x + 4 * q.y] + 0.5) / 16.0;
+}
 void main() {
   float r2 = dot(v_coord, v_coord);
   if (r2 > 1.0) discard;
@@ -14,5 +26,13 @@ void main() {
   vec4 clip = u_view_proj * vec4(surface, 1.0);
   gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
   vec3 n = normalize(v_e1 * v_coord.x + v_e2 * v_coord.y + v_e3 * z);
-  color = vec4(shade(v_color, n, surface, v_light, 24.0), 1.0);
+  // (Mesa's alpha-to-coverage covers ceil(4 alpha) samples: the dither
+  // lowers alpha by up to a quarter so that the count averages 4 alpha.)
+  // Single-sampled, the pixel itself is kept with the share's chance.
+  float alpha = 1.0;
+  if (v_coverage < 1.0) {
+    if (u_single_sample != 0 && v_coverage < dither(gl_FragCoord.xy)) discard;
+    alpha = clamp(v_coverage + (dither(gl_FragCoord.xy) - 1.0) * 0.25, 0.0, 1.0);
+  }
+  color = vec4(shade(v_color, n, surface, v_light, 24.0), alpha);
 }

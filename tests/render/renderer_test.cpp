@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
+#include <vector>
 
 #include "tests/render/render_test_support.hpp"
 
@@ -126,6 +129,80 @@ TEST(Renderer, MultisamplingAddsEdgeShades) {
     return s.size();
   };
   EXPECT_GT(shades(draw(d, GlBackend::kOsmesa, 4)), shades(draw(d, GlBackend::kOsmesa, 1)));
+}
+
+// A dark string's ink in each row of the middle, in pixels of full
+// darkness: (bare - pixel) / (bare - a fully covered pixel), summed across
+// the row, against the same frame without it.
+std::vector<double> ink_per_row(const Image& img, const Image& bare, const Image& thick) {
+  std::vector<double> ink;
+  for (int y = 48; y < 72; ++y) {
+    const double full = at(thick, thick.width / 2, y).luma();
+    double sum = 0.0;
+    for (int x = 0; x < img.width; ++x) {
+      const double b = at(bare, x, y).luma();
+      sum += std::max(0.0, b - at(img, x, y).luma()) / std::max(1.0, b - full);
+    }
+    ink.push_back(sum);
+  }
+  return ink;
+}
+
+// Strings thinner than a pixel fade with their width instead of aliasing or
+// vanishing: a string 0.1 to 0.4 pixels wide (eye 8 m away, 120 rows at 45
+// degrees: 5.5 cm a pixel) leaves its width's share of ink on average over
+// the rows, within a third (4x MSAA: a row's ink comes in quarters of a
+// pixel), and from 0.2 pixels no gap of more than two rows; single-sampled,
+// the same share within a half.
+TEST(Renderer, ThinStringsFadeWithTheirWidth) {
+  const double pixel = 2.0 * 8.0 * std::tan(22.5 * M_PI / 180.0) / 120.0;
+  for (const int samples : {4, 1}) {
+    auto string_of = [&](float r) {
+      DrawList d = level_view();
+      d.segments.push_back({{-0.1f, -0.9f, 0}, {0.1f, 0.9f, 0}, r, {0.02f, 0.02f, 0.02f}});
+      return draw(d, GlBackend::kOsmesa, samples);
+    };
+    const Image thick = string_of(0.2f), bare = draw(level_view(), GlBackend::kOsmesa, samples);
+    for (const float r : {0.003f, 0.006f, 0.011f}) {
+      const std::vector<double> ink = ink_per_row(string_of(r), bare, thick);
+      double mean = 0.0;
+      int gap = 0, longest = 0;
+      for (const double v : ink) {
+        mean += v / static_cast<double>(ink.size());
+        gap = v < 0.01 ? gap + 1 : 0;
+        longest = std::max(longest, gap);
+      }
+      const double expected = 2.0 * r / pixel;
+      EXPECT_NEAR(mean / expected, 1.0, samples == 4 ? 0.34 : 0.5)
+          << samples << " samples, radius " << r << ": " << mean << " px of ink, " << expected << " wide";
+      if (samples == 4 && expected > 0.2) {
+        EXPECT_LE(longest, 2) << "radius " << r << ": a gap of " << longest << " rows";
+      }
+    }
+  }
+}
+
+// A net's knot shrinks with the strings while they are thin: 60 knots 0.43
+// pixels across shrunk to half their radius leave about a quarter of the ink
+// (their area's share) of the same knots as frame joints (shrink_to 0),
+// and not none.
+TEST(Renderer, KnotsShrinkWithThinStrings) {
+  auto knot_ink = [](float shrink_to) {
+    DrawList d = level_view();
+    for (int k = 0; k < 60; ++k)
+      d.knots.push_back({{-1.5f + 0.05f * static_cast<float>(k), 0.2f + 0.1f * static_cast<float>(k % 5), 0},
+                         0.012f,
+                         {0.02f, 0.02f, 0.02f},
+                         shrink_to});
+    const Image img = draw(d), bare = draw(level_view());
+    double sum = 0.0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) sum += std::max(0, at(bare, x, y).luma() - at(img, x, y).luma());
+    return sum;
+  };
+  const double own = knot_ink(0.0f), shrunk = knot_ink(0.006f);
+  ASSERT_GT(own, 0.0);
+  EXPECT_NEAR(shrunk / own, 0.25, 0.12) << shrunk << " against " << own;
 }
 
 }  // namespace
