@@ -361,6 +361,12 @@ Renderer::Renderer(const GlContext& ctx, const RenderAssets& assets, RenderOptio
     : impl_(std::make_unique<Impl>(ctx, assets, options)) {}
 Renderer::~Renderer() = default;
 Image Renderer::draw(const DrawList& list, FrameTimings* timings) { return impl_->draw(list, timings); }
+int shadow_map_for(int width, int height) {
+  int size = 512;
+  while (size < 4096 && size < 1.6 * std::max(width, height)) size *= 2;
+  return size;
+}
+
 double Renderer::aspect() const { return static_cast<double>(impl_->opt.width) / impl_->opt.height; }
 std::string Renderer::gl_renderer() const { return reinterpret_cast<const char*>(impl_->gl.GetString(GL_RENDERER)); }
 std::string Renderer::gl_version() const { return reinterpret_cast<const char*>(impl_->gl.GetString(GL_VERSION)); }

@@ -23,10 +23,16 @@ struct RenderAssets {
   Image ground_texture;
 };
 
+// The shadow map's size for a frame: about 1.6 texels per pixel of the
+// frame's longer side, a power of two from 512 to 4096 (1280 x 720: 2048,
+// 640 x 360: 1024, 320 x 180: 512), so that a small frame does not pay a
+// large frame's shadow pass and shadows keep their sharpness in pixels.
+int shadow_map_for(int width, int height);
+
 struct RenderOptions {
   int width = 1280, height = 720;
   int samples = 4;        // MSAA samples (1: none)
-  int shadow_map = 2048;  // shadow map size, texels
+  int shadow_map = 2048;  // shadow map size, texels (shadow_map_for the frame)
 };
 
 // Where a frame's time went, ms.

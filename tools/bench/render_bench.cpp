@@ -3,7 +3,7 @@
 // and PNG encoding, and frames per second end to end (frames simulated,
 // drawn and written by the PNG pool, as swish render does).
 //
-//   build/swish_render_bench [frames=90] [WIDTHxHEIGHT] [samples=4] [shadow map=2048]
+//   build/swish_render_bench [frames=90] [WIDTHxHEIGHT] [samples=4] [shadow map=sized to the frame]
 
 #include <chrono>
 #include <cstdio>
@@ -27,13 +27,15 @@ static double ms(Clock::time_point a, Clock::time_point b) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && (argv[1][0] == '-' || std::atoi(argv[1]) <= 0)) {
-    std::printf("usage: swish_render_bench [frames=90] [WIDTHxHEIGHT=1280x720] [samples=4] [shadow map=2048]\n");
+    std::printf(
+        "usage: swish_render_bench [frames=90] [WIDTHxHEIGHT=1280x720] [samples=4] [shadow map=sized to the frame]\n");
     return std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ? 0 : 2;
   }
   const int frames = argc > 1 ? std::atoi(argv[1]) : 90;
   int w = 1280, h = 720;
   if (argc > 2) std::sscanf(argv[2], "%dx%d", &w, &h);
-  const int samples = argc > 3 ? std::atoi(argv[3]) : 4, shadow = argc > 4 ? std::atoi(argv[4]) : 2048;
+  const int samples = argc > 3 ? std::atoi(argv[3]) : 4, shadow_given = argc > 4 ? std::atoi(argv[4]) : 0;
+  const int shadow = shadow_given > 0 ? shadow_given : render::shadow_map_for(w, h);
   const Scene scene = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/basket.toml");
   auto ctx = render::make_gl_context(render::GlBackend::kOsmesa);
   render::Renderer renderer(*ctx, render::load_scene_assets(scene), {w, h, samples, shadow});

@@ -163,7 +163,8 @@ int run_render(const RenderArgs& a) {
   if (!a.summary.empty()) check_output_file("--summary", a.summary);
   if (sinks.folder) sinks.folder->clear_earlier_run({a.summary});
 
-  render::Renderer renderer(*in.ctx, in.assets, {in.width, in.height, a.samples, 2048});
+  render::Renderer renderer(*in.ctx, in.assets,
+                            {in.width, in.height, a.samples, render::shadow_map_for(in.width, in.height)});
   if (sinks.folder) sinks.writer.emplace(a.out, 2, 4);
   if (in.video)
     sinks.video = std::make_unique<io::VideoEncoder>(a.video, *in.video, a.video_settings(), in.width, in.height);

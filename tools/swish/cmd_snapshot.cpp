@@ -122,7 +122,7 @@ int run_snapshot(const SnapshotArgs& a) {
   auto ctx = render::make_gl_context(render::parse_gl_backend(a.gl));
   const GlLimitsSeen gl = check_gl_options(*ctx, width, height, a.samples);
   render::RenderAssets assets = render::load_scene_assets(scene, gl.max_texture);
-  render::Renderer renderer(*ctx, assets, {width, height, a.samples, 2048});
+  render::Renderer renderer(*ctx, assets, {width, height, a.samples, render::shadow_map_for(width, height)});
   const render::Tolerance tol{a.channel, a.fraction};
 
   const auto [made_renderer, made_version] = read_renderer_file(a.baseline);
