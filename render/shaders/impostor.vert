@@ -7,7 +7,7 @@
 // width's share for a string, its area's for a knot; the fragment's alpha,
 // turned into a sample mask by alpha-to-coverage), so it fades instead of
 // aliasing or vanishing; and a net's knot shrinks towards the strings'
-// radius while they are under three pixels wide, so that at small sizes
+// radius while they are under four pixels wide, so that at small sizes
 // the knots do not dot the picture.
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_e1;
@@ -26,7 +26,7 @@ void main() {
   float pixel = (u_view_proj * vec4(centre, 1.0)).w * u_pixel_per_w;
   bool knot = dot(a_e2, a_e2) > 0.0;
   float drawn = r;
-  if (a_shrink_to > 0.0) drawn = mix(min(r, a_shrink_to), r, smoothstep(1.0, 3.0, 2.0 * a_shrink_to / pixel));
+  if (a_shrink_to > 0.0) drawn = mix(min(r, a_shrink_to), r, smoothstep(1.5, 4.0, 2.0 * a_shrink_to / pixel));
   float least = 0.75 * pixel;
   float cover = drawn < least ? drawn / least : 1.0;
   drawn = max(drawn, least);
