@@ -311,6 +311,10 @@ outputs)
   says "--baseline"
   run 2 "compare -o with another extension" -- "$swish" compare "$basket" --vary thrower.seed=1,2 -o "$tmp/c.avi"
   says "-o $tmp/c.avi: swish writes .mp4, .mkv, .webm, .mov, .gif"
+  run 2 "compare -o .gif with --crf" -- "$swish" compare "$basket" --vary thrower.seed=1,2 -o "$tmp/c.gif" --crf 20
+  says "--crf 20: GIF, a palette for each frame (.gif) takes no --crf"; absent "$tmp/c.gif"
+  run 2 "compare --preset that is none" -- "$swish" compare "$basket" --vary thrower.seed=1,2 -o "$tmp/c.webm" --preset warp
+  says "--preset warp: not a preset"; absent "$tmp/c.webm"
   mkdir -p "$tmp/keep"
   flock "$tmp/keep" sleep 10 &
   holder=$!

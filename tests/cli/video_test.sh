@@ -40,6 +40,16 @@ done
 expect "a 60 fps GIF's frames" "$(probe g60.gif | cut -d, -f5)" 31
 grep -q "30 fps" g60.out || { echo "FAIL: the GIF's line does not say 30 fps"; cat g60.out; fail=1; }
 
+# compare takes the formats and the quality too: a VP9 grid, and at a
+# coarser --crf a smaller file of the same frames.
+for crf in 24 45; do
+  "$swish" compare "$goal" --vary thrower.seed=1,2 --seconds 0.5 --size 160x90 -q --no-cost -o "grid$crf.webm" \
+    --crf "$crf" >/dev/null || { echo "FAIL: compare -o grid$crf.webm"; fail=1; }
+done
+expect "compare -o .webm" "$(probe grid24.webm | cut -d, -f1,5)" "vp9,16"
+if [ "$(stat -c %s grid45.webm)" -lt "$(stat -c %s grid24.webm)" ]; then echo "ok: compare --crf 45 is smaller than 24"; else
+  echo "FAIL: compare --crf 45 is not smaller than --crf 24"; fail=1; fi
+
 # The pipe carries the frames the PNGs hold: the same H.264 file either way.
 "$swish" render "$goal" --seconds 1 --size 320x180 -q --video alone.mp4 >/dev/null || fail=1
 "$swish" render "$goal" --seconds 1 --size 320x180 -q -o png --video beside.mp4 >/dev/null || fail=1

@@ -150,11 +150,11 @@ const io::VideoFormat& video_format_of(const std::string& out) {
 // Runs ffmpeg on `args` (the inputs and the filter graph) into `out`, and
 // the GIF from it when asked; each written under a part name, then renamed.
 void encode(std::vector<std::string> args, const std::string& work, const std::string& out, const std::string& gif,
-            int total, int fps, const std::function<void(int, int)>& progress) {
+            int total, const io::VideoSettings& video, const std::function<void(int, int)>& progress) {
   const std::string ext = fs::path(out).extension().string();
   const std::string tmp = out + ".part" + (ext.empty() ? ".mp4" : ext);
   args.insert(args.end(), {"-map", "[out]", "-frames:v", std::to_string(total)});
-  const io::VideoOutput output = io::video_output(video_format_of(out), {fps, -1, ""});
+  const io::VideoOutput output = io::video_output(video_format_of(out), video);
   args.insert(args.end(), output.args.begin(), output.args.end());
   args.push_back(tmp);
   try {
@@ -185,7 +185,7 @@ void encode(std::vector<std::string> args, const std::string& work, const std::s
 }  // namespace
 
 void assemble(const std::vector<Result>& results, int rows, int columns, const std::string& out, const std::string& gif,
-              bool cost, const std::function<void(int, int)>& progress) {
+              bool cost, io::VideoSettings video, const std::function<void(int, int)>& progress) {
   const int total = common_length(results);
   const Result& a = results[0];
   const int w = a.run.width, h = a.run.height;
@@ -229,9 +229,10 @@ void assemble(const std::vector<Result>& results, int rows, int columns, const s
       graph += (k ? "|" : "") + std::to_string(static_cast<int>(k) % columns * w) + "_" +
                std::to_string(static_cast<int>(k) / columns * h);
   }
-  graph += "," + io::video_output(video_format_of(out), {a.run.fps, -1, ""}).filter + "[out]\n";
+  video.fps = a.run.fps;
+  graph += "," + io::video_output(video_format_of(out), video).filter + "[out]\n";
   args.insert(args.end(), {"-filter_complex_script", captions.file("graph.txt", graph)});
-  encode(std::move(args), work.path, out, gif, total, a.run.fps, progress);
+  encode(std::move(args), work.path, out, gif, total, video, progress);
 }
 
 }  // namespace swish::cli::compare

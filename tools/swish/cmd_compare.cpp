@@ -39,8 +39,9 @@ namespace fs = std::filesystem;
 struct CompareArgs : FrameArgs {
   std::string scene, out, gif, keep, memory_budget;
   std::vector<std::string> vary, set, assemble;
+  std::string preset;
   double seconds = -1.0;
-  int jobs = 0, threads = 0;
+  int jobs = 0, threads = 0, crf = -1;
   bool plan = false, force = false, quiet = false, no_cost = false;
 };
 
@@ -71,7 +72,7 @@ std::string self_path() {
 }
 
 // Makes the folder a file of `option` goes into, as swish render -o does.
-void make_parent(const std::string& option, const std::string& file) {
+void make_parent(const std::string& option, const std::string& file, const io::VideoSettings& settings = {}) {
   if (file.empty()) return;
   if (fs::is_directory(file)) throw SceneError(option + " " + file + ": is a folder; expected a file name");
   const fs::path parent = fs::absolute(file).parent_path();
@@ -81,6 +82,10 @@ void make_parent(const std::string& option, const std::string& file) {
   if (option == "-o" && io::video_format_for(file) == nullptr)
     throw SceneError("-o " + file + ": swish writes " + io::video_extensions() +
                      " (the container and codec follow the extension)");
+  if (option == "-o") {
+    const std::string problem = io::video_settings_problem(*io::video_format_for(file), settings);
+    if (!problem.empty()) throw SceneError(problem);
+  }
   check_output_file(option, file, option == "--gif" ? std::vector<std::string>{".gif"} : std::vector<std::string>{});
 }
 
@@ -94,11 +99,12 @@ int assemble_and_report(std::vector<compare::Result> results, const CompareArgs&
   const auto [rows, columns] = compare::layout(results);
   {
     std::unique_ptr<Progress> progress;
-    compare::assemble(results, rows, columns, a.out, a.gif, !a.no_cost, [&](int done, int total) {
-      if (a.quiet) return;
-      if (!progress) progress = std::make_unique<Progress>("assemble", total, "frames");
-      progress->update(done);
-    });
+    compare::assemble(results, rows, columns, a.out, a.gif, !a.no_cost, {a.fps, a.crf, a.preset},
+                      [&](int done, int total) {
+                        if (a.quiet) return;
+                        if (!progress) progress = std::make_unique<Progress>("assemble", total, "frames");
+                        progress->update(done);
+                      });
   }
   compare::write_tables(results, beside(a.out, ".csv"), beside(a.out, ".md"), !a.keep.empty());
   std::cout << compare::markdown_table(results);
@@ -200,7 +206,7 @@ int run_assemble(const CompareArgs& a) {
   if (!a.scene.empty() || !a.vary.empty()) throw SceneError("--assemble takes variant folders, not a SCENE or --vary");
   std::vector<compare::Result> results;
   for (const std::string& dir : a.assemble) results.push_back(compare::read_result(dir));
-  make_parent("-o", a.out);
+  make_parent("-o", a.out, {a.fps, a.crf, a.preset});
   make_parent("--gif", a.gif);
   return assemble_and_report(std::move(results), a);
 }
@@ -274,7 +280,7 @@ int run_compare(const CompareArgs& a) {
     }
   } cleanup;
   if (!a.plan) {
-    make_parent("-o", a.out);
+    make_parent("-o", a.out, {a.fps, a.crf, a.preset});
     make_parent("--gif", a.gif);
   }
   std::unique_ptr<OutputFolder> keep;
@@ -334,6 +340,7 @@ Runner add_compare(CLI::App& app) {
                   "Refuse a variant that would need more memory than this, e.g. 8G or 512M (default: a quarter of "
                   "the machine's memory, or SWISH_MEMORY_BUDGET); each variant's render gets it too")
       ->type_name("SIZE");
+  add_video_quality_args(*cmd, a->crf, a->preset);
   cmd->add_option("--gif", a->gif, "Also write the comparison as a GIF (palettegen/paletteuse)");
   cmd->add_option("--keep-frames", a->keep, "Keep each variant's frames and summary.json in a folder of this one");
   cmd->add_flag("--plan", a->plan,

@@ -226,6 +226,16 @@ int run_render(const RenderArgs& a) {
 
 }  // namespace
 
+void add_video_quality_args(CLI::App& cmd, int& crf, std::string& preset) {
+  cmd.add_option("--crf", crf,
+                 "The video's quality, lower is better: H.264 0 to 51 (default 18), VP9 0 to 63 (default 24); "
+                 "the defaults keep 1-pixel strings visible at 640x360")
+      ->check(CLI::Range(0, 63));
+  cmd.add_option("--preset", preset,
+                 std::string("The encoder's speed against file size: ultrafast ... veryslow (default ") +
+                     io::kDefaultPreset + "; x264's names, mapped onto VP9's speeds)");
+}
+
 Runner add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* cmd =
@@ -246,13 +256,7 @@ Runner add_render(CLI::App& app) {
                   "Encode the frames into this video with ffmpeg while they are drawn; the extension picks the "
                   "format: .mp4 (H.264), .mkv (H.264), .webm (VP9), .mov (ProRes 422 HQ), .gif (a palette for "
                   "each frame, at most 50 fps)");
-  cmd->add_option("--crf", a->crf,
-                  "The video's quality, lower is better: H.264 0 to 51 (default 18), VP9 0 to 63 (default 24); "
-                  "the defaults keep 1-pixel strings visible at 640x360")
-      ->check(CLI::Range(0, 63));
-  cmd->add_option("--preset", a->preset,
-                  std::string("The encoder's speed against file size: ultrafast ... veryslow (default ") +
-                      io::kDefaultPreset + "; x264's names, mapped onto VP9's speeds)");
+  add_video_quality_args(*cmd, a->crf, a->preset);
   cmd->add_option("--label", a->label,
                   "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
   cmd->add_option("--summary", a->summary,

@@ -50,6 +50,9 @@ enum class WithSamples { kNo, kYes };
 void add_frame_args(CLI::App& cmd, FrameArgs& args, const std::string& default_size, const std::string& size_help,
                     WithSamples samples);
 
+// --crf and --preset, the video's quality, as render and compare take them.
+void add_video_quality_args(CLI::App& cmd, int& crf, std::string& preset);
+
 // --seconds, as render and compare take it (-1: the scene's duration).
 void add_seconds_arg(CLI::App& cmd, double& seconds);
 
