@@ -11,7 +11,6 @@
 #include "engine/monitor.hpp"
 #include "io/ffmpeg.hpp"
 #include "io/frame_writer.hpp"
-#include "io/process.hpp"
 #include "io/video_encoder.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
