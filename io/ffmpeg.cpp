@@ -12,8 +12,6 @@ namespace swish::io {
 
 std::string find_ffmpeg() { return find_program("ffmpeg"); }
 
-namespace {
-// The last "frame=N" line of ffmpeg's -progress file, or -1.
 int frames_in_progress_file(const std::string& path) {
   std::ifstream in(path);
   int last = -1;
@@ -21,7 +19,6 @@ int frames_in_progress_file(const std::string& path) {
     if (line.rfind("frame=", 0) == 0) last = std::atoi(line.c_str() + 6);
   return last;
 }
-}  // namespace
 
 void run_ffmpeg(const FfmpegJob& job, const std::string& needed_by, const std::string& what) {
   const std::string ffmpeg = find_ffmpeg();

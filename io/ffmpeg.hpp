@@ -11,6 +11,10 @@ namespace swish::io {
 // The ffmpeg program on PATH, or "" if there is none.
 std::string find_ffmpeg();
 
+// The frames ffmpeg's -progress file at `path` reports encoded so far, or -1
+// before its first report.
+int frames_in_progress_file(const std::string& path);
+
 // One run of ffmpeg. `args` follow the program and its common flags
 // (-y -nostdin -loglevel error); a job writing through /dev/fd/3 gives the
 // descriptor as `output_fd` (a WholeFile's, so that nothing is left under the

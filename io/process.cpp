@@ -29,6 +29,26 @@ std::string find_program(const std::string& name) {
   return "";
 }
 
+namespace {
+// argv as posix_spawn takes it: pointers into a copy that lives as long as this.
+class CArgs {
+ public:
+  explicit CArgs(const std::vector<std::string>& argv) : own_(argv) {
+    for (std::string& a : own_) ptrs_.push_back(a.data());
+    ptrs_.push_back(nullptr);
+  }
+  char* const* data() { return ptrs_.data(); }
+
+ private:
+  std::vector<std::string> own_;
+  std::vector<char*> ptrs_;
+};
+
+std::runtime_error cannot_start(const std::string& program, int err) {
+  return std::runtime_error("cannot start " + program + ": " + std::strerror(err));
+}
+}  // namespace
+
 pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file, const std::string& stderr_file,
             const std::vector<std::string>& env) {
   posix_spawn_file_actions_t actions;
@@ -37,10 +57,8 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (!stderr_file.empty())
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> args, envp;
-  std::vector<std::string> own(argv);
-  for (std::string& a : own) args.push_back(a.data());
-  args.push_back(nullptr);
+  CArgs args(argv);
+  std::vector<char*> envp;
   std::vector<std::string> extra(env);
   for (char** e = environ; *e; ++e) {
     bool replaced = false;
@@ -52,7 +70,32 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file
   pid_t pid = -1;
   const int err = posix_spawn(&pid, argv.at(0).c_str(), &actions, nullptr, args.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(err));
+  if (err != 0) throw cannot_start(argv[0], err);
+  return pid;
+}
+
+pid_t spawn_child(const std::vector<std::string>& argv, const ChildIo& io) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (io.in >= 0) posix_spawn_file_actions_adddup2(&actions, io.in, STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (io.err >= 0) posix_spawn_file_actions_adddup2(&actions, io.err, STDERR_FILENO);
+  if (io.fd3 >= 0) posix_spawn_file_actions_adddup2(&actions, io.fd3, 3);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  if (io.own_group) {
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
+    posix_spawnattr_setpgroup(&attr, 0);
+    sigset_t none;
+    sigemptyset(&none);
+    posix_spawnattr_setsigmask(&attr, &none);
+  }
+  CArgs args(argv);
+  pid_t pid = -1;
+  const int err = posix_spawn(&pid, argv.at(0).c_str(), &actions, &attr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  if (err != 0) throw cannot_start(argv[0], err);
   return pid;
 }
 
@@ -74,23 +117,15 @@ int wait_exit(pid_t pid) {
 Finished run_to_end(const std::vector<std::string>& argv, const RunOptions& options) {
   int err_pipe[2];
   if (::pipe2(err_pipe, O_CLOEXEC) != 0) throw std::runtime_error("cannot start " + argv.at(0) + ": no pipe");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-  if (options.inherit_fd >= 0) posix_spawn_file_actions_adddup2(&actions, options.inherit_fd, 3);
-  std::vector<std::string> own(argv);
-  std::vector<char*> args;
-  for (std::string& a : own) args.push_back(a.data());
-  args.push_back(nullptr);
   pid_t pid = -1;
-  const int err = posix_spawn(&pid, argv.at(0).c_str(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(err_pipe[1]);
-  if (err != 0) {
+  try {
+    pid = spawn_child(argv, {-1, err_pipe[1], options.inherit_fd, false});
+  } catch (...) {
     ::close(err_pipe[0]);
-    throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(err));
+    ::close(err_pipe[1]);
+    throw;
   }
+  ::close(err_pipe[1]);
   Finished f;
   bool stopped = false;
   char buf[4096];

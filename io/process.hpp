@@ -20,6 +20,22 @@ std::string find_program(const std::string& name);
 pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file = "",
             const std::string& stderr_file = "", const std::vector<std::string>& env = {});
 
+// The descriptors a child started by spawn_child gets: `in` as its stdin and
+// `err` as its stderr (-1 keeps ours), `fd3`, when >= 0, as its fd 3; its
+// stdout is discarded. `own_group` puts it in a process group of its own with
+// no signals blocked (a terminal's Ctrl-C then reaches only swish, which
+// decides what becomes of the child's work).
+struct ChildIo {
+  int in = -1;
+  int err = -1;
+  int fd3 = -1;
+  bool own_group = false;
+};
+
+// Starts argv[0] (a full path) with `argv` and the descriptors `io`, in our
+// environment. Throws std::runtime_error when it cannot start.
+pid_t spawn_child(const std::vector<std::string>& argv, const ChildIo& io);
+
 // Thrown by run_to_end when its `stop` asked the child to end.
 class Stopped : public std::runtime_error {
  public:

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <pthread.h>
-#include <spawn.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -13,14 +12,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
 #include "io/ffmpeg.hpp"
 #include "io/process.hpp"
-
-extern char** environ;
 
 namespace swish::io {
 
@@ -35,35 +31,6 @@ std::string temporary_progress_file() {
   if (fd < 0) return "";
   ::close(fd);
   return path;
-}
-
-// Starts `argv` with its stdin from `in`, its stderr to `err`, `out3` as its
-// fd 3 and stdout discarded, in a process group of its own (a terminal's
-// Ctrl-C reaches swish, which decides what becomes of the video).
-pid_t spawn_encoder(const std::vector<std::string>& argv, int in, int err, int out3) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in, STDIN_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, err, STDERR_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, out3, 3);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
-  posix_spawnattr_setpgroup(&attr, 0);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  std::vector<std::string> own(argv);
-  std::vector<char*> args;
-  for (std::string& a : own) args.push_back(a.data());
-  args.push_back(nullptr);
-  pid_t pid = -1;
-  const int e = posix_spawn(&pid, argv.at(0).c_str(), &actions, &attr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (e != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(e));
-  return pid;
 }
 
 // Writes all of `n` bytes; false when the reader has gone.
@@ -98,7 +65,7 @@ VideoEncoder::VideoEncoder(const std::string& out, const VideoFormat& format, co
   argv.insert(argv.end(), output.args.begin(), output.args.end());
   argv.emplace_back("/dev/fd/3");
   try {
-    pid_ = spawn_encoder(argv, pipe_fds[0], stderr_fd_ >= 0 ? stderr_fd_ : STDERR_FILENO, file_.fd());
+    pid_ = spawn_child(argv, {pipe_fds[0], stderr_fd_, file_.fd(), true});
   } catch (...) {
     ::close(pipe_fds[0]);
     ::close(pipe_fds[1]);
@@ -175,13 +142,11 @@ int VideoEncoder::encoded() {
   const auto now = std::chrono::steady_clock::now();
   if (progress_path_.empty() || now - last_read_ < std::chrono::milliseconds(200)) return encoded_;
   last_read_ = now;
-  std::ifstream in(progress_path_);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("frame=", 0) == 0) encoded_ = std::max(encoded_, std::atoi(line.c_str() + 6));
+  encoded_ = std::max(encoded_, frames_in_progress_file(progress_path_));
   return encoded_;
 }
 
-void VideoEncoder::finish(const std::function<void(int)>& encoded_so_far) {
+void VideoEncoder::finish(const std::function<void(int)>& encoded_so_far, const std::function<bool()>& stop) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     closing_ = true;
@@ -192,8 +157,9 @@ void VideoEncoder::finish(const std::function<void(int)>& encoded_so_far) {
   stdin_fd_ = -1;
   int code = -1;
   while ((code = poll_exit(pid_)) < 0) {
+    if (stop && stop()) throw Stopped();  // the destructor ends ffmpeg and leaves no file
     if (encoded_so_far) encoded_so_far(encoded());
-    ::usleep(200000);
+    ::usleep(20000);
   }
   pid_ = -1;
   if (code != 0 || broken_) fail_with_ffmpeg_message(code);

@@ -33,9 +33,11 @@ class VideoEncoder {
   // encoder's error once ffmpeg has failed.
   void submit(Image image);
   // Sends the rest, waits for ffmpeg and names the file; `encoded` is told
-  // the frames encoded so far about five times a second meanwhile. Throws
-  // std::runtime_error with ffmpeg's last lines when it failed.
-  void finish(const std::function<void(int)>& encoded = {});
+  // the frames encoded so far meanwhile (the count changes about five times
+  // a second). Throws std::runtime_error with ffmpeg's last lines when it
+  // failed, and process.hpp's Stopped as soon as `stop` says true (the
+  // encoder's destructor then ends ffmpeg and leaves no file).
+  void finish(const std::function<void(int)>& encoded = {}, const std::function<bool()>& stop = {});
   // Frames ffmpeg reports done (from its -progress file, read at most five
   // times a second), or 0.
   int encoded();

@@ -234,6 +234,16 @@ signals)
   sleep 0.2
   # (the bracket keeps grep's own command line from matching)
   grep -qs "$tmp/[s].webm" /proc/[0-9]*/cmdline && { echo "FAIL: ffmpeg outlived swish"; fail=1; }
+  # Stopped while ffmpeg finishes a slow encode (all frames drawn by 5 s,
+  # VP9 at veryslow takes seconds more): swish does not wait for ffmpeg.
+  "$swish" render "$basket" --seconds 0.5 --size 1920x1080 --preset veryslow -q --video "$tmp/f.webm" \
+    >"$tmp/out" 2>"$tmp/err" &
+  pid=$!
+  sleep 5
+  stop_within INT 0.5 130
+  says "no video written"; absent "$tmp/f.webm"; no_part "$tmp"
+  sleep 0.2
+  grep -qs "$tmp/[f].webm" /proc/[0-9]*/cmdline && { echo "FAIL: ffmpeg outlived swish"; fail=1; }
   started "$tmp/s3" "$swish" render "$basket" -o "$tmp/s3" --seconds 20 -q
   sleep 1
   kill -KILL "$pid"; wait "$pid" 2>/dev/null

@@ -11,6 +11,7 @@
 #include "engine/monitor.hpp"
 #include "io/ffmpeg.hpp"
 #include "io/frame_writer.hpp"
+#include "io/process.hpp"
 #include "io/video_encoder.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
@@ -196,15 +197,18 @@ int run_render(const RenderArgs& a) {
         },
         [&] { return caught_signal() == 0; }, &stats);
     if (sinks.video && caught_signal() == 0)
-      sinks.video->finish([&](int encoded) {
-        if (!a.quiet) progress.update(encoded);
-      });
+      sinks.video->finish(
+          [&](int encoded) {
+            if (!a.quiet) progress.update(encoded);
+          },
+          [&] { return caught_signal() != 0; });
   } catch (const InstabilityError& e) {
     conclude("unstable", e.what());
     std::cerr << "swish render: wrote " << frames_text(frames, sinks.written()) << " up to the last good state"
               << no_video << "\n";
     throw;
   } catch (const StopRequested&) {
+  } catch (const io::Stopped&) {
   } catch (const std::runtime_error& e) {
     conclude("failed", e.what());
     throw;
