@@ -10,7 +10,8 @@ find_package(assimp CONFIG REQUIRED)
 set(SWISH_SHADERS
   shaders/lighting.glsl
   shaders/mesh.vert shaders/mesh.frag shaders/ground.frag
-  shaders/impostor.vert shaders/impostor.frag
+  shaders/impostor_size.glsl shaders/impostor.vert shaders/impostor.frag
+  shaders/impostor_shadow.vert shaders/impostor_shadow.frag
   shaders/depth.vert shaders/depth.frag
   shaders/sky.vert shaders/sky.frag)
 list(TRANSFORM SWISH_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE SWISH_SHADER_PATHS)

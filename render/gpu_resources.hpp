@@ -46,7 +46,11 @@ struct ResolveTarget {
 ResolveTarget resolve_target(const Gl& gl, int width, int height);
 
 // The sun's depth map, a 16-bit depth texture compared on lookup (for
-// sampler2DShadow), bilinear, clamped to its edge.
-TextureTarget shadow_map_target(const Gl& gl, int size);
+// sampler2DShadow), clamped to its edge, and beside it the share of each
+// texel its caster covers (R8, read by textureGather).
+struct ShadowTarget {
+  GlObject fbo, depth, coverage;
+};
+ShadowTarget shadow_map_target(const Gl& gl, int size);
 
 }  // namespace swish::render

@@ -38,15 +38,19 @@ std::vector<float> background_key_of(const DrawList& l) {
           l.sky_horizon.z(), l.ground_y,    l.ground_tile_m};
 }
 
-// The programs, from render/shaders/.
+// The programs, from render/shaders/ (shader_program.hpp's table).
 struct Programs {
-  GlObject mesh, impostor, ground, depth, sky;
-  explicit Programs(const Gl& gl)
-      : mesh(build_program(gl, {"mesh.vert"}, {"lighting.glsl", "mesh.frag"})),
-        impostor(build_program(gl, {"impostor.vert"}, {"lighting.glsl", "impostor.frag"})),
-        ground(build_program(gl, {"mesh.vert"}, {"lighting.glsl", "ground.frag"})),
-        depth(build_program(gl, {"depth.vert"}, {"depth.frag"})),
-        sky(build_program(gl, {"sky.vert"}, {"sky.frag"})) {}
+  GlObject mesh, impostor, ground, depth, impostor_depth, sky;
+  explicit Programs(const Gl& gl, const RendererPrograms& p = {})
+      : mesh(build(gl, p.mesh)),
+        impostor(build(gl, p.impostor)),
+        ground(build(gl, p.ground)),
+        depth(build(gl, p.depth)),
+        impostor_depth(build(gl, p.impostor_depth)),
+        sky(build(gl, p.sky)) {}
+  static GlObject build(const Gl& gl, const ProgramFiles& files) {
+    return build_program(gl, files.vertex, files.fragment);
+  }
 };
 
 }  // namespace
@@ -70,7 +74,7 @@ struct Renderer::Impl {
   // The ground's light in full sun and in full shadow, per pixel, for the
   // shadowed ground's program.
   TextureTarget sunlit_ground, shadowed_ground;
-  TextureTarget shadow_map;
+  ShadowTarget shadow_map;
 
   Impl(const GlContext& ctx, const RenderAssets& assets, RenderOptions o) : gl(ctx), opt(checked(o)), programs(gl) {
     ball = upload_mesh(gl, assets.ball);
@@ -169,8 +173,12 @@ struct Renderer::Impl {
     set(prog, "u_eye", list.camera.eye);
     set(prog, "u_horizon_linear", linear(list.sky_horizon));
     gl.ActiveTexture(GL_TEXTURE1);
-    gl.BindTexture(GL_TEXTURE_2D, shadow_map.texture.id());
+    gl.BindTexture(GL_TEXTURE_2D, shadow_map.depth.id());
     set(prog, "u_shadow", 1);
+    gl.ActiveTexture(GL_TEXTURE4);
+    gl.BindTexture(GL_TEXTURE_2D, shadow_map.coverage.id());
+    set(prog, "u_shadow_coverage", 4);
+    gl.ActiveTexture(GL_TEXTURE0);
     set(prog, "u_texture", 0);
     set(prog, "u_unshadowed", unshadowed);
   }
@@ -206,15 +214,24 @@ struct Renderer::Impl {
     gl.DepthFunc(GL_LESS);
   }
 
-  // Pass 1, shadow: the casters' depth from the sun.
+  // Pass 1, shadow: the casters' depth from the sun, and the share of each
+  // texel its nearest caster covers (1 but for strings and knots thinner
+  // than a texel and a half, drawn that wide with their share: see
+  // impostor_size.glsl).
   void shadow_pass(const DrawList& list, const FrameView& f) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_map.fbo.id());
     gl.Viewport(0, 0, opt.shadow_map, opt.shadow_map);
-    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    gl.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(programs.depth.id());
     set(programs.depth, "u_light_view_proj", f.light_view_proj);
     draw_meshes(list, programs.depth, true);
-    set(programs.depth, "u_model", Mat4(Mat4::Identity()));
+    gl.UseProgram(programs.impostor_depth.id());
+    set(programs.impostor_depth, "u_light_view_proj", f.light_view_proj);
+    // A texel's size in the world: the sun's projection is orthographic
+    // (w = 1), its first row the light box's half-width's inverse.
+    const float texel = 2.0f / (static_cast<float>(opt.shadow_map) * f.light_view_proj.row(0).head<3>().norm());
+    set(programs.impostor_depth, "u_pixel_per_w", texel);
     draw_impostors(list, {f.light, true});
   }
 

@@ -34,4 +34,20 @@ GlObject build_program(const Gl& gl, const ShaderParts& vertex, const ShaderPart
 GlObject build_program(const Gl& gl, const std::vector<std::string_view>& vertex,
                        const std::vector<std::string_view>& fragment);
 
+// A program of the renderer: the files of each stage, joined in order.
+struct ProgramFiles {
+  std::vector<std::string_view> vertex, fragment;
+};
+// The renderer's programs (one table, which the renderer builds from and the
+// tests build each of).
+struct RendererPrograms {
+  ProgramFiles mesh{{"mesh.vert"}, {"lighting.glsl", "mesh.frag"}};
+  ProgramFiles impostor{{"impostor_size.glsl", "impostor.vert"}, {"lighting.glsl", "impostor.frag"}};
+  ProgramFiles ground{{"mesh.vert"}, {"lighting.glsl", "ground.frag"}};
+  ProgramFiles depth{{"depth.vert"}, {"depth.frag"}};
+  ProgramFiles impostor_depth{{"impostor_size.glsl", "impostor_shadow.vert"}, {"impostor_shadow.frag"}};
+  ProgramFiles sky{{"sky.vert"}, {"sky.frag"}};
+  std::vector<ProgramFiles> all() const { return {mesh, impostor, ground, depth, impostor_depth, sky}; }
+};
+
 }  // namespace swish::render

@@ -1,3 +1,3 @@
-// The shadow map: an impostor's corners outside its disc cast nothing.
-in vec2 v_coord;
-void main() { if (dot(v_coord, v_coord) > 1.0) discard; }
+// The shadow map: a mesh covers the whole of each texel it is drawn in.
+out vec4 coverage;
+void main() { coverage = vec4(1.0); }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "tests/render/render_test_support.hpp"
@@ -203,6 +204,82 @@ TEST(Renderer, KnotsShrinkWithThinStrings) {
   const double own = knot_ink(0.0f), shrunk = knot_ink(0.006f);
   ASSERT_GT(own, 0.0);
   EXPECT_NEAR(shrunk / own, 0.25, 0.12) << shrunk << " against " << own;
+}
+
+// The light a pixel shows, before the renderer's tone map and display
+// encoding (lighting.glsl's encode, undone): shadows darken this in
+// proportion to the sun they take away.
+double radiance(const Rgb& c) {
+  auto channel = [](int v) {
+    const double t = std::pow(v / 255.0, 2.2);
+    return 0.85 * t / std::max(1e-6, 1.0 - t);
+  };
+  return 0.2126 * channel(c.r) + 0.7152 * channel(c.g) + 0.0722 * channel(c.b);
+}
+
+// A thin string's shadow carries the string's width, fading when it is
+// thinner than a pixel instead of aliasing: a string 0.5 m above the ground,
+// seen from straight above (3.45 cm a pixel), under a sun 45 degrees up
+// across it, casts a shadow 2 r / cos 45 wide. Its ink in each column (the
+// light it takes away, in pixels of full shadow) is that width on average within a third, with no
+// gap of more than two columns from 0.3 pixels, and no column darkened (by
+// a tenth) over more rows than the width and three and a half texels (the
+// caster drawn at least a texel and a half wide, the lookup's half-texel
+// taps and their bilinear blend) and one. Both where the shadow map's
+// texels are much smaller than a pixel (the lookup must filter over the
+// pixel) and where they are wider than the string (the caster must cover
+// its share).
+TEST(Renderer, ThinStringsCastShadowsOfTheirWidth) {
+  const double pixel = 2.0 * 5.0 * std::tan(22.5 * M_PI / 180.0) / 120.0;
+  auto view = [](float bounds) {
+    DrawList d;
+    d.camera.eye = {0, 4, 0};
+    d.camera.target = {0, -1, 0};
+    d.camera.up = {0, 0, -1};
+    d.light_dir = {0, 1, 1};
+    d.ground_y = -1.0f;
+    d.bounds_min = {-bounds, -0.6f, -0.6f - bounds};
+    d.bounds_max = {bounds, -0.4f, -0.6f + bounds};
+    return d;
+  };
+  for (const float bounds : {2.0f, 20.0f}) {  // texels of 4 mm and 39 mm
+    auto string_of = [&](float r) {
+      DrawList d = view(bounds);
+      d.segments.push_back({{-2.5f, -0.5f, -0.75f}, {2.5f, -0.5f, -0.45f}, r, {0.9f, 0.9f, 0.9f}});
+      return draw(d);
+    };
+    const Image bare = draw(view(bounds)), thick = string_of(0.1f);
+    const double texel = 2.0 * std::sqrt(2.0) * bounds / 1024.0;   // the light box's width over the map's
+    const double texel_px = texel / std::cos(M_PI / 4.0) / pixel;  // a texel's length across the shadow
+    for (const float r : {0.004f, 0.008f, 0.016f, 0.035f, 0.06f}) {
+      const Image img = string_of(r);
+      const double expected = 2.0 * r / std::cos(M_PI / 4.0) / pixel;
+      double mean = 0.0;
+      int gap = 0, longest = 0, widest = 0;
+      for (int x = 10; x < 150; ++x) {
+        double ink = 0.0, full = 1e9;  // full: the thick string's full shadow
+        int rows = 0;
+        for (int y = 14; y < 46; ++y) full = std::min(full, radiance(at(thick, x, y)));
+        for (int y = 14; y < 46; ++y) {  // the shadow's rows, clear of the string (rows 33 to 50)
+          const double b = radiance(at(bare, x, y));
+          const double dark = std::max(0.0, b - radiance(at(img, x, y))) / std::max(1e-3, b - full);
+          ink += dark;
+          rows += dark > 0.1 ? 1 : 0;
+        }
+        mean += ink / 140.0;
+        gap = ink < 0.02 ? gap + 1 : 0;
+        longest = std::max(longest, gap);
+        widest = std::max(widest, rows);
+      }
+      const std::string what = "texels of " + std::to_string(texel * 1000) + " mm, radius " + std::to_string(r) + ": ";
+      EXPECT_NEAR(mean / expected, 1.0, 0.34) << what << mean << " px of ink, " << expected << " wide";
+      if (expected > 0.3) {
+        EXPECT_LE(longest, 2) << what << "a gap of " << longest << " columns";
+      }
+      EXPECT_LE(widest, static_cast<int>(std::ceil(expected + 3.5 * texel_px)) + 1)
+          << what << "darkened over " << widest << " rows";
+    }
+  }
 }
 
 }  // namespace

@@ -57,13 +57,8 @@ class ShaderProgram : public ::testing::Test {
 };
 
 TEST_F(ShaderProgram, TheRenderersProgramsBuild) {
-  for (const auto& [vs, fs] : std::vector<std::pair<std::vector<std::string_view>, std::vector<std::string_view>>>{
-           {{"mesh.vert"}, {"lighting.glsl", "mesh.frag"}},
-           {{"mesh.vert"}, {"lighting.glsl", "ground.frag"}},
-           {{"impostor.vert"}, {"lighting.glsl", "impostor.frag"}},
-           {{"depth.vert"}, {"depth.frag"}},
-           {{"sky.vert"}, {"sky.frag"}}}) {
-    EXPECT_NE(build_program(*gl_, vs, fs).id(), 0u);
+  for (const ProgramFiles& p : RendererPrograms{}.all()) {
+    EXPECT_NE(build_program(*gl_, p.vertex, p.fragment).id(), 0u);
   }
 }
 
