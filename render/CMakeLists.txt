@@ -4,6 +4,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(assimp CONFIG REQUIRED)
+find_package(Freetype REQUIRED)
 
 # The GLSL files, embedded at build time: an edited shader rebuilds, and the
 # binary needs no shader files beside it.
@@ -39,7 +40,8 @@ add_library(swish_render STATIC
   renderer.cpp
   asset_import.cpp
   scene_assets.cpp
-  image_compare.cpp)
+  image_compare.cpp
+  caption.cpp)
 target_include_directories(swish_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swish_render PUBLIC swish_engine swish_scene swish_io
-  PRIVATE PkgConfig::EGL assimp::assimp Threads::Threads ${CMAKE_DL_LIBS} swish_flags)
+  PRIVATE PkgConfig::EGL assimp::assimp Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS} swish_flags)

@@ -296,7 +296,8 @@ outputs)
     "--video $tmp/v.gif --preset fast|--preset fast: GIF, a palette for each frame (.gif) takes no --preset" \
     "--video $tmp/v.mkv --preset quick|--preset quick: not a preset" \
     "--crf 20|--crf sets the quality of the --video, and no --video was given" \
-    "--preset slow|--preset sets the quality"; do
+    "--preset slow|--preset sets the quality" \
+    "--caption|--caption draws the --label on the frames, and no --label was given"; do
     IFS='|' read -r opts msg <<<"$case"
     # shellcheck disable=SC2086
     run 2 "render -o with $opts" -- "$swish" render "$basket" -o "$tmp/v" --seconds 0.1 -q $opts

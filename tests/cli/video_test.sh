@@ -72,4 +72,24 @@ else
   echo "FAIL: default quality at 640 x 360: luma '$luma' dB (at least 39), RGB '$rgb' dB (at least 30)"; fail=1
 fi
 
+# --caption: the --label on every frame, the PNGs and the video alike; the
+# frame below the caption's box is the uncaptioned frame's, pixel for pixel.
+"$swish" render "$goal" --seconds 0.2 --size 320x180 -q -o plain >/dev/null || fail=1
+"$swish" render "$goal" --seconds 0.2 --size 320x180 -q -o cap --video cap.mp4 --label "k = 40 N/m" --caption \
+  >/dev/null || fail=1
+same_below() { ffmpeg -v error -i "$1" -vf crop=320:150:0:30 -f framemd5 - | grep -v '^#'; }
+[ "$(same_below plain/frame_00003.png)" = "$(same_below cap/frame_00003.png)" ] ||
+  { echo "FAIL: --caption changed the frame outside its box"; fail=1; }
+# The box's top left: white text (the brightest pixel) on a darkened frame.
+bright() { ffmpeg -v error -i "$1" -vf "crop=48:10:5:5,format=gray" -f rawvideo - | od -An -v -tu1 | tr -s ' ' '\n' | sort -n | tail -1; }
+dark() { ffmpeg -v error -i "$1" -vf "crop=48:10:5:5,format=gray" -f rawvideo - | od -An -v -tu1 | tr -s ' ' '\n' | grep . | sort -n | awk '{ a[NR] = $1 } END { print a[int(NR / 2)] }'; }
+for f in cap/frame_00003.png cap.mp4; do
+  b=$(bright "$f") d=$(dark "$f") p=$(dark plain/frame_00003.png)
+  if [ "$b" -lt 230 ] || [ "$d" -gt $((p * 6 / 10)) ]; then
+    echo "FAIL: --caption in $f: brightest $b, median $d against $p uncaptioned"; fail=1
+  else
+    echo "ok: --caption in $f: brightest $b, median $d against $p uncaptioned"
+  fi
+done
+
 exit $fail

@@ -11,6 +11,7 @@
 #include "io/ffmpeg.hpp"
 #include "io/frame_files.hpp"
 #include "io/video_format.hpp"
+#include "render/caption.hpp"
 #include "scene/scene_error.hpp"
 #include "tools/compare/labels.hpp"
 
@@ -22,10 +23,8 @@ namespace fs = std::filesystem;
 
 // The font for the labels (fonts-dejavu-core); ffmpeg's fontconfig default otherwise.
 std::string font_option() {
-  for (const char* f :
-       {"/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"})
-    if (fs::exists(f)) return std::string("fontfile='") + f + "':";
-  return "";
+  const std::string f = render::label_font_file();
+  return f.empty() ? "" : "fontfile='" + f + "':";
 }
 
 // A temporary folder, removed with its contents when it goes out of scope.

@@ -13,6 +13,7 @@
 #include "io/frame_writer.hpp"
 #include "io/process.hpp"
 #include "io/video_encoder.hpp"
+#include "render/caption.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_assets.hpp"
 #include "scene/scene_loader.hpp"
@@ -32,7 +33,7 @@ struct RenderArgs : SceneArgs, FrameArgs {
   std::string out, frames, video, summary, label, preset;
   int crf = -1;
   double seconds = -1.0;
-  bool force = false, quiet = false, out_given = false;
+  bool force = false, quiet = false, out_given = false, caption = false;
 
   io::VideoSettings video_settings() const { return {fps, crf, preset}; }
 };
@@ -53,6 +54,7 @@ struct RenderInputs {
   const io::VideoFormat* video = nullptr;
   std::unique_ptr<render::GlContext> ctx;
   render::RenderAssets assets;
+  std::optional<render::Caption> caption;  // --caption: the --label on each frame
 };
 
 // What -o, --video, --crf and --preset ask for, and whether it can be done.
@@ -94,6 +96,10 @@ RenderInputs check_inputs(const RenderArgs& a) {
   else
     in.frames = parse_frame_list(a.frames, total, source);
   check_outputs(a, in);
+  if (a.caption) {
+    if (a.label.empty()) throw SceneError("--caption draws the --label on the frames, and no --label was given");
+    in.caption.emplace(a.label, width, height);
+  }
   check_frame_memory(width, height, a.samples, "--size " + a.size);
   in.ctx = render::make_gl_context(render::parse_gl_backend(a.gl));
   const GlLimitsSeen gl = check_gl_options(*in.ctx, width, height, a.samples);
@@ -192,6 +198,7 @@ int run_render(const RenderArgs& a) {
     frames::render_frames(
         scene, renderer, a.fps, frames,
         [&](int k, io::Image img) {
+          if (in.caption) in.caption->draw(img);
           sinks.take(k, std::move(img));
           if (!a.quiet) progress.update(sinks.done());
         },
@@ -262,6 +269,8 @@ Runner add_render(CLI::App& app) {
   add_video_quality_args(*cmd, a->crf, a->preset);
   cmd->add_option("--label", a->label,
                   "A name for this run, recorded in the --summary (swish compare labels its tiles with it)");
+  cmd->add_flag("--caption", a->caption,
+                "Draw the --label on each frame, top left, white on a translucent box (as swish compare's tiles)");
   cmd->add_option("--summary", a->summary,
                   "Write a JSON summary of the run to this file: frames written, steps, simulated and wall time, "
                   "how it ended (ok, unstable with the monitor's message, interrupted), final energy");
