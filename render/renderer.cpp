@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -214,6 +215,12 @@ struct Renderer::Impl {
     gl.DepthFunc(GL_LESS);
   }
 
+  // A pixel's size in the world at eye depth w is w times this.
+  float pixel_per_w(const DrawList& list) const {
+    const float fov = list.camera.fov_deg * 3.14159265f / 180.0f;
+    return 2.0f * std::tan(0.5f * fov) / static_cast<float>(opt.height);
+  }
+
   // Pass 1, shadow: the casters' depth from the sun, and the share of each
   // texel its nearest caster covers (1 but for strings and knots thinner
   // than a texel and a half, drawn that wide with their share: see
@@ -231,7 +238,9 @@ struct Renderer::Impl {
     // A texel's size in the world: the sun's projection is orthographic
     // (w = 1), its first row the light box's half-width's inverse.
     const float texel = 2.0f / (static_cast<float>(opt.shadow_map) * f.light_view_proj.row(0).head<3>().norm());
-    set(programs.impostor_depth, "u_pixel_per_w", texel);
+    set(programs.impostor_depth, "u_texel", texel);
+    set(programs.impostor_depth, "u_view_proj", f.view_proj);
+    set(programs.impostor_depth, "u_pixel_per_w", pixel_per_w(list));
     draw_impostors(list, {f.light, true});
   }
 
@@ -300,14 +309,14 @@ struct Renderer::Impl {
   }
 
   // Pass 4, scene: the meshes, then the strings and knots.
-  void scene_pass(const DrawList& list, const FrameView& f) {
+  void scene_pass(const DrawList& list, const FrameView& f, const std::function<void(double*)>& lap, FrameTimings* t) {
     use_lit(programs.mesh, list, f, 0);
     draw_meshes(list, programs.mesh, false);
+    lap(t ? &t->meshes_ms : nullptr);
     use_lit(programs.impostor, list, f, 0);
-    // A pixel's size in the world at eye depth w is w times this.
-    const float fov = list.camera.fov_deg * 3.14159265f / 180.0f;
-    set(programs.impostor, "u_pixel_per_w", 2.0f * std::tan(0.5f * fov) / static_cast<float>(opt.height));
+    set(programs.impostor, "u_pixel_per_w", pixel_per_w(list));
     set(programs.impostor, "u_single_sample", opt.samples <= 1 ? 1 : 0);
+    set(programs.impostor, "u_one_tap", 1);
     // Strings and knots thinner than a pixel are drawn a pixel and a half
     // wide and cover only their share of its samples (impostor.vert).
     // The alpha written stays 1 (frames are opaque).
@@ -352,11 +361,26 @@ struct Renderer::Impl {
     gl.DepthFunc(GL_LESS);
     gl.Disable(GL_CULL_FACE);
     gl.Enable(GL_MULTISAMPLE);
+    // Each pass's time, when asked for: the pass finished, then timed.
+    FrameTimings* by_pass = timings && timings->by_pass ? timings : nullptr;
+    auto last = t0;
+    const std::function<void(double*)> lap = [&](double* into) {
+      if (!by_pass) return;
+      gl.Finish();
+      const auto now = std::chrono::steady_clock::now();
+      *into = std::chrono::duration<double, std::milli>(now - last).count();
+      last = now;
+    };
     shadow_pass(list, f);
+    lap(by_pass ? &by_pass->shadow_ms : nullptr);
     background_pass(list, f);
+    lap(by_pass ? &by_pass->background_ms : nullptr);
     shadowed_ground_pass(list, f);
-    scene_pass(list, f);
+    lap(by_pass ? &by_pass->ground_ms : nullptr);
+    scene_pass(list, f, lap, by_pass);
+    lap(by_pass ? &by_pass->impostors_ms : nullptr);
     resolve_pass();
+    lap(by_pass ? &by_pass->resolve_ms : nullptr);
     if (timings) {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved.fbo.id());
       gl.Finish();

@@ -39,6 +39,10 @@ struct RenderOptions {
 struct FrameTimings {
   double draw_ms = 0.0;      // issuing and finishing the GL work (shadow pass, main pass, resolve)
   double readback_ms = 0.0;  // glReadPixels and the row flip
+  // Asked for (by_pass), each pass is finished before the next starts (so
+  // the total is a little more than without) and timed on its own.
+  bool by_pass = false;
+  double shadow_ms = 0.0, background_ms = 0.0, ground_ms = 0.0, meshes_ms = 0.0, impostors_ms = 0.0, resolve_ms = 0.0;
 };
 
 class Renderer {

@@ -10,6 +10,7 @@ uniform vec3 u_eye;
 uniform vec3 u_horizon_linear;
 uniform sampler2DShadow u_shadow;
 uniform sampler2D u_shadow_coverage;  // the share of each texel its nearest caster covers
+uniform int u_one_tap;  // 1: a single lookup at the pixel's centre (strings and knots)
 uniform int u_unshadowed;  // 1: the sun is seen everywhere, 2: nowhere (the cached backgrounds)
 // The sun seen at `uv` through the map's 2 x 2 texels around it, blended
 // bilinearly: a texel whose caster is nearer the sun than `ref` lets through
@@ -36,6 +37,7 @@ float sun_visibility(vec4 lp, float ndl) {
   if (p.z > 1.0 || p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) return 1.0;
   float bias = 0.0008 + 0.0025 * (1.0 - ndl);
   vec2 size = vec2(textureSize(u_shadow, 0));
+  if (u_one_tap != 0) return sun_through(p.xy, p.z - bias, size);
   vec2 t = 0.5 / size;
   const vec2 grid[4] = vec2[4](vec2(-0.375, -0.125), vec2(0.125, -0.375), vec2(0.375, 0.125), vec2(-0.125, 0.375));
   float s = 0.0;

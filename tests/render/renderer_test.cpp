@@ -183,16 +183,18 @@ TEST(Renderer, ThinStringsFadeWithTheirWidth) {
   }
 }
 
-// A net's knot shrinks with the strings while they are thin: 60 knots 0.43
-// pixels across shrunk to half their radius leave about a quarter of the ink
-// (their area's share) of the same knots as frame joints (shrink_to 0),
-// and not none.
+// A net's knot shrinks with the strings while they are thin, and is not
+// drawn once they are under a pixel and a half (it would only ink their
+// crossing again): 60 knots 3.6 pixels across with strings 1.8 pixels wide
+// (radius 0.05 m, 5.5 cm a pixel) shrink nearly to the strings' radius and
+// leave about a quarter of the ink (their area's share) of the same knots
+// as frame joints (shrink_to 0); with strings 0.7 pixels wide, none.
 TEST(Renderer, KnotsShrinkWithThinStrings) {
   auto knot_ink = [](float shrink_to) {
     DrawList d = level_view();
     for (int k = 0; k < 60; ++k)
-      d.knots.push_back({{-1.5f + 0.05f * static_cast<float>(k), 0.2f + 0.1f * static_cast<float>(k % 5), 0},
-                         0.012f,
+      d.knots.push_back({{-1.5f + 0.25f * static_cast<float>(k % 12), -0.6f + 0.3f * static_cast<float>(k / 12), 0},
+                         0.1f,
                          {0.02f, 0.02f, 0.02f},
                          shrink_to});
     const Image img = draw(d), bare = draw(level_view());
@@ -201,9 +203,10 @@ TEST(Renderer, KnotsShrinkWithThinStrings) {
       for (int x = 0; x < img.width; ++x) sum += std::max(0, at(bare, x, y).luma() - at(img, x, y).luma());
     return sum;
   };
-  const double own = knot_ink(0.0f), shrunk = knot_ink(0.006f);
+  const double own = knot_ink(0.0f), shrunk = knot_ink(0.05f), gone = knot_ink(0.02f);
   ASSERT_GT(own, 0.0);
-  EXPECT_NEAR(shrunk / own, 0.25, 0.12) << shrunk << " against " << own;
+  EXPECT_NEAR(shrunk / own, 0.27, 0.12) << shrunk << " against " << own;
+  EXPECT_EQ(gone, 0.0);
 }
 
 // The light a pixel shows, before the renderer's tone map and display
