@@ -46,10 +46,9 @@ struct ResolveTarget {
 ResolveTarget resolve_target(const Gl& gl, int width, int height);
 
 // The sun's depth map, a 16-bit depth texture compared on lookup (for
-// sampler2DShadow), clamped to its edge, and beside it the share of each
-// texel its caster covers (R8, read by textureGather).
+// sampler2DShadow), bilinear, clamped to its edge.
 struct ShadowTarget {
-  GlObject fbo, depth, coverage;
+  GlObject fbo, depth;
 };
 ShadowTarget shadow_map_target(const Gl& gl, int size);
 

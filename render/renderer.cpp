@@ -176,12 +176,10 @@ struct Renderer::Impl {
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_2D, shadow_map.depth.id());
     set(prog, "u_shadow", 1);
-    gl.ActiveTexture(GL_TEXTURE4);
-    gl.BindTexture(GL_TEXTURE_2D, shadow_map.coverage.id());
-    set(prog, "u_shadow_coverage", 4);
     gl.ActiveTexture(GL_TEXTURE0);
     set(prog, "u_texture", 0);
     set(prog, "u_unshadowed", unshadowed);
+    set(prog, "u_one_tap", 0);
   }
 
   // The ground's quad with the program in use.
@@ -228,8 +226,7 @@ struct Renderer::Impl {
   void shadow_pass(const DrawList& list, const FrameView& f) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_map.fbo.id());
     gl.Viewport(0, 0, opt.shadow_map, opt.shadow_map);
-    gl.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(programs.depth.id());
     set(programs.depth, "u_light_view_proj", f.light_view_proj);
     draw_meshes(list, programs.depth, true);

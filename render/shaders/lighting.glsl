@@ -2,33 +2,21 @@
 // a sky fill from above, a faint ground bounce, a specular highlight, and
 // distance fog towards the horizon colour. Textures are sRGB; light is
 // computed linearly and tone-mapped back.
-// (textureGather of a shadow sampler: GLSL 4.0, or 3.30 with this
-// extension, which llvmpipe and every OpenGL 4 driver have.)
-#extension GL_ARB_gpu_shader5 : require
 uniform vec3 u_light_dir;
 uniform vec3 u_eye;
 uniform vec3 u_horizon_linear;
 uniform sampler2DShadow u_shadow;
-uniform sampler2D u_shadow_coverage;  // the share of each texel its nearest caster covers
 uniform int u_one_tap;  // 1: a single lookup at the pixel's centre (strings and knots)
 uniform int u_unshadowed;  // 1: the sun is seen everywhere, 2: nowhere (the cached backgrounds)
-// The sun seen at `uv` through the map's 2 x 2 texels around it, blended
-// bilinearly: a texel whose caster is nearer the sun than `ref` lets through
-// the share its caster leaves uncovered (a string thinner than a texel
-// covers part of it).
-float sun_through(vec2 uv, float ref, vec2 size) {
-  vec4 lit = textureGather(u_shadow, uv, ref);  // 1 where the receiver is the nearer
-  vec4 vis = 1.0 - (1.0 - lit) * textureGather(u_shadow_coverage, uv, 0);
-  vec2 f = fract(uv * size - 0.5);
-  return mix(mix(vis.w, vis.z, f.x), mix(vis.x, vis.y, f.x), f.y);
-}
-// How much of the sun a pixel sees: four lookups on a rotated grid across
-// the pixel's footprint in the map (so a shadow's edge, or a shadow
+// How much of the sun a pixel sees: four bilinear lookups on a rotated grid
+// across the pixel's footprint in the map (so a shadow's edge, or a shadow
 // thinner than the pixel, covers its share of the pixel instead of
 // stair-stepping or aliasing), each half a texel out from the middle (so
 // edges are soft over a texel or two where the map is coarser than the
 // pixel), at the receiver's own depth under each (its slope from the
-// pixel's derivatives).
+// pixel's derivatives). A caster thinner than a texel and a half is in the
+// map at that width on its share of the texels (impostor_shadow.frag), so
+// the lookups average its shadow to its width.
 float sun_visibility(vec4 lp, float ndl) {
   vec3 p = lp.xyz / lp.w * 0.5 + 0.5;
   vec3 dx = dFdx(p), dy = dFdy(p);  // before any branch: derivatives need the whole 2 x 2 block
@@ -36,16 +24,15 @@ float sun_visibility(vec4 lp, float ndl) {
   if (u_unshadowed == 2) return 0.0;
   if (p.z > 1.0 || p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0) return 1.0;
   float bias = 0.0008 + 0.0025 * (1.0 - ndl);
-  vec2 size = vec2(textureSize(u_shadow, 0));
-  if (u_one_tap != 0) return sun_through(p.xy, p.z - bias, size);
-  vec2 t = 0.5 / size;
+  if (u_one_tap != 0) return texture(u_shadow, vec3(p.xy, p.z - bias));
+  vec2 t = 0.5 / vec2(textureSize(u_shadow, 0));
   const vec2 grid[4] = vec2[4](vec2(-0.375, -0.125), vec2(0.125, -0.375), vec2(0.375, 0.125), vec2(-0.125, 0.375));
-  float s = 0.0;
+  float lit = 0.0;
   for (int k = 0; k < 4; ++k) {
     vec3 q = p + grid[k].x * dx + grid[k].y * dy;
-    s += sun_through(q.xy + sign(grid[k]) * t, q.z - bias, size);
+    lit += texture(u_shadow, vec3(q.xy + sign(grid[k]) * t, q.z - bias));
   }
-  return 0.25 * s;
+  return 0.25 * lit;
 }
 // The light a surface sends back, before tone mapping, and its fog.
 vec4 radiance_fog(vec3 albedo, vec3 n, vec3 world, vec4 lp, float shininess) {
