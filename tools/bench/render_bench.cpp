@@ -25,6 +25,38 @@ static double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+// Each pass's mean milliseconds, every pass finished before the next (a
+// little slower in all than drawing without).
+static render::FrameTimings by_pass(const Scene& scene, render::Renderer& renderer, int frames, int fps) {
+  State p = initial_state(scene.model);
+  Simulation sim_p(scene.model, p);
+  render::FrameTimings passes;
+  for (int k = 0; k < frames; ++k) {
+    sim_p.run_until(p, static_cast<double>(k) / fps);
+    render::FrameTimings ft;
+    ft.by_pass = true;
+    (void)renderer.draw(render::make_draw_list(scene.model, p, scene.view), &ft);
+    passes.shadow_ms += ft.shadow_ms / frames;
+    passes.background_ms += ft.background_ms / frames;
+    passes.ground_ms += ft.ground_ms / frames;
+    passes.meshes_ms += ft.meshes_ms / frames;
+    passes.impostors_ms += ft.impostors_ms / frames;
+    passes.resolve_ms += ft.resolve_ms / frames;
+    passes.draw_ms += ft.draw_ms / frames;
+  }
+  return passes;
+}
+
+static void print_passes(const render::FrameTimings& passes) {
+  std::printf("    by pass, each finished before the next (%.2f ms/frame in all):\n", passes.draw_ms);
+  std::printf("      shadow map       %7.2f ms\n", passes.shadow_ms);
+  std::printf("      background       %7.2f ms (cached sky and ground, copied)\n", passes.background_ms);
+  std::printf("      shadowed ground  %7.2f ms\n", passes.ground_ms);
+  std::printf("      meshes           %7.2f ms (balls, frame)\n", passes.meshes_ms);
+  std::printf("      strings, knots   %7.2f ms\n", passes.impostors_ms);
+  std::printf("      resolve          %7.2f ms (4x MSAA to one sample)\n", passes.resolve_ms);
+}
+
 int main(int argc, char** argv) {
   if (argc > 1 && (argv[1][0] == '-' || std::atoi(argv[1]) <= 0)) {
     std::printf(
@@ -70,23 +102,7 @@ int main(int argc, char** argv) {
   }
   std::filesystem::remove(tmp);
 
-  // Pass by pass: each finished before the next (a little slower in all).
-  State p = initial_state(scene.model);
-  Simulation sim_p(scene.model, p);
-  render::FrameTimings passes;
-  for (int k = 0; k < frames; ++k) {
-    sim_p.run_until(p, static_cast<double>(k) / fps);
-    render::FrameTimings ft;
-    ft.by_pass = true;
-    (void)renderer.draw(render::make_draw_list(scene.model, p, scene.view), &ft);
-    passes.shadow_ms += ft.shadow_ms / frames;
-    passes.background_ms += ft.background_ms / frames;
-    passes.ground_ms += ft.ground_ms / frames;
-    passes.meshes_ms += ft.meshes_ms / frames;
-    passes.impostors_ms += ft.impostors_ms / frames;
-    passes.resolve_ms += ft.resolve_ms / frames;
-    passes.draw_ms += ft.draw_ms / frames;
-  }
+  const render::FrameTimings passes = by_pass(scene, renderer, frames, fps);
 
   // End to end: the PNG pool encodes while the next frames simulate and draw.
   const std::string dir = (std::filesystem::temp_directory_path() / "swish_render_bench_frames").string();
@@ -112,13 +128,7 @@ int main(int argc, char** argv) {
               static_cast<int>(1.0 / fps / scene.model.dt_s), scene.model.dt_s);
   std::printf("  view         %7.2f ms/frame\n", view_ms / frames);
   std::printf("  drawing      %7.2f ms/frame\n", draw_ms / frames);
-  std::printf("    by pass, each finished before the next (%.2f ms/frame in all):\n", passes.draw_ms);
-  std::printf("      shadow map       %7.2f ms\n", passes.shadow_ms);
-  std::printf("      background       %7.2f ms (cached sky and ground, copied)\n", passes.background_ms);
-  std::printf("      shadowed ground  %7.2f ms\n", passes.ground_ms);
-  std::printf("      meshes           %7.2f ms (balls, frame)\n", passes.meshes_ms);
-  std::printf("      strings, knots   %7.2f ms\n", passes.impostors_ms);
-  std::printf("      resolve          %7.2f ms (4x MSAA to one sample)\n", passes.resolve_ms);
+  print_passes(passes);
   std::printf("  read-back    %7.2f ms/frame\n", read_ms / frames);
   std::printf("  PNG encoding %7.2f ms/frame (one thread)\n", png_ms / frames);
   std::printf("  end to end   %7.2f frames/s (%.1f ms/frame; PNG pool of 2 threads)\n", frames * 1000.0 / total,
