@@ -219,10 +219,9 @@ struct Renderer::Impl {
     return 2.0f * std::tan(0.5f * fov) / static_cast<float>(opt.height);
   }
 
-  // Pass 1, shadow: the casters' depth from the sun, and the share of each
-  // texel its nearest caster covers (1 but for strings and knots thinner
-  // than a texel and a half, drawn that wide with their share: see
-  // impostor_size.glsl).
+  // Pass 1, shadow: the casters' depth from the sun (strings and knots
+  // thinner than a texel and a half drawn that wide, on their share of the
+  // texels: impostor_size.glsl, impostor_shadow.frag).
   void shadow_pass(const DrawList& list, const FrameView& f) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_map.fbo.id());
     gl.Viewport(0, 0, opt.shadow_map, opt.shadow_map);
