@@ -9,7 +9,7 @@ find_package(Freetype REQUIRED)
 # The GLSL files, embedded at build time: an edited shader rebuilds, and the
 # binary needs no shader files beside it.
 set(SWISH_SHADERS
-  shaders/lighting.glsl
+  shaders/lighting.glsl shaders/dither.glsl
   shaders/mesh.vert shaders/mesh.frag shaders/ground.frag
   shaders/impostor_size.glsl shaders/impostor.vert shaders/impostor.frag
   shaders/impostor_shadow.vert shaders/impostor_shadow.frag

@@ -56,8 +56,12 @@ struct Library {
   Library& operator=(const Library&) = delete;
 };
 
-// The text's width in pixels at the face's current size.
-int text_width(FT_Face face, const std::vector<char32_t>& text) {
+// Lays the text out at the face's current size: each glyph loaded with
+// `load` (FT_LOAD_DEFAULT to measure, FT_LOAD_RENDER to draw) and handed to
+// `each` with the pen's position (26.6 fixed point) before its advance;
+// returns the text's width in pixels.
+template <class Each>
+int lay_out(FT_Face face, const std::vector<char32_t>& text, FT_Int32 load, Each each) {
   long pen = 0;
   FT_UInt previous = 0;
   for (const char32_t c : text) {
@@ -67,10 +71,16 @@ int text_width(FT_Face face, const std::vector<char32_t>& text) {
       FT_Get_Kerning(face, previous, glyph, FT_KERNING_DEFAULT, &k);
       pen += k.x;
     }
-    if (FT_Load_Glyph(face, glyph, FT_LOAD_DEFAULT) == 0) pen += face->glyph->advance.x;
     previous = glyph;
+    if (FT_Load_Glyph(face, glyph, load) != 0) continue;
+    each(face->glyph, pen);
+    pen += face->glyph->advance.x;
   }
   return static_cast<int>((pen + 63) >> 6);
+}
+
+int text_width(FT_Face face, const std::vector<char32_t>& text) {
+  return lay_out(face, text, FT_LOAD_DEFAULT, [](FT_GlyphSlot, long) {});
 }
 
 }  // namespace
@@ -97,20 +107,9 @@ Caption::Caption(const std::string& text, int width, int height) {
   w_ = std::min(width - x_, text_width(ft.face, chars) + 2 * border);
   h_ = std::min(height - y_, ascender + descender + 2 * border);
   ink_.assign(static_cast<std::size_t>(std::max(0, w_)) * static_cast<std::size_t>(std::max(0, h_)), 0.0f);
-  long pen = static_cast<long>(border) << 6;
-  FT_UInt previous = 0;
-  for (const char32_t c : chars) {
-    const FT_UInt glyph = FT_Get_Char_Index(ft.face, c);
-    if (previous && glyph && FT_HAS_KERNING(ft.face)) {
-      FT_Vector k;
-      FT_Get_Kerning(ft.face, previous, glyph, FT_KERNING_DEFAULT, &k);
-      pen += k.x;
-    }
-    previous = glyph;
-    if (FT_Load_Glyph(ft.face, glyph, FT_LOAD_RENDER) != 0) continue;
-    const FT_GlyphSlot g = ft.face->glyph;
+  lay_out(ft.face, chars, FT_LOAD_RENDER, [&](FT_GlyphSlot g, long pen) {
     const FT_Bitmap& bm = g->bitmap;
-    const int left = static_cast<int>(pen >> 6) + g->bitmap_left, top = border + ascender - g->bitmap_top;
+    const int left = border + static_cast<int>(pen >> 6) + g->bitmap_left, top = border + ascender - g->bitmap_top;
     for (unsigned r = 0; r < bm.rows; ++r)
       for (unsigned col = 0; col < bm.width; ++col) {
         const int bx = left + static_cast<int>(col), by = top + static_cast<int>(r);
@@ -118,8 +117,7 @@ Caption::Caption(const std::string& text, int width, int height) {
         float& v = ink_[static_cast<std::size_t>(by) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(bx)];
         v = std::max(v, bm.buffer[r * static_cast<unsigned>(bm.pitch) + col] / 255.0f);
       }
-    pen += g->advance.x;
-  }
+  });
 }
 
 void Caption::draw(io::Image& img) const {

@@ -103,10 +103,10 @@ ResolveTarget resolve_target(const Gl& gl, int width, int height) {
   return t;
 }
 
-ShadowTarget shadow_map_target(const Gl& gl, int size) {
-  ShadowTarget t;
-  t.depth = GlObject(gl, GlKind::kTexture);
-  gl.BindTexture(GL_TEXTURE_2D, t.depth.id());
+TextureTarget shadow_map_target(const Gl& gl, int size) {
+  TextureTarget t;
+  t.texture = GlObject(gl, GlKind::kTexture);
+  gl.BindTexture(GL_TEXTURE_2D, t.texture.id());
   gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -116,7 +116,7 @@ ShadowTarget shadow_map_target(const Gl& gl, int size) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   t.fbo = GlObject(gl, GlKind::kFramebuffer);
   gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo.id());
-  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, t.depth.id(), 0);
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, t.texture.id(), 0);
   gl.DrawBuffer(GL_NONE);
   gl.ReadBuffer(GL_NONE);
   check_complete(gl, "shadow");

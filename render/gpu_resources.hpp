@@ -47,9 +47,6 @@ ResolveTarget resolve_target(const Gl& gl, int width, int height);
 
 // The sun's depth map, a 16-bit depth texture compared on lookup (for
 // sampler2DShadow), bilinear, clamped to its edge.
-struct ShadowTarget {
-  GlObject fbo, depth;
-};
-ShadowTarget shadow_map_target(const Gl& gl, int size);
+TextureTarget shadow_map_target(const Gl& gl, int size);
 
 }  // namespace swish::render

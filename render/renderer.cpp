@@ -75,7 +75,7 @@ struct Renderer::Impl {
   // The ground's light in full sun and in full shadow, per pixel, for the
   // shadowed ground's program.
   TextureTarget sunlit_ground, shadowed_ground;
-  ShadowTarget shadow_map;
+  TextureTarget shadow_map;
 
   Impl(const GlContext& ctx, const RenderAssets& assets, RenderOptions o) : gl(ctx), opt(checked(o)), programs(gl) {
     ball = upload_mesh(gl, assets.ball);
@@ -174,7 +174,7 @@ struct Renderer::Impl {
     set(prog, "u_eye", list.camera.eye);
     set(prog, "u_horizon_linear", linear(list.sky_horizon));
     gl.ActiveTexture(GL_TEXTURE1);
-    gl.BindTexture(GL_TEXTURE_2D, shadow_map.depth.id());
+    gl.BindTexture(GL_TEXTURE_2D, shadow_map.texture.id());
     set(prog, "u_shadow", 1);
     gl.ActiveTexture(GL_TEXTURE0);
     set(prog, "u_texture", 0);

@@ -42,10 +42,10 @@ struct ProgramFiles {
 // tests build each of).
 struct RendererPrograms {
   ProgramFiles mesh{{"mesh.vert"}, {"lighting.glsl", "mesh.frag"}};
-  ProgramFiles impostor{{"impostor_size.glsl", "impostor.vert"}, {"lighting.glsl", "impostor.frag"}};
+  ProgramFiles impostor{{"impostor_size.glsl", "impostor.vert"}, {"lighting.glsl", "dither.glsl", "impostor.frag"}};
   ProgramFiles ground{{"mesh.vert"}, {"lighting.glsl", "ground.frag"}};
   ProgramFiles depth{{"depth.vert"}, {"depth.frag"}};
-  ProgramFiles impostor_depth{{"impostor_size.glsl", "impostor_shadow.vert"}, {"impostor_shadow.frag"}};
+  ProgramFiles impostor_depth{{"impostor_size.glsl", "impostor_shadow.vert"}, {"dither.glsl", "impostor_shadow.frag"}};
   ProgramFiles sky{{"sky.vert"}, {"sky.frag"}};
   std::vector<ProgramFiles> all() const { return {mesh, impostor, ground, depth, impostor_depth, sky}; }
 };

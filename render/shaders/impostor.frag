@@ -8,16 +8,10 @@ in float v_coverage;  // the share of the drawn quad's width (area, a knot's) it
 uniform mat4 u_view_proj;
 uniform int u_single_sample;  // 1: no multisampling (--samples 1)
 out vec4 color;
-// A 4 x 4 ordered dither in (0, 1): alpha-to-coverage turns alpha into whole
-// samples (4 of them), so a string covering 0.1 of the drawn width would
-// cover one sample or none everywhere; dithered by a quarter, the samples
-// covered average the share over neighbouring pixels, and the same pixels
-// get the same (determinism).
-float dither(vec2 p) {
-  const float m[16] = float[16](0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0, 3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
-  ivec2 q = ivec2(p) & 3;
-  return (m[q.x + 4 * q.y] + 0.5) / 16.0;
-}
+// Alpha-to-coverage turns alpha into whole samples (4 of them), so a string
+// covering 0.1 of the drawn width would cover one sample or none
+// everywhere; dithered by a quarter (dither.glsl), the samples covered
+// average the share over neighbouring pixels.
 void main() {
   float r2 = dot(v_coord, v_coord);
   if (r2 > 1.0) discard;

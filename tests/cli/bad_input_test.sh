@@ -225,25 +225,25 @@ signals)
   sleep 1.5
   stop_within INT 0.5 130
   absent "$tmp/t.csv"; no_part "$tmp"
-  # A video alone, stopped: ffmpeg ended with it, no file and no part left.
-  "$swish" render "$basket" --seconds 20 --size 320x180 -q --video "$tmp/s.webm" >"$tmp/out" 2>"$tmp/err" &
-  pid=$!
-  sleep 2
-  stop_within INT 0.5 130
-  says "no video written"; absent "$tmp/s.webm"; no_part "$tmp"
-  sleep 0.2
-  # (the bracket keeps grep's own command line from matching)
-  grep -qs "$tmp/[s].webm" /proc/[0-9]*/cmdline && { echo "FAIL: ffmpeg outlived swish"; fail=1; }
+  # A video alone, stopped after SECONDS: exit 130 within half a second,
+  # ffmpeg ended with it, no file and no part left.
+  stop_video_alone() {  # stop_video_alone SECONDS FILE RENDER-OPTIONS...
+    local after=$1 file=$2
+    shift 2
+    "$swish" render "$basket" -q --video "$file" "$@" >"$tmp/out" 2>"$tmp/err" &
+    pid=$!
+    sleep "$after"
+    stop_within INT 0.5 130
+    says "no video written"; absent "$file"; no_part "$tmp"
+    sleep 0.2
+    # (the bracket keeps grep's own command line from matching)
+    grep -qs "$(dirname "$file")/[$(basename "$file" | cut -c1)]$(basename "$file" | cut -c2-)" /proc/[0-9]*/cmdline &&
+      { echo "FAIL: ffmpeg outlived swish"; fail=1; }
+  }
+  stop_video_alone 2 "$tmp/s.webm" --seconds 20 --size 320x180
   # Stopped while ffmpeg finishes a slow encode (all frames drawn by 5 s,
   # VP9 at veryslow takes seconds more): swish does not wait for ffmpeg.
-  "$swish" render "$basket" --seconds 0.5 --size 1920x1080 --preset veryslow -q --video "$tmp/f.webm" \
-    >"$tmp/out" 2>"$tmp/err" &
-  pid=$!
-  sleep 5
-  stop_within INT 0.5 130
-  says "no video written"; absent "$tmp/f.webm"; no_part "$tmp"
-  sleep 0.2
-  grep -qs "$tmp/[f].webm" /proc/[0-9]*/cmdline && { echo "FAIL: ffmpeg outlived swish"; fail=1; }
+  stop_video_alone 5 "$tmp/f.webm" --seconds 0.5 --size 1920x1080 --preset veryslow
   started "$tmp/s3" "$swish" render "$basket" -o "$tmp/s3" --seconds 20 -q
   sleep 1
   kill -KILL "$pid"; wait "$pid" 2>/dev/null
