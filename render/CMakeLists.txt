@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(assimp CONFIG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
 
 # The GLSL files, embedded at build time: an edited shader rebuilds, and the
 # binary needs no shader files beside it.
@@ -36,6 +37,7 @@ add_library(swish_render STATIC
   camera.cpp
   impostors.cpp
   shadow_rects.cpp
+  mesh_lod.cpp
   gpu_resources.cpp
   renderer.cpp
   asset_import.cpp
@@ -44,4 +46,4 @@ add_library(swish_render STATIC
   caption.cpp)
 target_include_directories(swish_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swish_render PUBLIC swish_engine swish_scene swish_io
-  PRIVATE PkgConfig::EGL assimp::assimp Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS} swish_flags)
+  PRIVATE PkgConfig::EGL assimp::assimp meshoptimizer::meshoptimizer Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS} swish_flags)

@@ -3,11 +3,18 @@
 #include <string>
 #include <vector>
 
+#include "render/mesh_lod.hpp"
+
 namespace swish::render {
 
 GpuMesh upload_mesh(const Gl& gl, const Mesh& mesh) {
   GpuMesh g;
-  g.count = static_cast<GLsizei>(mesh.index.size());
+  std::vector<std::uint32_t> index;
+  for (const MeshLevel& l : mesh_levels(mesh)) {
+    g.levels.push_back({static_cast<GLsizei>(index.size()), static_cast<GLsizei>(l.index.size())});
+    g.errors.push_back(l.error);
+    index.insert(index.end(), l.index.begin(), l.index.end());
+  }
   g.vao = GlObject(gl, GlKind::kVertexArray);
   gl.BindVertexArray(g.vao.id());
   for (GlObject& b : g.buffers) b = GlObject(gl, GlKind::kBuffer);
@@ -20,8 +27,7 @@ GpuMesh upload_mesh(const Gl& gl, const Mesh& mesh) {
     gl.VertexAttribPointer(static_cast<GLuint>(a), sizes[a], GL_FLOAT, GL_FALSE, 0, nullptr);
   }
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[3].id());
-  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.index.size() * 4), mesh.index.data(),
-                GL_STATIC_DRAW);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index.size() * 4), index.data(), GL_STATIC_DRAW);
   return g;
 }
 

@@ -3,6 +3,7 @@
 // a frame is drawn through, each built here and owned by RAII handles.
 
 #include <array>
+#include <vector>
 
 #include "io/image.hpp"
 #include "render/gl_objects.hpp"
@@ -11,11 +12,16 @@
 namespace swish::render {
 
 // A mesh's vertex array: positions, normals, uv (attributes 0, 1, 2) and
-// the index buffer.
+// the index buffer, which holds the mesh's coarser levels
+// (render/mesh_lod.hpp) one after another.
 struct GpuMesh {
   GlObject vao;
   std::array<GlObject, 4> buffers;
-  GLsizei count = 0;  // indices
+  struct Level {
+    GLsizei first = 0, count = 0;  // indices
+  };
+  std::vector<Level> levels;  // the mesh itself first
+  std::vector<float> errors;  // each level's largest deviation, in the mesh's units
 };
 GpuMesh upload_mesh(const Gl& gl, const Mesh& mesh);
 

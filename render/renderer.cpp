@@ -11,6 +11,7 @@
 #include "render/gl_api.hpp"
 #include "render/gpu_resources.hpp"
 #include "render/impostors.hpp"
+#include "render/mesh_lod.hpp"
 #include "render/shader_program.hpp"
 #include "render/shadow_rects.hpp"
 
@@ -128,7 +129,11 @@ struct Renderer::Impl {
     gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impostors.size() / kImpostorFloats));
   }
 
-  void draw_meshes(const DrawList& list, const GlObject& prog, bool shadow_pass) {
+  // The meshes with the program in use, each at the coarsest level whose
+  // deviation stays within a fifth of the target's pixel where it is: a
+  // pixel there is `per_w` times the clip w of `proj` (the camera's pixel,
+  // or the sun's texel with w = 1).
+  void draw_meshes(const DrawList& list, const GlObject& prog, bool shadow_pass, const Mat4& proj, float per_w) {
     // The meshes are closed (a cylinder's ends sit inside its joints), so
     // their far sides need no shading: llvmpipe shades thin slivers (a
     // cylinder's sides, seen from afar) in whole 4 x 4 blocks, and culling
@@ -149,8 +154,12 @@ struct Renderer::Impl {
         gl.ActiveTexture(GL_TEXTURE0);
         gl.BindTexture(GL_TEXTURE_2D, texture_of(mi.material.texture));
       }
+      const float scale = mi.model.block<3, 3>(0, 0).colwise().norm().maxCoeff();
+      const float pixel = (proj * mi.model.col(3)).w() * per_w;
+      const GpuMesh::Level& level = g.levels[pick_level(g.errors, scale, pixel)];
       gl.BindVertexArray(g.vao.id());
-      gl.DrawElementsInstanced(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr, 1);
+      gl.DrawElementsInstanced(GL_TRIANGLES, level.count, GL_UNSIGNED_INT,
+                               reinterpret_cast<void*>(static_cast<std::size_t>(level.first) * 4), 1);
     }
     gl.Disable(GL_CULL_FACE);
   }
@@ -195,7 +204,7 @@ struct Renderer::Impl {
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, ground_texture.id());
     gl.BindVertexArray(ground.vao.id());
-    gl.DrawElementsInstanced(GL_TRIANGLES, ground.count, GL_UNSIGNED_INT, nullptr, 1);
+    gl.DrawElementsInstanced(GL_TRIANGLES, ground.levels[0].count, GL_UNSIGNED_INT, nullptr, 1);
   }
 
   // The sky at the far plane, where nothing else was drawn.
@@ -228,12 +237,12 @@ struct Renderer::Impl {
     gl.Clear(GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(programs.depth.id());
     set(programs.depth, "u_light_view_proj", f.light_view_proj);
-    draw_meshes(list, programs.depth, true);
-    gl.UseProgram(programs.impostor_depth.id());
-    set(programs.impostor_depth, "u_light_view_proj", f.light_view_proj);
     // A texel's size in the world: the sun's projection is orthographic
     // (w = 1), its first row the light box's half-width's inverse.
     const float texel = 2.0f / (static_cast<float>(opt.shadow_map) * f.light_view_proj.row(0).head<3>().norm());
+    draw_meshes(list, programs.depth, true, f.light_view_proj, texel);
+    gl.UseProgram(programs.impostor_depth.id());
+    set(programs.impostor_depth, "u_light_view_proj", f.light_view_proj);
     set(programs.impostor_depth, "u_texel", texel);
     set(programs.impostor_depth, "u_view_proj", f.view_proj);
     set(programs.impostor_depth, "u_pixel_per_w", pixel_per_w(list));
@@ -307,7 +316,7 @@ struct Renderer::Impl {
   // Pass 4, scene: the meshes, then the strings and knots.
   void scene_pass(const DrawList& list, const FrameView& f, const std::function<void(double*)>& lap, FrameTimings* t) {
     use_lit(programs.mesh, list, f, 0);
-    draw_meshes(list, programs.mesh, false);
+    draw_meshes(list, programs.mesh, false, f.view_proj, pixel_per_w(list));
     lap(t ? &t->meshes_ms : nullptr);
     use_lit(programs.impostor, list, f, 0);
     set(programs.impostor, "u_pixel_per_w", pixel_per_w(list));

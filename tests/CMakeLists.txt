@@ -57,7 +57,7 @@ add_test(NAME through_net.sample COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DI
 add_executable(swish_render_tests
   render/renderer_test.cpp render/view_test.cpp render/camera_test.cpp render/camera_fit_test.cpp render/impostors_test.cpp
   render/shadow_rects_test.cpp render/shader_program_test.cpp render/gl_objects_test.cpp render/gl_context_test.cpp
-  render/asset_import_test.cpp render/image_compare_test.cpp render/caption_test.cpp
+  render/asset_import_test.cpp render/image_compare_test.cpp render/caption_test.cpp render/mesh_lod_test.cpp
   io/text_io_test.cpp io/png_io_test.cpp)
 target_link_libraries(swish_render_tests PRIVATE swish_render swish_scene swish_io GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

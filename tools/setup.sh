@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev
   libosmesa6 libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libassimp-dev libpng-dev libdeflate-dev libfreetype-dev ffmpeg gnuplot-nox parallel fonts-dejavu-core
+  libassimp-dev libmeshoptimizer-dev libpng-dev libdeflate-dev libfreetype-dev ffmpeg gnuplot-nox parallel fonts-dejavu-core
   dpkg-dev file
 )
 

@@ -18,7 +18,7 @@ deb=${debs[0]}
 [ -f "$deb" ] || deb=""
 [ -n "$deb" ] || { cat "$tmp/cpack.log"; fail "no swish_*.deb"; }
 depends=$(dpkg-deb -f "$deb" Depends)
-for p in ffmpeg parallel gnuplot libegl1 libegl-mesa0 libgl1-mesa-dri libassimp5 libpng16-16 libcholmod3 libstdc++6; do
+for p in ffmpeg parallel gnuplot libegl1 libegl-mesa0 libgl1-mesa-dri libassimp5 libmeshoptimizer2d libpng16-16 libcholmod3 libstdc++6; do
   [[ ",$depends," == *"$p"* ]] || fail "Depends lacks $p: $depends"
 done
 # OSMesa is loaded at run time: recommended, not a dependency.
