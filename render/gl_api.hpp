@@ -75,6 +75,7 @@ namespace swish::render {
   X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                         \
   X(PFNGLREADBUFFERPROC, ReadBuffer)                                         \
   X(PFNGLFINISHPROC, Finish)                                                 \
+  X(PFNGLFLUSHPROC, Flush)                                                   \
   X(PFNGLGETINTEGERVPROC, GetIntegerv)
 
 // One table of function pointers, loaded from a context.

@@ -15,6 +15,12 @@ GpuMesh upload_mesh(const Gl& gl, const Mesh& mesh) {
     g.errors.push_back(l.error);
     index.insert(index.end(), l.index.begin(), l.index.end());
   }
+  if (mesh.vertices() > 0) {
+    const auto p =
+        Eigen::Map<const Eigen::Matrix3Xf>(mesh.position.data(), 3, static_cast<Eigen::Index>(mesh.vertices()));
+    g.lo = p.rowwise().minCoeff();
+    g.hi = p.rowwise().maxCoeff();
+  }
   g.vao = GlObject(gl, GlKind::kVertexArray);
   gl.BindVertexArray(g.vao.id());
   for (GlObject& b : g.buffers) b = GlObject(gl, GlKind::kBuffer);

@@ -2,6 +2,7 @@
 // What the renderer keeps on the GPU: meshes, textures and the framebuffers
 // a frame is drawn through, each built here and owned by RAII handles.
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
 
@@ -20,8 +21,9 @@ struct GpuMesh {
   struct Level {
     GLsizei first = 0, count = 0;  // indices
   };
-  std::vector<Level> levels;  // the mesh itself first
-  std::vector<float> errors;  // each level's largest deviation, in the mesh's units
+  std::vector<Level> levels;            // the mesh itself first
+  std::vector<Eigen::Vector3f> errors;  // each level's deviation along the mesh's axes (MeshLevel::error)
+  Eigen::Vector3f lo = Eigen::Vector3f::Zero(), hi = Eigen::Vector3f::Zero();  // the mesh's bounds
 };
 GpuMesh upload_mesh(const Gl& gl, const Mesh& mesh);
 

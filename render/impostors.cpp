@@ -25,11 +25,8 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
     side.normalize();
     const Vec3 toward = side.cross(axis.normalized());
     const Vec3 w = s.radius * side, zero = Vec3::Zero(), t = s.radius * toward;
-    // Two triangles: a-w, a+w, b+w / a-w, b+w, b-w.
     vertex(s.a - w, w, zero, t, -1, 0, s.color);
     vertex(s.a + w, w, zero, t, 1, 0, s.color);
-    vertex(s.b + w, w, zero, t, 1, 0, s.color);
-    vertex(s.a - w, w, zero, t, -1, 0, s.color);
     vertex(s.b + w, w, zero, t, 1, 0, s.color);
     vertex(s.b - w, w, zero, t, -1, 0, s.color);
   }
@@ -44,10 +41,16 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
     vertex(k.center - r - u, r, u, t, -1, -1, k.color);
     vertex(k.center + r - u, r, u, t, 1, -1, k.color);
     vertex(k.center + r + u, r, u, t, 1, 1, k.color);
-    vertex(k.center - r - u, r, u, t, -1, -1, k.color);
-    vertex(k.center + r + u, r, u, t, 1, 1, k.color);
     vertex(k.center - r + u, r, u, t, -1, 1, k.color);
   }
+}
+
+std::vector<std::uint32_t> quad_triangles(std::size_t quads) {
+  std::vector<std::uint32_t> index;
+  index.reserve(6 * quads);
+  for (std::uint32_t q = 0; q < quads; ++q)
+    index.insert(index.end(), {4 * q, 4 * q + 1, 4 * q + 2, 4 * q, 4 * q + 2, 4 * q + 3});
+  return index;
 }
 
 }  // namespace swish::render

@@ -1,9 +1,12 @@
 #pragma once
 // The net's strings and knots as impostors: a quad per string (a tube seen
-// side on) or knot (a sphere), two triangles each, carrying the frame the
-// fragment shader rebuilds the surface's normal from (impostor.frag).
+// side on) or knot (a sphere), four corners drawn as two triangles by an
+// index list (so each corner is shaded once: llvmpipe's vertex stage was a
+// third of the strings' pass at 320 x 180), carrying the frame the fragment
+// shader rebuilds the surface's normal from (impostor.frag).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "render/draw_list.hpp"
@@ -25,8 +28,14 @@ struct Facing {
   bool directional = false;
 };
 
-// Appends six vertices per string and per knot to `out` (cleared first).
-// A string of zero length, or one seen end on, gets none.
+// Appends four corners per string and per knot to `out` (cleared first),
+// in turn around the quad (coord (-1, -1), (1, -1), (1, 1), (-1, 1); a
+// string's y is 0 throughout). A string of zero length, or one seen end
+// on, gets none.
 void build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out);
+
+// The triangles of `quads` quads of four corners each: (0, 1, 2) and
+// (0, 2, 3) of every quad, facing the same way as its corners run.
+std::vector<std::uint32_t> quad_triangles(std::size_t quads);
 
 }  // namespace swish::render

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -64,7 +65,8 @@ struct Renderer::Impl {
   Programs programs;
   GpuMesh ball, cylinder, ground;
   GlObject ball_texture, ground_texture;
-  GlObject impostor_vao, impostor_vbo, empty_vao;
+  GlObject impostor_vao, impostor_vbo, impostor_ibo, empty_vao;
+  std::size_t impostor_quads = 0;  // how many quads impostor_ibo holds triangles for
   std::vector<float> impostors;
   // The frame, multisampled, and where it is resolved to.
   MultisampledTarget frame;
@@ -77,6 +79,7 @@ struct Renderer::Impl {
   // shadowed ground's program.
   TextureTarget sunlit_ground, shadowed_ground;
   TextureTarget shadow_map;
+  bool submitted = false;  // a frame submitted and not yet taken
 
   Impl(const GlContext& ctx, const RenderAssets& assets, RenderOptions o) : gl(ctx), opt(checked(o)), programs(gl) {
     ball = upload_mesh(gl, assets.ball);
@@ -87,7 +90,9 @@ struct Renderer::Impl {
     empty_vao = GlObject(gl, GlKind::kVertexArray);
     impostor_vao = GlObject(gl, GlKind::kVertexArray);
     impostor_vbo = GlObject(gl, GlKind::kBuffer);
+    impostor_ibo = GlObject(gl, GlKind::kBuffer);
     gl.BindVertexArray(impostor_vao.id());
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, impostor_ibo.id());  // the vertex array's own
     gl.BindBuffer(GL_ARRAY_BUFFER, impostor_vbo.id());
     const int sizes[7] = {3, 3, 3, 3, 2, 3, 1};
     int offset = 0;
@@ -120,17 +125,36 @@ struct Renderer::Impl {
   void set(const GlObject& p, const char* name, int v) const { gl.Uniform1i(loc(p, name), v); }
   void set(const GlObject& p, const char* name, float v) const { gl.Uniform1f(loc(p, name), v); }
 
-  // Uploads the impostors' quads and draws them with the program in use.
+  // Uploads the impostors' quads and draws them with the program in use
+  // (the quads' triangles uploaded once for as many quads as ever drawn).
   void draw_impostors(const DrawList& list, const Facing& facing) {
     build_impostors(list, facing, impostors);
+    const std::size_t quads = impostors.size() / kImpostorFloats / 4;
+    gl.BindVertexArray(impostor_vao.id());
+    if (quads > impostor_quads) {
+      impostor_quads = std::max(quads, 2 * impostor_quads);
+      const std::vector<std::uint32_t> index = quad_triangles(impostor_quads);
+      gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index.size() * 4), index.data(), GL_STATIC_DRAW);
+    }
     gl.BindBuffer(GL_ARRAY_BUFFER, impostor_vbo.id());
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(impostors.size() * 4), impostors.data(), GL_STREAM_DRAW);
-    gl.BindVertexArray(impostor_vao.id());
-    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impostors.size() / kImpostorFloats));
+    gl.DrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(6 * quads), GL_UNSIGNED_INT, nullptr, 1);
+  }
+
+  // The least clip w of a mesh's bounds' corners under `clip` (where the
+  // mesh comes nearest; 0 if any is behind the eye).
+  static float nearest_w(const Mat4& clip, const GpuMesh& g) {
+    float w = std::numeric_limits<float>::infinity();
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector4f corner((c & 1) ? g.hi.x() : g.lo.x(), (c & 2) ? g.hi.y() : g.lo.y(),
+                                   (c & 4) ? g.hi.z() : g.lo.z(), 1.0f);
+      w = std::min(w, (clip * corner).w());
+    }
+    return std::max(w, 0.0f);
   }
 
   // The meshes with the program in use, each at the coarsest level whose
-  // deviation stays within a fifth of the target's pixel where it is: a
+  // deviation stays within half the target's pixel where it is: a
   // pixel there is `per_w` times the clip w of `proj` (the camera's pixel,
   // or the sun's texel with w = 1).
   void draw_meshes(const DrawList& list, const GlObject& prog, bool shadow_pass, const Mat4& proj, float per_w) {
@@ -154,9 +178,9 @@ struct Renderer::Impl {
         gl.ActiveTexture(GL_TEXTURE0);
         gl.BindTexture(GL_TEXTURE_2D, texture_of(mi.material.texture));
       }
-      const float scale = mi.model.block<3, 3>(0, 0).colwise().norm().maxCoeff();
-      const float pixel = (proj * mi.model.col(3)).w() * per_w;
-      const GpuMesh::Level& level = g.levels[pick_level(g.errors, scale, pixel)];
+      const Vec3 axis_scale = mi.model.block<3, 3>(0, 0).colwise().norm().transpose();
+      const float pixel = nearest_w(proj * mi.model, g) * per_w;
+      const GpuMesh::Level& level = g.levels[pick_level(g.errors, axis_scale, pixel)];
       gl.BindVertexArray(g.vao.id());
       gl.DrawElementsInstanced(GL_TRIANGLES, level.count, GL_UNSIGNED_INT,
                                reinterpret_cast<void*>(static_cast<std::size_t>(level.first) * 4), 1);
@@ -356,8 +380,9 @@ struct Renderer::Impl {
     return img;
   }
 
-  Image draw(const DrawList& list, FrameTimings* timings) {
-    const auto t0 = std::chrono::steady_clock::now();
+  // Every pass of a frame, up to the resolved image (each pass finished and
+  // timed when `timings` asks for it by pass).
+  void issue(const DrawList& list, FrameTimings* timings) {
     const Vec3 light = list.light_dir.normalized();
     const float aspect = static_cast<float>(opt.width) / static_cast<float>(opt.height);
     const FrameView f{light, camera_view_proj(list.camera, aspect),
@@ -368,7 +393,7 @@ struct Renderer::Impl {
     gl.Enable(GL_MULTISAMPLE);
     // Each pass's time, when asked for: the pass finished, then timed.
     FrameTimings* by_pass = timings && timings->by_pass ? timings : nullptr;
-    auto last = t0;
+    auto last = std::chrono::steady_clock::now();
     const std::function<void(double*)> lap = [&](double* into) {
       if (!by_pass) return;
       gl.Finish();
@@ -386,14 +411,17 @@ struct Renderer::Impl {
     lap(by_pass ? &by_pass->impostors_ms : nullptr);
     resolve_pass();
     lap(by_pass ? &by_pass->resolve_ms : nullptr);
+  }
+
+  Image draw(const DrawList& list, FrameTimings* timings) {
+    const auto t0 = std::chrono::steady_clock::now();
+    issue(list, timings);
     if (timings) {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved.fbo.id());
       gl.Finish();
     }
     const auto t1 = std::chrono::steady_clock::now();
-    Image img = read_back();
-    const GLenum err = gl.GetError();
-    if (err != GL_NO_ERROR) throw GlError("OpenGL error " + std::to_string(err) + " while drawing a frame");
+    Image img = take();
     if (timings) {
       const auto t2 = std::chrono::steady_clock::now();
       timings->draw_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -401,12 +429,39 @@ struct Renderer::Impl {
     }
     return img;
   }
+
+  // The frame's GL work handed to llvmpipe's threads, which rasterize it
+  // while the caller goes on (the next frame's simulation); take() waits.
+  void submit(const DrawList& list) {
+    issue(list, nullptr);
+    gl.Flush();
+    submitted = true;
+  }
+
+  Image take() {
+    submitted = false;
+    Image img = read_back();
+    const GLenum err = gl.GetError();
+    if (err != GL_NO_ERROR) throw GlError("OpenGL error " + std::to_string(err) + " while drawing a frame");
+    return img;
+  }
 };
 
 Renderer::Renderer(const GlContext& ctx, const RenderAssets& assets, RenderOptions options)
     : impl_(std::make_unique<Impl>(ctx, assets, options)) {}
 Renderer::~Renderer() = default;
-Image Renderer::draw(const DrawList& list, FrameTimings* timings) { return impl_->draw(list, timings); }
+Image Renderer::draw(const DrawList& list, FrameTimings* timings) {
+  if (impl_->submitted) throw std::logic_error("Renderer::draw: a submitted frame was not taken");
+  return impl_->draw(list, timings);
+}
+void Renderer::submit(const DrawList& list) {
+  if (impl_->submitted) throw std::logic_error("Renderer::submit: the frame before was not taken");
+  impl_->submit(list);
+}
+Image Renderer::take() {
+  if (!impl_->submitted) throw std::logic_error("Renderer::take: no frame was submitted");
+  return impl_->take();
+}
 int shadow_map_for(int width, int height) {
   int size = 512;
   while (size < 4096 && size < 1.6 * std::max(width, height)) size *= 2;

@@ -56,6 +56,14 @@ class Renderer {
   // Draws one frame and reads it back.
   Image draw(const DrawList& list, FrameTimings* timings = nullptr);
 
+  // The same in two halves: submit() hands the frame's GL work to the
+  // driver and returns while it is drawn (llvmpipe rasterizes on threads of
+  // its own, so the caller can simulate the next frame meanwhile); take()
+  // waits for it and reads it back. One frame at a time: submit() twice, or
+  // take() or draw() in between, is a logic error. The image is draw()'s.
+  void submit(const DrawList& list);
+  Image take();
+
   // The frame's width / height.
   double aspect() const;
 

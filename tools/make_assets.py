@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the assets the scenes use (run once; the outputs are committed):
 assets/ball.obj (UV sphere, radius 1), assets/cylinder.obj (radius 1, y from 0
-to 1), assets/ball.png (a two-colour panel pattern, so that spin shows),
+to 1, closed at its ends), assets/ball.png (a two-colour panel pattern, so that spin shows),
 assets/ground.png (a tiled grass-and-line texture). Standard library only."""
 import math, os, struct, zlib
 
@@ -48,6 +48,23 @@ def cylinder_obj(path, slices=24):
         a, b, c, d = 2 * i + 1, 2 * i + 2, 2 * i + 4, 2 * i + 3
         out.append("f %d/%d/%d %d/%d/%d %d/%d/%d" % (a, a, a, b, b, b, c, c, c))
         out.append("f %d/%d/%d %d/%d/%d %d/%d/%d" % (a, a, a, c, c, c, d, d, d))
+    # Closed by a disc at each end (inside the frame's joints, so never seen):
+    # a closed mesh has no open edge, so its coarser levels (render/mesh_lod)
+    # may take sides away where the bar is drawn thin.
+    n = 2 * (slices + 1)
+    for y, ny in ((0.0, -1), (1.0, 1)):
+        centre = n + 1
+        out.append("v 0 %.1f 0" % y); out.append("vn 0 %d 0" % ny); out.append("vt 0.5 0.5")
+        for i in range(slices + 1):
+            ph = i / slices * 2 * math.pi
+            x, z = math.cos(ph), math.sin(ph)
+            out.append("v %.6f %.1f %.6f" % (x, y, z)); out.append("vn 0 %d 0" % ny)
+            out.append("vt %.6f %.6f" % (0.5 + 0.5 * x, 0.5 + 0.5 * z))
+        for i in range(slices):
+            r0, r1 = centre + 1 + i, centre + 2 + i
+            a, b = (r0, r1) if ny < 0 else (r1, r0)
+            out.append("f %d/%d/%d %d/%d/%d %d/%d/%d" % (centre, centre, centre, a, a, a, b, b, b))
+        n += slices + 2
     open(path, "w").write("\n".join(out) + "\n")
 
 def ball_pixel(x, y, w=512, h=256):

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 namespace swish::render {
 namespace {
 
@@ -24,8 +26,8 @@ TEST(Impostors, AStringsQuadSpansItsLengthAndDiameterSquareToTheEye) {
   d.segments.push_back({a, b, 0.05f, {1, 1, 1}});
   std::vector<float> out;
   build_impostors(d, {eye, false}, out);
-  ASSERT_EQ(out.size(), std::size_t{6 * kImpostorFloats});
-  for (int k = 0; k < 6; ++k) {
+  ASSERT_EQ(out.size(), std::size_t{4 * kImpostorFloats});
+  for (int k = 0; k < 4; ++k) {
     const Vec3 p = position(out, k);
     // On the plane through the axis square to the view: distance 0.05 from
     // the axis, at one end or the other.
@@ -46,12 +48,12 @@ TEST(Impostors, AKnotsQuadIsCentredOnItAndFacesTheEyeOrTheSun) {
   std::vector<float> out;
   for (const Facing& f : {Facing{eye, false}, Facing{sun, true}}) {
     build_impostors(d, f, out);
-    ASSERT_EQ(out.size(), std::size_t{6 * kImpostorFloats});
+    ASSERT_EQ(out.size(), std::size_t{4 * kImpostorFloats});
     Vec3 mean = Vec3::Zero();
     const Vec3 to = f.directional ? sun : Vec3((eye - c).normalized());
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 4; ++k) {
       const Vec3 p = position(out, k);
-      mean += p / 6.0f;
+      mean += p / 4.0f;
       EXPECT_NEAR((p - c).norm(), 0.1f * std::sqrt(2.0f), 1e-5f);  // a corner of a square of side 0.2
       EXPECT_NEAR((p - c).dot(to), 0.0f, 1e-5f);
       EXPECT_GT(toward(out, k).normalized().dot(to), 0.9999f);
@@ -69,7 +71,37 @@ TEST(Impostors, ZeroLengthAndEndOnStringsGiveNoQuad) {
   d.segments.push_back({{0, 0, 0}, {1, 0, 0}, 0.05f, {1, 1, 1}});  // seen side on
   std::vector<float> out{1, 2, 3};                                 // cleared first
   build_impostors(d, {eye, false}, out);
-  EXPECT_EQ(out.size(), std::size_t{6 * kImpostorFloats});
+  EXPECT_EQ(out.size(), std::size_t{4 * kImpostorFloats});
+}
+
+// The quads' triangles cover each quad once, both turning the way its
+// corners run (so both face the viewer, as the quad does).
+TEST(Impostors, EachQuadsTwoTrianglesCoverItFacingAsItsCorners) {
+  DrawList d;
+  const Vec3 eye(1, 0, 5);
+  d.segments.push_back({{0, 0, 0}, {2, 0, 0}, 0.05f, {1, 1, 1}});
+  d.knots.push_back({{1, 2, 0}, 0.1f, {1, 0, 0}});
+  std::vector<float> out;
+  build_impostors(d, {eye, false}, out);
+  const std::vector<std::uint32_t> index = quad_triangles(2);
+  ASSERT_EQ(index.size(), 12u);
+  for (int q = 0; q < 2; ++q) {
+    const Vec3 c0 = position(out, 4 * q), c1 = position(out, 4 * q + 1), c2 = position(out, 4 * q + 2),
+               c3 = position(out, 4 * q + 3);
+    const Vec3 quad_normal = (c1 - c0).cross(c2 - c1) + (c3 - c2).cross(c0 - c3);  // twice the quad's area
+    Vec3 sum = Vec3::Zero();
+    for (int t = 0; t < 2; ++t) {
+      const std::uint32_t* tri = index.data() + 6 * q + 3 * t;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(tri[k] / 4, static_cast<std::uint32_t>(q));
+      const Vec3 a = position(out, static_cast<int>(tri[0])), b = position(out, static_cast<int>(tri[1])),
+                 c = position(out, static_cast<int>(tri[2]));
+      const Vec3 n = (b - a).cross(c - a);
+      EXPECT_GT(n.dot(quad_normal), 0.0f);
+      sum += n;
+    }
+    EXPECT_LT((sum - quad_normal).norm(), 1e-6f * quad_normal.norm());
+    EXPECT_GT(quad_normal.dot(eye - c0), 0.0f);
+  }
 }
 
 }  // namespace

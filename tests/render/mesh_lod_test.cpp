@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -42,19 +43,20 @@ TEST(MeshLod, TheBallsLevelsHaveFewerTrianglesAndBoundTheirDeviation) {
   const std::vector<MeshLevel> levels = mesh_levels(ball);
   ASSERT_GE(levels.size(), 2u);
   EXPECT_EQ(levels[0].index, ball.index);
-  EXPECT_EQ(levels[0].error, 0.0f);
+  EXPECT_EQ(levels[0].error, Eigen::Vector3f::Zero());
   for (std::size_t l = 1; l < levels.size(); ++l) {
     SCOPED_TRACE(l);
     const MeshLevel& level = levels[l];
-    EXPECT_LE(level.index.size(), levels[l - 1].index.size() / 2);
-    EXPECT_GE(level.index.size() / 3, 32u);
-    EXPECT_GT(level.error, levels[l - 1].error);
+    EXPECT_LE(level.index.size(), levels[l - 1].index.size() * 3 / 4);
+    EXPECT_GE(level.index.size() / 3, 8u);
+    EXPECT_GT(level.error.minCoeff(), levels[l - 1].error.maxCoeff());
     const float inside = depth_inside_unit_sphere(ball, level.index);
-    // The reported error is at least the level's own chord depth (what a
-    // silhouette loses), and no more than twice it: a test of the
-    // simplifier's metric against the sphere's closed form.
-    EXPECT_GE(level.error, 0.5f * inside) << "inside " << inside;
-    EXPECT_LE(level.error, 2.0f * inside + 1e-4f) << "inside " << inside;
+    // The error's length (what a uniformly scaled ball is judged by) is at
+    // least the level's chord depth (what a silhouette loses), and no axis
+    // more than twice it: the estimate against the sphere's closed form.
+    EXPECT_GE(level.error.norm(), inside) << "inside " << inside;
+    EXPECT_LE(level.error.maxCoeff(), 2.0f * inside) << "inside " << inside;
+    EXPECT_GT(level.error.minCoeff(), 0.5f * inside) << "inside " << inside;  // a sphere strays every way
   }
 }
 
@@ -80,6 +82,35 @@ TEST(MeshLod, EveryLevelOfTheBallIsAClosedSurface) {
   }
 }
 
+// The shipped bar (a cylinder closed at its ends) loses sides where it is
+// drawn thin: its coarser level strays from the round bar by about its
+// reported error (the chord of its fewer sides, against the closed form).
+TEST(MeshLod, TheBarLosesSidesWithinItsError) {
+  const Mesh bar = load_mesh(kAssets + "cylinder.obj");
+  const std::vector<MeshLevel> levels = mesh_levels(bar);
+  ASSERT_GE(levels.size(), 2u);
+  for (std::size_t l = 1; l < levels.size(); ++l) {
+    SCOPED_TRACE(l);
+    EXPECT_LE(levels[l].index.size(), levels[l - 1].index.size() * 3 / 4);
+    float inside = 0.0f;  // how far a side triangle's points come inside radius 1
+    const std::vector<std::uint32_t>& index = levels[l].index;
+    for (std::size_t t = 0; t < index.size(); t += 3) {
+      const Eigen::Vector3f a = vertex(bar, index[t]), b = vertex(bar, index[t + 1]), c = vertex(bar, index[t + 2]);
+      for (const Eigen::Vector3f& p : {Eigen::Vector3f((a + b) / 2), Eigen::Vector3f((b + c) / 2),
+                                       Eigen::Vector3f((c + a) / 2), Eigen::Vector3f((a + b + c) / 3)}) {
+        const bool on_a_cap = std::abs(p.y()) < 1e-6f || std::abs(p.y() - 1.0f) < 1e-6f;
+        if (!on_a_cap) inside = std::max(inside, 1.0f - std::hypot(p.x(), p.z()));
+      }
+    }
+    EXPECT_GT(inside, 0.0f);
+    // Across the bar (x, z) at least its depth and no axis more than twice
+    // it; along it (y) nothing: its rings stay at y = 0 and 1.
+    EXPECT_GE(std::hypot(levels[l].error.x(), levels[l].error.z()), inside) << "inside " << inside;
+    EXPECT_LE(levels[l].error.maxCoeff(), 2.0f * inside) << "inside " << inside;
+    EXPECT_EQ(levels[l].error.y(), 0.0f);
+  }
+}
+
 // A flat grid of 12 x 12 squares simplifies with no error (it is flat) and
 // keeps every vertex of its open edge (where a cylinder meets its joints).
 TEST(MeshLod, AFlatGridLosesNothingAndKeepsItsEdge) {
@@ -99,7 +130,7 @@ TEST(MeshLod, AFlatGridLosesNothingAndKeepsItsEdge) {
   const std::vector<MeshLevel> levels = mesh_levels(grid, 8);
   ASSERT_GE(levels.size(), 2u);
   for (const MeshLevel& level : levels) {
-    EXPECT_LT(level.error, 1e-5f);
+    EXPECT_LT(level.error.maxCoeff(), 1e-5f);
     std::vector<bool> used(grid.vertices(), false);
     for (std::uint32_t v : level.index) used[v] = true;
     for (int k = 0; k <= n; ++k)
@@ -108,14 +139,18 @@ TEST(MeshLod, AFlatGridLosesNothingAndKeepsItsEdge) {
   EXPECT_LE(levels.back().index.size() / 3, static_cast<std::size_t>(n * n * 2 / 4));
 }
 
-TEST(MeshLod, APixelsSizePicksTheCoarsestLevelWithinAFifthOfIt) {
-  const std::vector<float> errors{0.0f, 0.01f, 0.05f};
-  EXPECT_EQ(pick_level(errors, 1.0f, 0.01f), 0u);
-  EXPECT_EQ(pick_level(errors, 1.0f, 0.05f), 1u);
-  EXPECT_EQ(pick_level(errors, 1.0f, 0.25f), 2u);
-  EXPECT_EQ(pick_level(errors, 10.0f, 0.25f), 0u);  // drawn ten times the mesh's size
-  EXPECT_EQ(pick_level(errors, 0.1f, 0.05f), 2u);
-  EXPECT_EQ(pick_level({0.0f}, 1.0f, 100.0f), 0u);
+TEST(MeshLod, APixelsSizePicksTheCoarsestLevelWithinAQuarterOfIt) {
+  using V = Eigen::Vector3f;
+  const std::vector<V> errors{V::Zero(), V(0.03f, 0.0f, 0.04f), V(0.3f, 0.0f, 0.4f)};  // 0.05 and 0.5 long
+  const V one = V::Ones();
+  EXPECT_EQ(pick_level(errors, one, 0.19f), 0u);
+  EXPECT_EQ(pick_level(errors, one, 0.2f), 1u);
+  EXPECT_EQ(pick_level(errors, one, 2.0f), 2u);
+  EXPECT_EQ(pick_level(errors, 10.0f * one, 2.0f), 1u);  // drawn ten times the mesh's size
+  // A bar drawn 100 times as long as it is wide: its length does not count.
+  EXPECT_EQ(pick_level(errors, V(0.01f, 1.0f, 0.01f), 0.02f), 2u);
+  EXPECT_EQ(pick_level(errors, V(1.0f, 0.01f, 1.0f), 0.5f), 1u);
+  EXPECT_EQ(pick_level({V::Zero()}, one, 100.0f), 0u);
 }
 
 }  // namespace

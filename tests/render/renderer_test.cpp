@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,29 @@ TEST(Renderer, ABallCastsItsShadowOnTheGround) {
       if (pb.luma() < pa.luma() - 30 && pb.g > pb.r && pb.g > pb.b) ++shadow;
     }
   EXPECT_GT(shadow, 60);
+}
+
+// A frame submitted (drawn while the caller goes on) and taken later is
+// the frame draw() gives, pixel for pixel, with a ball moved between frames
+// (so a frame taken is its own, not the one before); submitting twice, or
+// taking what was not submitted, is refused.
+TEST(Renderer, ASubmittedFrameTakenLaterIsTheDrawnFrame) {
+  auto ctx = make_gl_context(GlBackend::kOsmesa);
+  Renderer drawn(*ctx, assets(), {160, 120, 4, 1024});
+  Renderer submitted(*ctx, assets(), {160, 120, 4, 1024});
+  for (float x : {-1.0f, 0.5f, 1.5f}) {
+    DrawList d = level_view();
+    d.meshes.push_back(ball_at({x, 0, 0}, 0.6f));
+    d.bounds_min = {x - 0.6f, -0.6f, -0.6f};
+    d.bounds_max = {x + 0.6f, 0.6f, 0.6f};
+    const Image want = drawn.draw(d);
+    submitted.submit(d);
+    EXPECT_THROW(submitted.submit(d), std::logic_error);
+    EXPECT_THROW(submitted.draw(d), std::logic_error);
+    const Image got = submitted.take();
+    EXPECT_EQ(got.rgba, want.rgba) << "ball at x = " << x;
+  }
+  EXPECT_THROW(submitted.take(), std::logic_error);
 }
 
 TEST(Renderer, OsmesaAndEglDrawTheSamePixels) {

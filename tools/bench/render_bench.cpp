@@ -113,10 +113,14 @@ int main(int argc, char** argv) {
   const auto start = Clock::now();
   {
     io::FrameWriter writer(dir, 2, 4);
+    // As swish render does (tools/frame_loop): frame k drawn while k+1 is
+    // simulated.
     for (int k = 0; k < frames; ++k) {
       sim2.run_until(e, static_cast<double>(k) / fps);
-      writer.submit(k, renderer.draw(render::make_draw_list(scene.model, e, scene.view)));
+      if (k > 0) writer.submit(k - 1, renderer.take());
+      renderer.submit(render::make_draw_list(scene.model, e, scene.view));
     }
+    writer.submit(frames - 1, renderer.take());
     writer.finish();
   }
   const double total = ms(start, Clock::now());

@@ -22,6 +22,16 @@ void render_frames(const Scene& scene, render::Renderer& renderer, int fps, cons
     if (stats) *stats = {s.steps, s.t_s, energy(m, s).total(), sim_wall_s};
   };
   const ViewSpec view = framed_view(scene.view, renderer.aspect());
+  // Frame k is drawn while frame k+1 is simulated (Renderer::submit), and
+  // handed on once that is done; a stop or an instability hands on the
+  // frame in hand first, as when each was drawn and handed on at once.
+  int pending = -1;
+  auto hand_on = [&] {
+    if (pending < 0) return;
+    const int k = pending;
+    pending = -1;
+    frame(k, renderer.take());
+  };
   for (int k : frames) {
     if (keep_going && !keep_going()) break;
     const auto t0 = std::chrono::steady_clock::now();
@@ -30,11 +40,15 @@ void render_frames(const Scene& scene, render::Renderer& renderer, int fps, cons
     } catch (const InstabilityError&) {
       sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       record();
+      hand_on();
       throw;
     }
     sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    frame(k, renderer.draw(render::make_draw_list(m, s, view)));
+    hand_on();
+    renderer.submit(render::make_draw_list(m, s, view));
+    pending = k;
   }
+  hand_on();
   record();
 }
 
