@@ -20,6 +20,7 @@ namespace swish::render {
   X(PFNGLDISABLEPROC, Disable)                                               \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
+  X(PFNGLBLENDFUNCPROC, BlendFunc)                                           \
   X(PFNGLCOLORMASKPROC, ColorMask)                                           \
   X(PFNGLCULLFACEPROC, CullFace)                                             \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                               \

@@ -111,6 +111,10 @@ ResolveTarget resolve_target(const Gl& gl, int width, int height) {
   gl.BindRenderbuffer(GL_RENDERBUFFER, t.color.id());
   gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color.id());
+  t.depth = GlObject(gl, GlKind::kRenderbuffer);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth.id());
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth.id());
   check_complete(gl, "resolve");
   return t;
 }

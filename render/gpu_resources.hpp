@@ -46,10 +46,10 @@ struct TextureTarget {
 };
 TextureTarget float_target(const Gl& gl, int width, int height, const char* what);
 
-// The single-sampled RGBA8 framebuffer frames are resolved into and read
-// back from.
+// The single-sampled RGBA8 framebuffer frames are resolved into, the net
+// drawn over (against its depth) and read back from.
 struct ResolveTarget {
-  GlObject fbo, color;
+  GlObject fbo, color, depth;
 };
 ResolveTarget resolve_target(const Gl& gl, int width, int height);
 

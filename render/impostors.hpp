@@ -32,7 +32,13 @@ struct Facing {
 // in turn around the quad (coord (-1, -1), (1, -1), (1, 1), (-1, 1); a
 // string's y is 0 throughout). A string of zero length, or one seen end
 // on, gets none.
-void build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out);
+//
+// Which of them: all (the shadow map), the frame's joints (knots that never
+// shrink, drawn with the solid scene) or the net (its strings and knots,
+// drawn last, blended over it).
+enum class ImpostorSet { kAll, kJoints, kNet };
+void build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out,
+                     ImpostorSet which = ImpostorSet::kAll);
 
 // The triangles of `quads` quads of four corners each: (0, 1, 2) and
 // (0, 2, 3) of every quad, facing the same way as its corners run.

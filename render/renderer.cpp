@@ -127,8 +127,8 @@ struct Renderer::Impl {
 
   // Uploads the impostors' quads and draws them with the program in use
   // (the quads' triangles uploaded once for as many quads as ever drawn).
-  void draw_impostors(const DrawList& list, const Facing& facing) {
-    build_impostors(list, facing, impostors);
+  void draw_impostors(const DrawList& list, const Facing& facing, ImpostorSet which = ImpostorSet::kAll) {
+    build_impostors(list, facing, impostors, which);
     const std::size_t quads = impostors.size() / kImpostorFloats / 4;
     gl.BindVertexArray(impostor_vao.id());
     if (quads > impostor_quads) {
@@ -337,23 +337,30 @@ struct Renderer::Impl {
     gl.Disable(GL_SCISSOR_TEST);
   }
 
-  // Pass 4, scene: the meshes, then the strings and knots.
-  void scene_pass(const DrawList& list, const FrameView& f, const std::function<void(double*)>& lap, FrameTimings* t) {
+  // Pass 4, solid scene: the meshes, then the frame's joints (sphere
+  // impostors, under MSAA like the meshes they join).
+  void scene_pass(const DrawList& list, const FrameView& f) {
     use_lit(programs.mesh, list, f, 0);
     draw_meshes(list, programs.mesh, false, f.view_proj, pixel_per_w(list));
-    lap(t ? &t->meshes_ms : nullptr);
-    use_lit(programs.impostor, list, f, 0);
-    set(programs.impostor, "u_pixel_per_w", pixel_per_w(list));
+    use_impostors(list, f, 0.0f);
     set(programs.impostor, "u_single_sample", opt.samples <= 1 ? 1 : 0);
-    set(programs.impostor, "u_one_tap", 1);
-    // Strings and knots thinner than a pixel are drawn a pixel and a half
-    // wide and cover only their share of its samples (impostor.vert).
-    // The alpha written stays 1 (frames are opaque).
+    // Joints thinner than a pixel are drawn a pixel and a half wide and
+    // cover only their share of its samples (impostor.frag). The alpha
+    // written stays 1 (frames are opaque).
     gl.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-    draw_impostors(list, {list.camera.eye, false});
+    draw_impostors(list, {list.camera.eye, false}, ImpostorSet::kJoints);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  }
+
+  // The impostors' program, current, for the camera.
+  void use_impostors(const DrawList& list, const FrameView& f, float fringe) {
+    use_lit(programs.impostor, list, f, 0);
+    set(programs.impostor, "u_pixel_per_w", pixel_per_w(list));
+    set(programs.impostor, "u_one_tap", 1);
+    set(programs.impostor, "u_fringe", fringe);
+    set(programs.impostor, "u_analytic", fringe > 0.0f ? 1 : 0);
   }
 
   // Pass 5, resolve: the samples averaged into the single-sampled target.
@@ -361,6 +368,37 @@ struct Renderer::Impl {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, frame.fbo.id());
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved.fbo.id());
     gl.BlitFramebuffer(0, 0, opt.width, opt.height, 0, 0, opt.width, opt.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+
+  // Pass 6, the net: its strings and knots over the resolved frame,
+  // single-sampled, each fragment's alpha the share of the pixel it covers
+  // (impostor.frag), so that 4x MSAA's per-sample raster and resolve are
+  // not paid for the net's thousands of thin quads. They are tested
+  // against the solid scene's depth (the ground, the meshes and the joints
+  // drawn again, depth alone, at the pixels' centres) and blended in the
+  // order drawn, writing no depth: where two strings cross, the one drawn
+  // later is on top (the net's strings are alike; what they pass behind,
+  // a ball or a bar, hides them).
+  void net_pass(const DrawList& list, const FrameView& f) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, resolved.fbo.id());
+    gl.Viewport(0, 0, opt.width, opt.height);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl.UseProgram(programs.depth.id());
+    set(programs.depth, "u_light_view_proj", f.view_proj);
+    draw_ground(programs.depth, list);
+    draw_meshes(list, programs.depth, true, f.view_proj, pixel_per_w(list));
+    use_impostors(list, f, 0.0f);
+    draw_impostors(list, {list.camera.eye, false}, ImpostorSet::kJoints);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+    use_impostors(list, f, 0.5f);
+    gl.DepthMask(GL_FALSE);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    draw_impostors(list, {list.camera.eye, false}, ImpostorSet::kNet);
+    gl.Disable(GL_BLEND);
+    gl.DepthMask(GL_TRUE);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
 
   // Pass 6, read-back: the resolved pixels, top row first (GL's rows run
@@ -407,10 +445,12 @@ struct Renderer::Impl {
     lap(by_pass ? &by_pass->background_ms : nullptr);
     shadowed_ground_pass(list, f);
     lap(by_pass ? &by_pass->ground_ms : nullptr);
-    scene_pass(list, f, lap, by_pass);
-    lap(by_pass ? &by_pass->impostors_ms : nullptr);
+    scene_pass(list, f);
+    lap(by_pass ? &by_pass->meshes_ms : nullptr);
     resolve_pass();
     lap(by_pass ? &by_pass->resolve_ms : nullptr);
+    net_pass(list, f);
+    lap(by_pass ? &by_pass->impostors_ms : nullptr);
   }
 
   Image draw(const DrawList& list, FrameTimings* timings) {

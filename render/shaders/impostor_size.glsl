@@ -22,14 +22,17 @@ uniform float u_pixel_per_w;  // a pixel's size in the world at the camera's cli
 struct Sized {
   vec3 pos;        // the drawn corner
   float scale;     // drawn radius over the radius
-  float coverage;  // the share of the drawn quad it covers
+  float coverage;  // the share of the drawn width (area, a knot's) it covers
+  float extent;    // the quad's half-size over the drawn radius (1 but for a fringe)
+  float px;        // a pixel (or texel) over the drawn radius
   bool culled;     // not drawn at all
 };
 // Sized for a target whose pixel is `per_w` times the clip w of `proj` (the
-// camera's pixel for the frame; the sun's texel, w = 1, for the shadow map).
-// A knot shrinks by the camera's pixel in both, so that its shadow is the
-// shadow of the knot drawn.
-Sized size_impostor(mat4 proj, float per_w) {
+// camera's pixel for the frame; the sun's texel, w = 1, for the shadow map),
+// the quad `fringe` pixels wider all round than the drawn surface (for the
+// coverage of its edge, impostor.frag). A knot shrinks by the camera's pixel
+// in both, so that its shadow is the shadow of the knot drawn.
+Sized size_impostor(mat4 proj, float per_w, float fringe) {
   vec3 centre = a_pos - a_e1 * a_coord.x - a_e2 * a_coord.y;
   float r = length(a_e1);
   float seen = (u_view_proj * vec4(centre, 1.0)).w * u_pixel_per_w;
@@ -45,7 +48,9 @@ Sized size_impostor(mat4 proj, float per_w) {
   // only ink the strings' crossing again: it is not drawn.
   s.culled = a_shrink_to > 0.0 && 2.0 * a_shrink_to / seen < 1.5;
   s.scale = drawn / r;
-  s.pos = centre + (a_pos - centre) * s.scale;
+  s.extent = (drawn + fringe * pixel) / drawn;
+  s.px = pixel / drawn;
+  s.pos = centre + (a_pos - centre) * (s.scale * s.extent);
   s.coverage = knot ? cover * cover : cover;
   return s;
 }

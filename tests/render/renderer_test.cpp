@@ -128,6 +128,30 @@ TEST(Renderer, ASubmittedFrameTakenLaterIsTheDrawnFrame) {
   EXPECT_THROW(submitted.take(), std::logic_error);
 }
 
+// The net is drawn last, blended over the solid scene and tested against
+// its depth: a string behind a ball leaves the ball's pixels as they were,
+// one in front covers them (red on a white and orange ball).
+TEST(Renderer, TheNetIsHiddenBehindABallAndCoversItInFront) {
+  DrawList bare = level_view();
+  bare.meshes.push_back(ball_at({0, 0, 0}, 0.6f));
+  bare.bounds_min = {-1.5f, -0.6f, -2.0f};
+  bare.bounds_max = {1.5f, 0.6f, 2.0f};
+  DrawList behind = bare, in_front = bare;
+  behind.segments.push_back({{-1.5f, 0, -2}, {1.5f, 0, -2}, 0.05f, {0.9f, 0.05f, 0.05f}});
+  in_front.segments.push_back({{-1.5f, 0, 2}, {1.5f, 0, 2}, 0.05f, {0.9f, 0.05f, 0.05f}});
+  const Image a = draw(bare), b = draw(behind), c = draw(in_front);
+  for (int x = 75; x <= 85; ++x) {  // the ball spans x 69-91, the strings 58-102
+    const Rgb ball = at(a, x, 60), back = at(b, x, 60), front = at(c, x, 60);
+    EXPECT_EQ(back.r, ball.r) << x;
+    EXPECT_EQ(back.g, ball.g) << x;
+    EXPECT_GT(front.r, 2 * front.g) << x << ": " << front.r << " " << front.g << " " << front.b;
+  }
+  // Beside the ball the string behind shows.
+  const Rgb beside = at(b, 62, 60), sky = at(a, 62, 60);
+  EXPECT_GT(beside.r, beside.g + 30) << beside.r << " " << beside.g << " " << beside.b;
+  EXPECT_LT(sky.r, sky.g);
+}
+
 TEST(Renderer, OsmesaAndEglDrawTheSamePixels) {
   DrawList d = level_view();
   d.meshes.push_back(ball_at({0.3f, 0, 0}, 1.0f));
