@@ -1,8 +1,9 @@
 #pragma once
 // DrawList -> Image on a GL context: sky, textured ground, lit meshes, the
 // net's strings and knots as shaded impostors, a shadow-casting sun plus sky
-// fill, shadow mapping, 4x MSAA through a multisampled framebuffer and a
-// resolve.
+// fill, shadow mapping; the solid scene under 4x MSAA through a multisampled
+// framebuffer and a resolve, the net over it single-sampled with analytic
+// edge coverage.
 
 #include <memory>
 #include <string>
@@ -42,6 +43,8 @@ struct FrameTimings {
   // Asked for (by_pass), each pass is finished before the next starts (so
   // the total is a little more than without) and timed on its own.
   bool by_pass = false;
+  // (meshes_ms: the meshes and the frame's joints; impostors_ms: the net's
+  // pass after the resolve, the solid scene's depth included.)
   double shadow_ms = 0.0, background_ms = 0.0, ground_ms = 0.0, meshes_ms = 0.0, impostors_ms = 0.0, resolve_ms = 0.0;
 };
 

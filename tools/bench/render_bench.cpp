@@ -47,14 +47,40 @@ static render::FrameTimings by_pass(const Scene& scene, render::Renderer& render
   return passes;
 }
 
+// End to end, ms: the PNG pool encodes while the next frames simulate and
+// draw, and, as swish render does (tools/frame_loop), frame k is drawn
+// while frame k+1 is simulated.
+static double end_to_end_ms(const Scene& scene, render::Renderer& renderer, int frames, int fps) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "swish_render_bench_frames").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  State e = initial_state(scene.model);
+  Simulation sim(scene.model, e);
+  const auto start = Clock::now();
+  {
+    io::FrameWriter writer(dir, 2, 4);
+    for (int k = 0; k < frames; ++k) {
+      sim.run_until(e, static_cast<double>(k) / fps);
+      if (k > 0) writer.submit(k - 1, renderer.take());
+      renderer.submit(render::make_draw_list(scene.model, e, scene.view));
+    }
+    writer.submit(frames - 1, renderer.take());
+    writer.finish();
+  }
+  const double total = ms(start, Clock::now());
+  std::filesystem::remove_all(dir);
+  return total;
+}
+
 static void print_passes(const render::FrameTimings& passes) {
   std::printf("    by pass, each finished before the next (%.2f ms/frame in all):\n", passes.draw_ms);
   std::printf("      shadow map       %7.2f ms\n", passes.shadow_ms);
   std::printf("      background       %7.2f ms (cached sky and ground, copied)\n", passes.background_ms);
   std::printf("      shadowed ground  %7.2f ms\n", passes.ground_ms);
-  std::printf("      meshes           %7.2f ms (balls, frame)\n", passes.meshes_ms);
-  std::printf("      strings, knots   %7.2f ms\n", passes.impostors_ms);
+  std::printf("      meshes           %7.2f ms (balls, frame and its joints)\n", passes.meshes_ms);
   std::printf("      resolve          %7.2f ms (4x MSAA to one sample)\n", passes.resolve_ms);
+  std::printf("      net              %7.2f ms (solid scene's depth, then strings and knots single-sampled)\n",
+              passes.impostors_ms);
 }
 
 int main(int argc, char** argv) {
@@ -104,27 +130,7 @@ int main(int argc, char** argv) {
 
   const render::FrameTimings passes = by_pass(scene, renderer, frames, fps);
 
-  // End to end: the PNG pool encodes while the next frames simulate and draw.
-  const std::string dir = (std::filesystem::temp_directory_path() / "swish_render_bench_frames").string();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  State e = initial_state(scene.model);
-  Simulation sim2(scene.model, e);
-  const auto start = Clock::now();
-  {
-    io::FrameWriter writer(dir, 2, 4);
-    // As swish render does (tools/frame_loop): frame k drawn while k+1 is
-    // simulated.
-    for (int k = 0; k < frames; ++k) {
-      sim2.run_until(e, static_cast<double>(k) / fps);
-      if (k > 0) writer.submit(k - 1, renderer.take());
-      renderer.submit(render::make_draw_list(scene.model, e, scene.view));
-    }
-    writer.submit(frames - 1, renderer.take());
-    writer.finish();
-  }
-  const double total = ms(start, Clock::now());
-  std::filesystem::remove_all(dir);
+  const double total = end_to_end_ms(scene, renderer, frames, fps);
 
   std::printf("render bench: reference basket, %d frames of %d x %d, %dx MSAA, %d shadow map, %s\n", frames, w, h,
               samples, shadow, renderer.gl_renderer().c_str());
