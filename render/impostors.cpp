@@ -51,9 +51,9 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
       vertex(k.center - r + u, r, u, t, -1, 1, k.color);
     }
   };
-  // The net's knots before its strings: the net is blended in the order
-  // drawn (no depth among its own), and a knot shows where it is wider
-  // than the strings crossing it, as it did when depth decided.
+  // The net's knots before its strings, so that the renderer can draw the
+  // knots no wider than the strings under them and the wider ones over
+  // them (the net is blended in the order drawn, no depth among its own).
   if (which == ImpostorSet::kNet) {
     knots();
     strings();

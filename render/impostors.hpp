@@ -35,7 +35,8 @@ struct Facing {
 //
 // Which of them: all (the shadow map), the frame's joints (knots that never
 // shrink, drawn with the solid scene) or the net (its strings and knots,
-// drawn last, blended over it).
+// drawn last, blended over it: every knot of the net first, then its
+// strings).
 enum class ImpostorSet { kAll, kJoints, kNet };
 void build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out,
                      ImpostorSet which = ImpostorSet::kAll);

@@ -127,8 +127,13 @@ struct Renderer::Impl {
 
   // Uploads the impostors' quads and draws them with the program in use
   // (the quads' triangles uploaded once for as many quads as ever drawn).
+  // Builds, uploads and draws a set of impostors (all by default).
   void draw_impostors(const DrawList& list, const Facing& facing, ImpostorSet which = ImpostorSet::kAll) {
     build_impostors(list, facing, impostors, which);
+    upload_impostors();
+    draw_quads(0, impostors.size() / kImpostorFloats / 4);
+  }
+  void upload_impostors() {
     const std::size_t quads = impostors.size() / kImpostorFloats / 4;
     gl.BindVertexArray(impostor_vao.id());
     if (quads > impostor_quads) {
@@ -138,7 +143,13 @@ struct Renderer::Impl {
     }
     gl.BindBuffer(GL_ARRAY_BUFFER, impostor_vbo.id());
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(impostors.size() * 4), impostors.data(), GL_STREAM_DRAW);
-    gl.DrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(6 * quads), GL_UNSIGNED_INT, nullptr, 1);
+  }
+  // Quads [first, first + count) of those uploaded.
+  void draw_quads(std::size_t first, std::size_t count) {
+    if (count == 0) return;
+    gl.BindVertexArray(impostor_vao.id());
+    gl.DrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(6 * count), GL_UNSIGNED_INT,
+                             reinterpret_cast<void*>(first * 6 * sizeof(std::uint32_t)), 1);
   }
 
   // The least clip w of a mesh's bounds' corners under `clip` (where the
@@ -361,6 +372,7 @@ struct Renderer::Impl {
     set(programs.impostor, "u_one_tap", 1);
     set(programs.impostor, "u_fringe", fringe);
     set(programs.impostor, "u_analytic", fringe > 0.0f ? 1 : 0);
+    set(programs.impostor, "u_knot_layer", -1);
   }
 
   // Pass 5, resolve: the samples averaged into the single-sampled target.
@@ -395,7 +407,18 @@ struct Renderer::Impl {
     gl.DepthMask(GL_FALSE);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    draw_impostors(list, {list.camera.eye, false}, ImpostorSet::kNet);
+    // The net's knots come first in its quads (build_impostors): those no
+    // wider than their strings, the strings, then the wider knots over them.
+    build_impostors(list, {list.camera.eye, false}, impostors, ImpostorSet::kNet);
+    upload_impostors();
+    const auto knots = static_cast<std::size_t>(
+        std::count_if(list.knots.begin(), list.knots.end(), [](const Knot& k) { return k.shrink_to > 0.0f; }));
+    const std::size_t quads = impostors.size() / kImpostorFloats / 4;
+    set(programs.impostor, "u_knot_layer", 0);
+    draw_quads(0, knots);
+    draw_quads(knots, quads - knots);
+    set(programs.impostor, "u_knot_layer", 1);
+    draw_quads(0, knots);
     gl.Disable(GL_BLEND);
     gl.DepthMask(GL_TRUE);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
