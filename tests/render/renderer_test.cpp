@@ -152,6 +152,30 @@ TEST(Renderer, TheNetIsHiddenBehindABallAndCoversItInFront) {
   EXPECT_LT(sky.r, sky.g);
 }
 
+// The net is blended in the order drawn, so its knots come in two layers: a
+// knot of its strings' radius under them (hidden where they cross it, as
+// depth would hide it), a wider one over them (a red bead on white strings).
+TEST(Renderer, AKnotWiderThanItsStringsIsABeadOverThemAndOneAsWideIsHidden) {
+  DrawList strings = level_view();
+  const Eigen::Vector3f white(0.9f, 0.9f, 0.9f), red(0.9f, 0.05f, 0.05f);
+  strings.segments.push_back({{-2, 0, 0}, {2, 0, 0}, 0.15f, white});  // 5 pixels wide: knots do not shrink
+  strings.segments.push_back({{0, -2, 0}, {0, 2, 0}, 0.15f, white});
+  strings.bounds_min = {-2, -2, -0.5f};
+  strings.bounds_max = {2, 2, 0.5f};
+  DrawList bead = strings, hidden = strings;
+  bead.knots.push_back({{0, 0, 0}, 0.4f, red, 0.15f});
+  hidden.knots.push_back({{0, 0, 0}, 0.15f, red, 0.15f});
+  const Image a = draw(strings), b = draw(bead), c = draw(hidden);
+  const Rgb plain = at(a, 80, 60), over = at(b, 80, 60), under = at(c, 80, 60);
+  EXPECT_GT(over.r, over.g + 60) << over.r << " " << over.g << " " << over.b;
+  EXPECT_NEAR(under.r, plain.r, 2);
+  EXPECT_NEAR(under.g, plain.g, 2);
+  // The bead's edge is where its sphere would come out from under the
+  // strings' tubes: beside the crossing, past the strings, it shows.
+  const Rgb beside = at(b, 84, 56);
+  EXPECT_GT(beside.r, beside.g + 30) << beside.r << " " << beside.g << " " << beside.b;
+}
+
 TEST(Renderer, OsmesaAndEglDrawTheSamePixels) {
   DrawList d = level_view();
   d.meshes.push_back(ball_at({0.3f, 0, 0}, 1.0f));
