@@ -6,7 +6,7 @@ namespace swish::render {
 
 using Vec3 = Eigen::Vector3f;
 
-void build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out, ImpostorSet which) {
+std::size_t build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out, ImpostorSet which) {
   out.clear();
   const bool net = which != ImpostorSet::kJoints, joints = which != ImpostorSet::kNet;
   float shrink_to = 0.0f;
@@ -35,9 +35,11 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
       vertex(s.b - w, w, zero, t, -1, 0, s.color);
     }
   };
+  std::size_t knot_quads = 0;
   auto knots = [&] {
     for (const Knot& k : list.knots) {
       if (!(k.shrink_to > 0.0f ? net : joints)) continue;
+      ++knot_quads;
       shrink_to = k.shrink_to;
       const Vec3 to = view_dir(k.center);
       Vec3 right = Vec3::UnitY().cross(to);
@@ -61,6 +63,7 @@ void build_impostors(const DrawList& list, const Facing& facing, std::vector<flo
     strings();
     knots();
   }
+  return knot_quads;
 }
 
 std::vector<std::uint32_t> quad_triangles(std::size_t quads) {

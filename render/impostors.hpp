@@ -38,8 +38,9 @@ struct Facing {
 // drawn last, blended over it: every knot of the net first, then its
 // strings).
 enum class ImpostorSet { kAll, kJoints, kNet };
-void build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out,
-                     ImpostorSet which = ImpostorSet::kAll);
+// Returns how many knots' quads it appended.
+std::size_t build_impostors(const DrawList& list, const Facing& facing, std::vector<float>& out,
+                            ImpostorSet which = ImpostorSet::kAll);
 
 // The triangles of `quads` quads of four corners each: (0, 1, 2) and
 // (0, 2, 3) of every quad, facing the same way as its corners run.

@@ -125,14 +125,15 @@ struct Renderer::Impl {
   void set(const GlObject& p, const char* name, int v) const { gl.Uniform1i(loc(p, name), v); }
   void set(const GlObject& p, const char* name, float v) const { gl.Uniform1f(loc(p, name), v); }
 
-  // Uploads the impostors' quads and draws them with the program in use
-  // (the quads' triangles uploaded once for as many quads as ever drawn).
-  // Builds, uploads and draws a set of impostors (all by default).
+  // Builds, uploads and draws a set of impostors (all by default) with the
+  // program in use.
   void draw_impostors(const DrawList& list, const Facing& facing, ImpostorSet which = ImpostorSet::kAll) {
     build_impostors(list, facing, impostors, which);
     upload_impostors();
     draw_quads(0, impostors.size() / kImpostorFloats / 4);
   }
+  // The built quads to the vertex buffer (their triangles uploaded once for
+  // as many quads as ever drawn).
   void upload_impostors() {
     const std::size_t quads = impostors.size() / kImpostorFloats / 4;
     gl.BindVertexArray(impostor_vao.id());
@@ -165,7 +166,7 @@ struct Renderer::Impl {
   }
 
   // The meshes with the program in use, each at the coarsest level whose
-  // deviation stays within half the target's pixel where it is: a
+  // deviation stays within a quarter of the target's pixel where it is: a
   // pixel there is `per_w` times the clip w of `proj` (the camera's pixel,
   // or the sun's texel with w = 1).
   void draw_meshes(const DrawList& list, const GlObject& prog, bool shadow_pass, const Mat4& proj, float per_w) {
@@ -409,10 +410,8 @@ struct Renderer::Impl {
     gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     // The net's knots come first in its quads (build_impostors): those no
     // wider than their strings, the strings, then the wider knots over them.
-    build_impostors(list, {list.camera.eye, false}, impostors, ImpostorSet::kNet);
+    const std::size_t knots = build_impostors(list, {list.camera.eye, false}, impostors, ImpostorSet::kNet);
     upload_impostors();
-    const auto knots = static_cast<std::size_t>(
-        std::count_if(list.knots.begin(), list.knots.end(), [](const Knot& k) { return k.shrink_to > 0.0f; }));
     const std::size_t quads = impostors.size() / kImpostorFloats / 4;
     set(programs.impostor, "u_knot_layer", 0);
     draw_quads(0, knots);
@@ -424,7 +423,7 @@ struct Renderer::Impl {
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
 
-  // Pass 6, read-back: the resolved pixels, top row first (GL's rows run
+  // Pass 7, read-back: the resolved pixels, top row first (GL's rows run
   // bottom to top).
   Image read_back() {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved.fbo.id());

@@ -38,7 +38,7 @@ struct RenderOptions {
 
 // Where a frame's time went, ms.
 struct FrameTimings {
-  double draw_ms = 0.0;      // issuing and finishing the GL work (shadow pass, main pass, resolve)
+  double draw_ms = 0.0;      // issuing and finishing the GL work (every pass up to the read-back)
   double readback_ms = 0.0;  // glReadPixels and the row flip
   // Asked for (by_pass), each pass is finished before the next starts (so
   // the total is a little more than without) and timed on its own.

@@ -82,7 +82,7 @@ TEST(Impostors, EachQuadsTwoTrianglesCoverItFacingAsItsCorners) {
   d.segments.push_back({{0, 0, 0}, {2, 0, 0}, 0.05f, {1, 1, 1}});
   d.knots.push_back({{1, 2, 0}, 0.1f, {1, 0, 0}});
   std::vector<float> out;
-  build_impostors(d, {eye, false}, out);
+  EXPECT_EQ(build_impostors(d, {eye, false}, out), 1u);  // the one knot's quad
   const std::vector<std::uint32_t> index = quad_triangles(2);
   ASSERT_EQ(index.size(), 12u);
   for (int q = 0; q < 2; ++q) {
