@@ -12,6 +12,13 @@ target_link_libraries(swish_compare PUBLIC swish_scene swish_frame_loop PRIVATE 
 add_library(swish_frame_loop STATIC frame_loop/frame_loop.cpp frame_loop/render_summary.cpp)
 target_link_libraries(swish_frame_loop PUBLIC swish_render swish_scene PRIVATE swish_io nlohmann_json::nlohmann_json swish_flags)
 
+# Snapshot baselines: their manifest and state files, the verdicts, the
+# report images and JUnit XML (swish snapshot is a thin command over it).
+add_library(swish_snapshot STATIC
+  snapshot/state_copy.cpp snapshot/manifest.cpp snapshot/verdict.cpp snapshot/baseline_folder.cpp
+  snapshot/report_image.cpp snapshot/junit.cpp)
+target_link_libraries(swish_snapshot PUBLIC swish_engine swish_render swish_io PRIVATE swish_scene nlohmann_json::nlohmann_json swish_flags)
+
 add_executable(swish
   swish/main.cpp
   swish/cmd_check.cpp
@@ -28,7 +35,7 @@ add_executable(swish
   swish/man_page.cpp
   swish/cmd_compare.cpp)
 target_compile_definitions(swish PRIVATE SWISH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_io swish_frame_loop swish_accuracy swish_compare CLI11::CLI11
+target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_io swish_frame_loop swish_accuracy swish_compare swish_snapshot CLI11::CLI11
                       nlohmann_json::nlohmann_json swish_flags)
 # The binary lands at the top of the build tree: build/swish.
 set_target_properties(swish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

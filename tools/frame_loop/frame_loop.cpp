@@ -12,7 +12,7 @@ namespace swish::frames {
 
 void render_frames(const Scene& scene, render::Renderer& renderer, int fps, const std::vector<int>& frames,
                    const std::function<void(int, io::Image)>& frame, const std::function<bool()>& keep_going,
-                   RunStats* stats) {
+                   RunStats* stats, const std::function<void(int, const State&)>& simulated) {
   const Model& m = scene.model;
   State s = initial_state(m);
   Simulation sim(m, s);
@@ -44,6 +44,7 @@ void render_frames(const Scene& scene, render::Renderer& renderer, int fps, cons
       throw;
     }
     sim_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (simulated) simulated(k, s);
     hand_on();
     renderer.submit(render::make_draw_list(m, s, view));
     pending = k;

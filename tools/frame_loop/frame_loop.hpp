@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "engine/state.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -24,8 +25,10 @@ struct RunStats {
 // t = 0. `keep_going()` is asked before each frame; returning false stops the
 // loop early. InstabilityError passes through, after the last good frame.
 // `stats`, when given, is filled in when the loop ends (or stops).
+// `simulated`, when given, is called with each frame's state as soon as it
+// is simulated (before that frame's image is handed on).
 void render_frames(const Scene& scene, render::Renderer& renderer, int fps, const std::vector<int>& frames,
                    const std::function<void(int, io::Image)>& frame, const std::function<bool()>& keep_going = {},
-                   RunStats* stats = nullptr);
+                   RunStats* stats = nullptr, const std::function<void(int, const State&)>& simulated = {});
 
 }  // namespace swish::frames
