@@ -58,6 +58,25 @@ std::vector<float> blur(const std::vector<float>& in, int w, int h) {
   return out;
 }
 
+// The least mean SSIM over kSsimTile x kSsimTile tiles (a tile at an edge
+// or under a mask counts when a quarter of it is compared).
+double worst_tile(const std::vector<float>& s, int w, int h, const std::vector<Rect>& masks) {
+  double worst = 1.0;
+  for (int ty = 0; ty < h; ty += kSsimTile)
+    for (int tx = 0; tx < w; tx += kSsimTile) {
+      double sum = 0.0;
+      int n = 0;
+      for (int y = ty; y < std::min(h, ty + kSsimTile); ++y)
+        for (int x = tx; x < std::min(w, tx + kSsimTile); ++x)
+          if (!masked(masks, x, y)) {
+            sum += s[static_cast<std::size_t>(y) * w + x];
+            ++n;
+          }
+      if (4 * n >= kSsimTile * kSsimTile) worst = std::min(worst, sum / n);
+    }
+  return worst;
+}
+
 }  // namespace
 
 std::string metric_name(Metric m) { return m == Metric::kSsim ? "ssim" : "pixels"; }
@@ -106,11 +125,12 @@ Comparison compare(const Image& e, const Image& a, const Tolerance& tol, const s
       if (!s.empty()) ssim_sum += s[static_cast<std::size_t>(y) * e.width + x];
       ++c.compared;
     }
+  if (!s.empty()) c.ssim_worst_tile = worst_tile(s, e.width, e.height, masks);
   const double n = static_cast<double>(std::max(1L, c.compared));
   c.fraction_beyond = static_cast<double>(beyond) / n;
   c.max_diff = worst / 255.0;
   c.ssim = c.compared ? ssim_sum / n : 1.0;
-  c.pass = tol.metric == Metric::kSsim ? c.ssim >= tol.min_ssim : c.fraction_beyond <= tol.fraction;
+  c.pass = tol.metric == Metric::kSsim ? c.ssim_worst_tile >= tol.min_ssim : c.fraction_beyond <= tol.fraction;
   return c;
 }
 

@@ -2,7 +2,8 @@
 // Comparing a frame with its baseline, as snapshot tests do. Two metrics:
 // a per-channel tolerance and a cap on the fraction of pixels beyond it (the
 // scheme of Blender's and VTK's render tests), or the mean structural
-// similarity (SSIM, Wang et al. 2004) of the frames' luminance. Rectangles
+// similarity (SSIM, Wang et al. 2004) of the frames' luminance, tile by
+// tile (VTK 9.4 offers SSIM too, in Lab, under a norm of the map). Rectangles
 // given as masks are left out of both.
 
 #include <string>
@@ -38,20 +39,23 @@ struct Tolerance {
   // 320 x 180 frame): Blender allows 1%, but one string of the basket covers
   // about 0.1% of a small close-up frame and must be caught.
   double fraction = 0.0005;
-  // With Metric::kSsim, the least mean SSIM that passes (see kDefaultMinSsim).
+  // With Metric::kSsim, the least SSIM a tile may have (see kDefaultMinSsim).
   double min_ssim = 0.0;
 };
 
 // The default --min-ssim, chosen by measurement (README, "Snapshot tests in
 // your project"): above what a 1 cm camera move or one missing string gives
 // on the reference basket at 320 x 180, below what rounding gives.
-inline constexpr double kDefaultMinSsim = 0.999;
+inline constexpr double kDefaultMinSsim = 0.99;
+
+inline constexpr int kSsimTile = 16;
 
 struct Comparison {
   bool same_size = false;
   double fraction_beyond = 1.0;  // fraction of the compared pixels beyond the channel tolerance
   double max_diff = 1.0;         // largest channel difference, 0..1
   double ssim = 0.0;             // mean SSIM of the compared pixels (Metric::kSsim only)
+  double ssim_worst_tile = 0.0;  // the least mean SSIM of a kSsimTile-pixel square tile (Metric::kSsim only)
   long compared = 0;             // pixels compared (outside the masks)
   bool pass = false;
 };

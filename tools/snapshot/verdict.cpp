@@ -32,7 +32,7 @@ Judge::Judge(render::Tolerance tol, std::vector<render::Rect> masks, double phys
 
 std::string Judge::short_figures(const render::Comparison& c) const {
   if (!c.same_size) return "another size";
-  const std::string first = tol_.metric == render::Metric::kSsim ? "SSIM " + number(c.ssim, 5)
+  const std::string first = tol_.metric == render::Metric::kSsim ? "worst tile's SSIM " + number(c.ssim_worst_tile, 4)
                                                                  : percent(c.fraction_beyond) + " beyond " +
                                                                        number(tol_.channel, 3);
   return first + ", max " + number(c.max_diff, 2);
@@ -42,7 +42,8 @@ std::string Judge::figures(const render::Comparison& c) const {
   if (!c.same_size) return "a frame of another size";
   std::string out;
   if (tol_.metric == render::Metric::kSsim)
-    out = "SSIM " + number(c.ssim, 6) + ", " + number(tol_.min_ssim, 6) + " needed, " +
+    out = "worst tile's SSIM " + number(c.ssim_worst_tile, 4) + ", " + number(tol_.min_ssim, 4) + " needed (mean " +
+          number(c.ssim, 6) + "), " +
           percent(c.fraction_beyond) + " of pixels beyond " + number(tol_.channel, 3);
   else
     out = percent(c.fraction_beyond) + " of pixels beyond " + number(tol_.channel, 3) + ", " +
@@ -57,7 +58,7 @@ Judge::Best Judge::closest(const io::Image& img, const std::vector<Candidate>& c
   for (const Candidate& cand : candidates) {
     const render::Comparison c = render::compare(cand.image, img, tol_, masks_);
     const bool better = !best.candidate || (c.same_size && !best.c.same_size) ||
-                        (c.same_size && (tol_.metric == render::Metric::kSsim ? c.ssim > best.c.ssim
+                        (c.same_size && (tol_.metric == render::Metric::kSsim ? c.ssim_worst_tile > best.c.ssim_worst_tile
                                                                               : c.fraction_beyond < best.c.fraction_beyond));
     if (better) best = {c, &cand};
     if (c.pass) break;
@@ -82,6 +83,7 @@ std::string Judge::physics_of(int frame, const StateCopy& state, std::uint64_t h
     physics = Physics::kWithinTolerance;
     return "simulation within " + length_text(physics_tolerance_m_) + " of the baseline's (" + text + ")";
   }
+  if (physics_tolerance_m_ >= 0.0) return from + " by more than " + length_text(physics_tolerance_m_) + here + text;
   return from + here + text;
 }
 
@@ -124,7 +126,7 @@ Verdict Judge::judge(int frame, const io::Image& actual, const StateCopy& state,
                            figures(redrawn.c) + "): the renderer changed as well";
   if (v.physics == Physics::kWithinTolerance && redrawn.c.pass) {
     v.pass = true;
-    v.line = "ok: " + v.physics_text + ", and " + renderer.substr(4);
+    v.line = "ok: " + v.physics_text + ", and " + renderer;
     return v;
   }
   v.line = "FAIL " + v.physics_text + "; pixels: " + pixels + "; " + renderer;

@@ -427,8 +427,8 @@ Runner add_snapshot(CLI::App& app) {
                 "Also write every actual frame into REPORT/actual, to accept one as an alternative (keeps the report)");
   cmd->add_option("--junit", a->junit, "Write JUnit XML here, one testcase per frame");
   cmd->add_option("--metric", a->metric,
-                  "pixels: the fraction of pixels beyond --tolerance, at most --max-fraction; ssim: the mean "
-                  "structural similarity of the luminance, at least --min-ssim")
+                  "pixels: the fraction of pixels beyond --tolerance, at most --max-fraction; ssim: the structural "
+                  "similarity of the luminance, at least --min-ssim in every 16 x 16 tile")
       ->check(CLI::IsMember({"pixels", "ssim"}))
       ->default_val("pixels");
   cmd->add_option("--tolerance", a->channel, "Per-channel tolerance, 0..1 of full scale")
@@ -437,7 +437,8 @@ Runner add_snapshot(CLI::App& app) {
   cmd->add_option("--max-fraction", a->fraction, "Largest fraction of pixels allowed beyond the tolerance")
       ->check(finite_number(0.0, 1.0))
       ->default_val(render::Tolerance{}.fraction);
-  cmd->add_option("--min-ssim", a->min_ssim, "With --metric ssim: the least mean SSIM that passes")
+  cmd->add_option("--min-ssim", a->min_ssim, "With --metric ssim: the least SSIM a 16 x 16 tile may have (0.99 passes rounding by a level, fails "
+                  "one string fewer)")
       ->check(finite_number(-1.0, 1.0))
       ->default_val(render::kDefaultMinSsim);
   cmd->add_option("--physics-tolerance", a->physics_tolerance,
