@@ -59,6 +59,21 @@ install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swish/assets)
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swish/scenes FILES_MATCHING PATTERN "*.toml")
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# find_package(swish) for a user's project: the installed command as
+# swish::swish and swish_add_snapshot_test() (cmake/SwishSnapshot.cmake),
+# relocatable with the prefix.
+include(CMakePackageConfigHelpers)
+set(SWISH_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/swish)
+configure_package_config_file(cmake/swishConfig.cmake.in ${CMAKE_BINARY_DIR}/swishConfig.cmake
+                              INSTALL_DESTINATION ${SWISH_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/swishConfigVersion.cmake COMPATIBILITY SameMinorVersion
+                                 ARCH_INDEPENDENT)
+install(FILES ${CMAKE_BINARY_DIR}/swishConfig.cmake ${CMAKE_BINARY_DIR}/swishConfigVersion.cmake
+              cmake/SwishSnapshot.cmake DESTINATION ${SWISH_CMAKE_DIR})
+# The project's own snapshot tests use the same function.
+add_executable(swish::swish ALIAS swish)
+include(cmake/SwishSnapshot.cmake)
+
 if(SWISH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

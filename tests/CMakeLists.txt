@@ -117,25 +117,27 @@ add_dependencies(swish_compare_tests swish)
 add_test(NAME compare.end_to_end COMMAND swish_compare_tests)
 
 # Snapshot tests: the project's own frames against baselines in
-# tests/snapshots (update them with SWISH_UPDATE_SNAPSHOTS=1 ctest -R snapshot).
+# tests/snapshots, declared as a user's project declares its own
+# (cmake/SwishSnapshot.cmake; update them with SWISH_UPDATE_SNAPSHOTS=1 ctest -R snapshot).
 set(SNAP ${CMAKE_CURRENT_SOURCE_DIR}/snapshots)
-set(REPORTS ${CMAKE_BINARY_DIR}/snapshot-reports)
 set(BASKET ${PROJECT_SOURCE_DIR}/scenes/basket.toml)
-add_test(NAME snapshot.basket COMMAND swish snapshot ${BASKET} --baseline ${SNAP}/basket --frames 4,7,150
-         --report ${REPORTS}/basket)
+swish_add_snapshot_test(NAME snapshot.basket SCENE ${BASKET} BASELINE ${SNAP}/basket FRAMES 4 7 150)
 foreach(kind structural shear bending)
-  add_test(NAME snapshot.${kind}_alone COMMAND swish snapshot ${BASKET} --baseline ${SNAP}/${kind} --frames 0
-           --report ${REPORTS}/${kind} --set render.draw_structural=false --set render.draw_knots=false
-           --set render.draw_${kind}=true --set camera.eye_m=[5.5,3.5,5.5])
+  swish_add_snapshot_test(NAME snapshot.${kind}_alone SCENE ${BASKET} BASELINE ${SNAP}/${kind} FRAMES 0
+                          SET render.draw_structural=false render.draw_knots=false render.draw_${kind}=true
+                              camera.eye_m=[5.5,3.5,5.5])
 endforeach()
-# The comparison can fail: a camera moved by 20 cm must be reported (exit 4).
-# It never updates (SWISH_UPDATE_SNAPSHOTS=1 would write the moved camera's
-# frame over the basket's baseline).
-add_test(NAME snapshot.reports_a_moved_camera COMMAND bash -c
-         "env -u SWISH_UPDATE_SNAPSHOTS $<TARGET_FILE:swish> snapshot ${BASKET} --baseline ${SNAP}/basket --frames 4 --report ${REPORTS}/moved --set camera.eye_m=[8.2,6,8]; test $? -eq 4 && test -f ${REPORTS}/moved/frame_00004.png")
-# Snapshot tests run the real binary one after another (they share the report folder).
-set_tests_properties(snapshot.basket snapshot.structural_alone snapshot.shear_alone snapshot.bending_alone
-                     snapshot.reports_a_moved_camera PROPERTIES RUN_SERIAL FALSE)
+# The comparison can fail and says why: a moved camera is the picture, a
+# changed rest speed the physics; sizes, fps, reports, JUnit, updates and
+# alternatives on copies of a baseline. It never updates the project's
+# baselines (tests/cli/snapshot_test.sh runs with SWISH_UPDATE_SNAPSHOTS unset).
+add_test(NAME cli.snapshot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_test.sh $<TARGET_FILE:swish>
+         ${PROJECT_SOURCE_DIR})
+
+# A project of a user's kind (examples/snapshot-project) configured against
+# the installed swish through find_package(swish), its snapshot tests run.
+add_test(NAME cli.example_snapshot_project COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_project_test.sh
+         ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 
 # Fuzz harnesses: every input that ever crashed one (tests/fuzz/regressions/)
 # and the shipped scenes, run as an ordinary test in every build; with

@@ -32,7 +32,7 @@ struct FrameEntry {
 struct Manifest {
   static constexpr int kFormat = 1;
   std::string swish_version;
-  std::string scene_file, scene_hash;  // the path as given; the file's FNV-1a 64 in hex
+  std::string scene_file, scene_hash;  // the path from the baseline folder; the file's FNV-1a 64 in hex
   std::vector<std::string> set;        // the --set list, in order
   int width = 0, height = 0, fps = 0, samples = 0;
   std::string gl_renderer, gl_version;

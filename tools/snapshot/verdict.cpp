@@ -73,8 +73,8 @@ std::string Judge::physics_of(int frame, const StateCopy& state, std::uint64_t h
     return "simulation identical";
   }
   if (first_differing_ < 0) first_differing_ = frame;
-  const std::string from = "simulation differs from frame " + std::to_string(first_differing_);
-  const std::string here = first_differing_ == frame ? ": " : " on, here: ";
+  std::string from = "simulation differs from frame " + std::to_string(first_differing_);
+  if (first_differing_ != frame) from += " on; here";
   physics = Physics::kDiffers;
   if (!b.copy) return from + " (the baseline's state file is missing: how far cannot be said)";
   const Displacement d = displacement(*b.copy, state);
@@ -83,8 +83,8 @@ std::string Judge::physics_of(int frame, const StateCopy& state, std::uint64_t h
     physics = Physics::kWithinTolerance;
     return "simulation within " + length_text(physics_tolerance_m_) + " of the baseline's (" + text + ")";
   }
-  if (physics_tolerance_m_ >= 0.0) return from + " by more than " + length_text(physics_tolerance_m_) + here + text;
-  return from + here + text;
+  if (physics_tolerance_m_ >= 0.0) from += " beyond " + length_text(physics_tolerance_m_);
+  return from + ": " + text;
 }
 
 Verdict Judge::judge(int frame, const io::Image& actual, const StateCopy& state, std::uint64_t state_hash,

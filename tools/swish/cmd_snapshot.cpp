@@ -223,7 +223,8 @@ int run_mismatch(const SnapshotArgs& a, const Plan& p) {
 Manifest manifest_of(const SnapshotArgs& a, const Plan& p, const render::Renderer& renderer) {
   Manifest m;
   m.swish_version = SWISH_VERSION;
-  m.scene_file = a.scene;
+  // Relative to the baseline folder, so that a baseline committed with its scene names it anywhere.
+  m.scene_file = fs::proximate(fs::absolute(a.scene), fs::absolute(a.baseline)).lexically_normal().string();
   m.scene_hash = snapshot::file_hash(a.scene);
   m.set = a.set;
   m.width = p.width;
@@ -357,7 +358,8 @@ int run_check(const SnapshotArgs& a, const Plan& p, render::Renderer& renderer) 
         const std::string name = "frame " + std::to_string(k);
         std::string details = v.line;
         for (const std::string& n : p.notes) details += "\nnote: " + n;
-        cases.push_back({name, v.pass, v.line, details, std::chrono::duration<double>(now - last).count()});
+        const std::string message = v.pass ? v.line : v.line.substr(v.line.rfind("FAIL ", 0) == 0 ? 5 : 0);
+        cases.push_back({name, v.pass, message, details, std::chrono::duration<double>(now - last).count()});
         last = now;
         progress.update(static_cast<double>(cases.size()));
         std::cout << name << ": " << v.line << "\n";
