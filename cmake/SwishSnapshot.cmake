@@ -6,7 +6,7 @@
 #                           [SIZE 320x180] [FPS 30] [TOLERANCE 0.02]
 #                           [MAX_FRACTION 0.0005] [METRIC pixels|ssim]
 #                           [MIN_SSIM 0.99] [PHYSICS_TOLERANCE metres]
-#                           [SET key=value ...])
+#                           [KEEP_ACTUAL] [SET key=value ...])
 #
 # SCENE and BASELINE are taken from the current source folder when
 # relative. The test writes NAME.junit.xml (JUnit, one testcase per frame)
@@ -14,10 +14,14 @@
 # actual | difference images and summary.txt) in the current binary folder.
 # SIZE and FPS, when left out, are the baseline's (320x180 and 30 for a new
 # one). Running the tests with SWISH_UPDATE_SNAPSHOTS=1 in the environment
-# rewrites the baselines instead (`SWISH_UPDATE_SNAPSHOTS=1 ctest -R NAME`).
+# rewrites the baselines instead (`SWISH_UPDATE_SNAPSHOTS=1 ctest -R NAME`);
+# SWISH_UPDATE_SNAPSHOTS=alternative adds each frame that matches none of a
+# baseline's images as an alternative. KEEP_ACTUAL writes every frame drawn
+# into NAME.report/actual/ (for a CI job to upload, to accept one as an
+# alternative frame_NNNNN_1.png by hand).
 # The command run is the target swish::swish (find_package(swish) makes it).
 function(swish_add_snapshot_test)
-  cmake_parse_arguments(PARSE_ARGV 0 S ""
+  cmake_parse_arguments(PARSE_ARGV 0 S "KEEP_ACTUAL"
                         "NAME;SCENE;BASELINE;SIZE;FPS;TOLERANCE;MAX_FRACTION;METRIC;MIN_SSIM;PHYSICS_TOLERANCE"
                         "FRAMES;SET")
   foreach(required NAME SCENE BASELINE FRAMES)
@@ -49,6 +53,9 @@ function(swish_add_snapshot_test)
       list(APPEND args ${option} "${S_${key}}")
     endif()
   endforeach()
+  if(S_KEEP_ACTUAL)
+    list(APPEND args --keep-actual)
+  endif()
   foreach(s IN LISTS S_SET)
     list(APPEND args --set "${s}")
   endforeach()

@@ -145,11 +145,15 @@ has add "frame 4: alternative frame_00004_1.png added"
 has add "frame 150: alternative frame_00150_1.png added"
 snap add_again 0 "$basket" --baseline b --update --add-alternative --frames 4 --set 'camera.eye_m=[8,6.02,8]'
 has add_again "frame 4: matches frame_00004_1.png, nothing added"
+SWISH_UPDATE_SNAPSHOTS=alternative snap env_alt 0 "$basket" --baseline b --frames 4 --set 'camera.eye_m=[8,6.04,8]'
+has env_alt "frame 4: alternative frame_00004_2.png added"
+SWISH_UPDATE_SNAPSHOTS=yes snap env_bad 2 "$basket" --baseline b
+grep -q "SWISH_UPDATE_SNAPSHOTS=yes: expected 1" env_bad.err || bad "SWISH_UPDATE_SNAPSHOTS=yes: $(cat env_bad.err)"
 snap both_a 0 "$basket" --baseline b --set 'camera.eye_m=[8,6.02,8]'
 snap both_b 0 "$basket" --baseline b
 python3 -c "
 import json; m = json.load(open('b/manifest.json'))
-assert [len(f['images']) for f in m['frames']] == [2, 2], m['frames']" || bad "the alternatives are not in the manifest"
+assert [len(f['images']) for f in m['frames']] == [3, 2], m['frames']" || bad "the alternatives are not in the manifest"
 snap alt_size 2 "$basket" --baseline b --update --add-alternative --size 160x90
 
 # Masks, recorded by --update and kept by the next: the moved camera's

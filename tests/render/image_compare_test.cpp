@@ -91,18 +91,29 @@ TEST(ImageCompare, SsimOfFlatImagesIsTheLuminanceTerm) {
             compare(black, flat(20, 20, 0, 0, 255), ssim_tolerance()).ssim);
 }
 
-// Rounding a level either way over the whole frame passes both metrics'
-// defaults; a level or two is what changes between Mesa builds.
-TEST(ImageCompare, RoundingByALevelPassesBothDefaults) {
-  const NetPatch& p = net_patch();
-  Image noisy = p.a;
+Image with_noise(const Image& img, int levels) {
+  Image noisy = img;
   std::mt19937 rng(7);
-  std::uniform_int_distribution<int> step(-1, 1);
+  std::uniform_int_distribution<int> step(-levels, levels);
   for (std::size_t i = 0; i < noisy.rgba.size(); ++i)
     if (i % 4 != 3) noisy.rgba[i] = static_cast<std::uint8_t>(std::clamp(noisy.rgba[i] + step(rng), 0, 255));
-  const Comparison px = compare(p.a, noisy, Tolerance{}), s = compare(p.a, noisy, ssim_tolerance());
+  return noisy;
+}
+
+// Rounding a level either way over the whole frame passes both metrics'
+// defaults (a level or two is what changes between Mesa builds); noise of
+// two levels everywhere passes the pixels' and fails SSIM's, which is
+// stricter on flat regions (README: Metrics and their defaults).
+TEST(ImageCompare, RoundingByALevelPassesBothDefaultsTwoLevelsOfNoiseOnlyPixels) {
+  const NetPatch& p = net_patch();
+  const Image one = with_noise(p.a, 1), two = with_noise(p.a, 2);
+  const Comparison px = compare(p.a, one, Tolerance{}), s = compare(p.a, one, ssim_tolerance());
   EXPECT_TRUE(px.pass);
   EXPECT_TRUE(s.pass) << "worst tile " << s.ssim_worst_tile << ", mean " << s.ssim;
+  EXPECT_GT(s.ssim_worst_tile, 0.993);
+  EXPECT_TRUE(compare(p.a, two, Tolerance{}).pass);
+  const Comparison s2 = compare(p.a, two, ssim_tolerance());
+  EXPECT_FALSE(s2.pass) << "worst tile " << s2.ssim_worst_tile;
 }
 
 TEST(ImageCompare, MasksLeaveTheirPixelsOut) {

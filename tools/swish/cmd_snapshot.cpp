@@ -140,8 +140,7 @@ void note_scene_differences(const SnapshotArgs& a, Plan& p) {
 Plan plan_run(const SnapshotArgs& a) {
   Plan p;
   p.scene = load_scene_warned(a.scene, a.set);
-  const char* env = std::getenv("SWISH_UPDATE_SNAPSHOTS");
-  p.update = a.update || (env && std::string(env) == "1");
+  p.update = a.update;
   if (!p.update && !fs::is_directory(a.baseline))
     throw SceneError("--baseline " + a.baseline + ": no such folder (run with --update to make the baselines)");
   p.existing = existing_manifest(a.baseline);
@@ -375,6 +374,18 @@ int run_check(const SnapshotArgs& a, const Plan& p, render::Renderer& renderer) 
   return conclude(a, p, cases, lines, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
+// SWISH_UPDATE_SNAPSHOTS=1 is --update, =alternative --update --add-alternative.
+void apply_update_environment(SnapshotArgs& a) {
+  const char* env = std::getenv("SWISH_UPDATE_SNAPSHOTS");
+  const std::string v = env ? env : "";
+  if (v.empty() || v == "0") return;
+  if (v != "1" && v != "alternative")
+    throw SceneError("SWISH_UPDATE_SNAPSHOTS=" + v +
+                     ": expected 1 (replace the baselines) or alternative (add alternatives), or 0");
+  a.update = true;
+  a.add_alternative = a.add_alternative || v == "alternative";
+}
+
 int run_snapshot(const SnapshotArgs& a) {
   a.apply();
   const Plan p = plan_run(a);
@@ -420,7 +431,7 @@ Runner add_snapshot(CLI::App& app) {
                 "SWISH_UPDATE_SNAPSHOTS=1)");
   cmd->add_flag("--add-alternative", a->add_alternative,
                 "With --update: keep the baseline and add each frame that matches none of its images as the next "
-                "alternative (frame_00015_1.png, ...)")
+                "alternative (frame_00015_1.png, ...) (also SWISH_UPDATE_SNAPSHOTS=alternative)")
       ->needs(cmd->get_option("--update"));
   cmd->add_option("--report", a->report,
                   "Folder for failed frames' captioned expected | actual | difference images and summary.txt, "
@@ -454,7 +465,8 @@ Runner add_snapshot(CLI::App& app) {
     a->size_given = cmd->get_option("--size")->count() > 0;
     a->fps_given = cmd->get_option("--fps")->count() > 0;
     a->frames_given = cmd->get_option("--frames")->count() > 0;
-    if (!a->masks.empty() && !a->update && std::getenv("SWISH_UPDATE_SNAPSHOTS") == nullptr)
+    apply_update_environment(*a);
+    if (!a->masks.empty() && !a->update)
       throw SceneError("--mask: masks are recorded by --update (a check uses the baseline's)");
     return run_snapshot(*a);
   };
