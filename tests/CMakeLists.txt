@@ -63,8 +63,10 @@ target_link_libraries(swish_render_tests PRIVATE swish_render swish_scene swish_
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp engine/test_models.cpp)
-target_link_libraries(swish_tools_tests PRIVATE swish_accuracy swish_compare GTest::gtest GTest::gtest_main swish_flags)
+add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp tools/snapshot_test.cpp
+                                 engine/test_models.cpp)
+target_link_libraries(swish_tools_tests PRIVATE swish_accuracy swish_compare swish_snapshot GTest::gtest GTest::gtest_main
+                      swish_flags)
 gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60)
 
 # The accuracy study of the reference basket at a reduced size, so that its

@@ -66,10 +66,10 @@ std::string hash_text(std::uint64_t h) {
 std::string file_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64: offset basis and prime
   for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
     h ^= static_cast<unsigned char>(*it);
-    h *= 1099511628211ULL;
+    h *= 0x100000001b3ULL;
   }
   return hash_text(h).substr(2);
 }
