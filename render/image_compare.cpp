@@ -52,7 +52,8 @@ std::vector<float> blur(const std::vector<float>& in, int w, int h) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       float s = 0.0f;
-      for (int i = 0; i < 11; ++i) s += taps[i] * rows[static_cast<std::size_t>(std::clamp(y + i - 5, 0, h - 1)) * w + x];
+      for (int i = 0; i < 11; ++i)
+        s += taps[i] * rows[static_cast<std::size_t>(std::clamp(y + i - 5, 0, h - 1)) * w + x];
       out[static_cast<std::size_t>(y) * w + x] = s;
     }
   return out;
@@ -155,7 +156,8 @@ Image difference_heat_map(const Image& e, const Image& a, const std::vector<Rect
       const int i = std::min(3, static_cast<int>(t));
       const float f = std::min(1.0f, t - static_cast<float>(i));
       for (int ch = 0; ch < 3; ++ch)
-        po[ch] = static_cast<std::uint8_t>(std::lround(255.0f * (kStops[i][ch] + f * (kStops[i + 1][ch] - kStops[i][ch]))));
+        po[ch] =
+            static_cast<std::uint8_t>(std::lround(255.0f * (kStops[i][ch] + f * (kStops[i + 1][ch] - kStops[i][ch]))));
     }
   return out;
 }

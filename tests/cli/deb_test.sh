@@ -28,6 +28,7 @@ files=$(dpkg-deb -c "$deb")
 grep -q "\./usr/bin/swish$" <<<"$files" || fail "no /usr/bin/swish in the package"
 grep -q "\./usr/share/swish/assets/ball.obj$" <<<"$files" || fail "no assets in the package"
 grep -q "\./usr/share/doc/swish/LICENSE$" <<<"$files" || fail "no LICENSE in the package"
+grep -q "\./usr/share/cmake/swish/swishConfig.cmake$" <<<"$files" || fail "no CMake package (find_package(swish)) in the package"
 dpkg-deb -x "$deb" "$tmp/root"
 "$tmp/root/usr/bin/swish" check "$tmp/root/usr/share/swish/scenes/hammock.toml" --probe 0 >"$tmp/check.log" 2>&1 ||
   { cat "$tmp/check.log"; fail "the unpacked binary's check"; }

@@ -14,7 +14,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 "$cmake" --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install"; }
 for f in bin/swish share/swish/assets/ball.obj share/swish/assets/ball.png share/swish/assets/cylinder.obj \
   share/swish/assets/ground.png share/swish/scenes/basket.toml share/swish/scenes/hard/pile.toml \
-  share/doc/swish/README.md share/doc/swish/LICENSE share/man/man1/swish.1; do
+  share/doc/swish/README.md share/doc/swish/LICENSE share/man/man1/swish.1 share/cmake/swish/swishConfig.cmake \
+  share/cmake/swish/swishConfigVersion.cmake share/cmake/swish/SwishSnapshot.cmake; do
   [ -f "$tmp/prefix/$f" ] || fail "not installed: $f"
 done
 grep -q "Apache License" "$tmp/prefix/share/doc/swish/LICENSE" || fail "LICENSE is not Apache-2.0"

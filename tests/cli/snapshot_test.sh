@@ -64,7 +64,7 @@ snap same 0 "$basket" --baseline b --junit same.xml
 snap camera 4 "$basket" --baseline b --set 'camera.eye_m=[8,6.02,8]' --junit camera.xml
 has camera "frame 4: FAIL simulation identical; pixels differ: the picture changed"
 has camera "note: --set differs from the baseline's: camera.eye_m=[8,6.02,8] against (none)"
-[ -f b.report/frame_00004.png ] && [ -f b.report/frame_00150.png ] || bad "no report images"
+{ [ -f b.report/frame_00004.png ] && [ -f b.report/frame_00150.png ]; } || bad "no report images"
 grep -q "2 of 2 frames differ" b.report/summary.txt || bad "summary.txt"
 python3 - <<'EOF' || bad "the report image's size"
 import struct
@@ -125,11 +125,14 @@ snap missing 4 "$basket" --baseline b --frames 4,7
 has missing "frame 7: FAIL no baseline b/frame_00007.png (run with --update to make it)"
 snap past 2 "$basket" --baseline b --frames 500 --update
 grep -q "frame 500 is past the run" past.err || bad "frames past the run: $(cat past.err)"
+# The baseline's own frames past a shortened scene: said of the manifest.
+snap shorter 2 "$basket" --baseline b --set simulation.duration_s=2
+grep -q "b/manifest.json: frame 150 is past the run, which has frames 0:60" shorter.err || bad "shorter: $(cat shorter.err)"
 
 # --keep-actual keeps the report with every actual frame; one copied in by
 # hand as an alternative is accepted.
 snap keep 0 "$basket" --baseline b --keep-actual
-[ -f b.report/actual/frame_00004.png ] && [ -f b.report/actual/frame_00150.png ] || bad "--keep-actual"
+{ [ -f b.report/actual/frame_00004.png ] && [ -f b.report/actual/frame_00150.png ]; } || bad "--keep-actual"
 snap moved_keep 4 "$basket" --baseline b --set 'camera.eye_m=[8,6.02,8]' --keep-actual
 cp b.report/actual/frame_00004.png b/frame_00004_1.png
 snap alt 4 "$basket" --baseline b --set 'camera.eye_m=[8,6.02,8]'

@@ -4,10 +4,10 @@
 // updates.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "io/frame_files.hpp"
 #include "io/png_io.hpp"
@@ -106,7 +106,8 @@ TEST(StateCopy, DisplacementIsTheLargestKnotsAndEachBalls) {
   EXPECT_EQ(describe(d, base, now), "largest knot displacement 5.0 mm (knot 4), ball 0 moved 0 mm, ball 1 moved 12 mm");
   const StateCopy other = some_state(9, 2), fewer_balls = some_state(6, 1);
   EXPECT_EQ(describe(displacement(base, other), base, other), "the net has 9 knots, the baseline's 6");
-  EXPECT_EQ(describe(displacement(base, fewer_balls), base, fewer_balls), "1 balls are in the scene, 2 in the baseline's");
+  EXPECT_EQ(describe(displacement(base, fewer_balls), base, fewer_balls),
+            "1 balls are in the scene, 2 in the baseline's");
 }
 
 TEST(StateCopy, LengthsReadAsPeopleWriteThem) {
@@ -145,7 +146,8 @@ TEST(Manifest, JsonGivesBackEveryField) {
   EXPECT_EQ(std::tie(r.width, r.height, r.fps, r.samples), std::tie(m.width, m.height, m.fps, m.samples));
   EXPECT_EQ(r.gl_renderer, m.gl_renderer);
   ASSERT_EQ(r.masks.size(), 1u);
-  EXPECT_EQ(std::tie(r.masks[0].x, r.masks[0].y, r.masks[0].width, r.masks[0].height), std::tie(m.masks[0].x, m.masks[0].y, m.masks[0].width, m.masks[0].height));
+  EXPECT_EQ(std::tie(r.masks[0].x, r.masks[0].y, r.masks[0].width, r.masks[0].height),
+            std::tie(m.masks[0].x, m.masks[0].y, m.masks[0].width, m.masks[0].height));
   ASSERT_EQ(r.frames.size(), 2u);
   EXPECT_EQ(r.frames[0].state_hash, 0xfeb1fd2747eefba6ULL);
   EXPECT_EQ(r.frames[0].t_s, 0.133);
@@ -173,11 +175,14 @@ TEST(Manifest, ErrorsSayWhereAndWhat) {
     t.replace(t.find(from), from.size(), to);
     return t;
   };
-  EXPECT_EQ(error_of(with("\"fps\": 30", "\"fps\": \"30\"")), "b/manifest.json: fps: expected an integer, found \"30\"");
+  EXPECT_EQ(error_of(with("\"fps\": 30", "\"fps\": \"30\"")),
+            "b/manifest.json: fps: expected an integer, found \"30\"");
   EXPECT_EQ(error_of(with("\"state_hash\": \"0xfeb1fd2747eefba6\"", "\"state_hash\": \"feb1\"")),
             "b/manifest.json: frames[0].state_hash: expected 0x and 16 hex digits, found \"feb1\"");
   EXPECT_EQ(error_of(with("\"t_s\": 5.0,", "")), "b/manifest.json: frames[1].t_s: missing");
-  EXPECT_EQ(error_of(with("\"format\": 1", "\"format\": 2")).rfind("b/manifest.json: format 2: this swish reads format 1", 0), 0u);
+  EXPECT_EQ(
+      error_of(with("\"format\": 1", "\"format\": 2")).rfind("b/manifest.json: format 2: this swish reads format 1", 0),
+      0u);
   EXPECT_EQ(error_of(with("\"width\": 3,", "\"width\": 0,")),
             "b/manifest.json: masks[0]: x and y must be at least 0, width and height above 0");
   const std::string syntax = error_of(with("\"fps\": 30,", "\"fps\": 30,,"));
@@ -196,9 +201,12 @@ TEST(Manifest, FileHashIsFnv1a64OfTheBytes) {
 }
 
 TEST(Junit, OneTestcasePerFrameWithEscapedFailures) {
-  const std::string xml = junit_xml("swish snapshot <b>", {{"frame 4", true, "ok", "", 0.25}, {"frame 7", false, "a & \"b\" < c", "", 1.0}}, 1.25);
-  EXPECT_NE(xml.find("<testsuite name=\"swish snapshot &lt;b&gt;\" tests=\"2\" failures=\"1\""), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<testcase classname=\"swish snapshot &lt;b&gt;\" name=\"frame 4\" time=\"0.250\">"), std::string::npos);
+  const std::string xml = junit_xml(
+      "swish snapshot <b>", {{"frame 4", true, "ok", "", 0.25}, {"frame 7", false, "a & \"b\" < c", "", 1.0}}, 1.25);
+  EXPECT_NE(xml.find("<testsuite name=\"swish snapshot &lt;b&gt;\" tests=\"2\" failures=\"1\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"swish snapshot &lt;b&gt;\" name=\"frame 4\" time=\"0.250\">"),
+            std::string::npos);
   EXPECT_NE(xml.find("<failure message=\"a &amp; &quot;b&quot; &lt; c\" type=\"snapshot\">"), std::string::npos) << xml;
   EXPECT_EQ(xml_escape(std::string("a\x01z\n")), "az\n");
 }
@@ -208,12 +216,13 @@ struct JudgeRig {
   io::Image redrawn = flat(100);
   int draws = 0;
   Judge judge(double physics_tolerance = -1.0, bool scene_differs = false) {
-    return Judge(render::Tolerance{}, {}, physics_tolerance,
-                 [this](const StateCopy&) {
-                   ++draws;
-                   return redrawn;
-                 },
-                 scene_differs);
+    return Judge(
+        render::Tolerance{}, {}, physics_tolerance,
+        [this](const StateCopy&) {
+          ++draws;
+          return redrawn;
+        },
+        scene_differs);
   }
 };
 
@@ -228,10 +237,12 @@ TEST(Verdict, SameStateOtherPixelsIsTheRenderer) {
   EXPECT_EQ(same.line.rfind("ok against frame_00004.png (0% of pixels beyond 0.02", 0), 0u) << same.line;
   const Verdict v = j.judge(5, flat(140), s, 42, base, BaselineState{42, s});
   EXPECT_FALSE(v.pass);
-  EXPECT_EQ(v.line.rfind("FAIL simulation identical; pixels differ: the renderer changed: 100% of pixels", 0), 0u) << v.line;
+  EXPECT_EQ(v.line.rfind("FAIL simulation identical; pixels differ: the renderer changed: 100% of pixels", 0), 0u)
+      << v.line;
   EXPECT_EQ(rig.draws, 0);  // nothing to draw again when the state is the baseline's
   Judge noted = rig.judge(-1.0, true);
-  EXPECT_NE(noted.judge(5, flat(140), s, 42, base, BaselineState{42, s}).line.find("the picture changed"), std::string::npos);
+  EXPECT_NE(noted.judge(5, flat(140), s, 42, base, BaselineState{42, s}).line.find("the picture changed"),
+            std::string::npos);
 }
 
 TEST(Verdict, OtherStateSaysFromWhichFrameHowFarAndWhetherTheRendererChanged) {
@@ -248,12 +259,16 @@ TEST(Verdict, OtherStateSaysFromWhichFrameHowFarAndWhetherTheRendererChanged) {
   // Frame 5 looks different; its baseline's state drawn now is the baseline.
   const Verdict v5 = j.judge(5, flat(180), moved, 2, cands, BaselineState{1, base});
   EXPECT_FALSE(v5.pass);
-  EXPECT_NE(v5.line.find("FAIL simulation differs from frame 3 on; here: largest knot displacement 2.0 mm"), std::string::npos) << v5.line;
-  EXPECT_NE(v5.line.find("the baseline's state drawn now matches frame_00003.png: the renderer did not change"), std::string::npos);
+  EXPECT_NE(v5.line.find("FAIL simulation differs from frame 3 on; here: largest knot displacement 2.0 mm"),
+            std::string::npos)
+      << v5.line;
+  EXPECT_NE(v5.line.find("the baseline's state drawn now matches frame_00003.png: the renderer did not change"),
+            std::string::npos);
   // ... or is not: the renderer changed as well.
   rig.redrawn = flat(120);
   const Verdict v6 = j.judge(6, flat(180), moved, 2, cands, BaselineState{1, base});
-  EXPECT_NE(v6.line.find("the baseline's state drawn now differs from frame_00003.png too"), std::string::npos) << v6.line;
+  EXPECT_NE(v6.line.find("the baseline's state drawn now differs from frame_00003.png too"), std::string::npos)
+      << v6.line;
   EXPECT_NE(v6.line.find("the renderer changed as well"), std::string::npos);
 }
 
@@ -265,14 +280,16 @@ TEST(Verdict, PhysicsToleranceLetsACloseStatePassWhenItsBaselineDrawsTheSame) {
   const Verdict ok = loose.judge(8, flat(180), moved, 2, cands, BaselineState{1, base});
   EXPECT_TRUE(ok.pass) << ok.line;
   EXPECT_EQ(ok.physics, Physics::kWithinTolerance);
-  EXPECT_EQ(ok.line.rfind("ok: simulation within 3.0 mm of the baseline's (largest knot displacement 2.0 mm", 0), 0u) << ok.line;
+  EXPECT_EQ(ok.line.rfind("ok: simulation within 3.0 mm of the baseline's (largest knot displacement 2.0 mm", 0), 0u)
+      << ok.line;
   rig.redrawn = flat(120);
   EXPECT_FALSE(loose.judge(8, flat(180), moved, 2, cands, BaselineState{1, base}).pass);
   rig.redrawn = flat(100);
   Judge tight = rig.judge(0.001);
   const Verdict beyond = tight.judge(8, flat(180), moved, 2, cands, BaselineState{1, base});
   EXPECT_FALSE(beyond.pass);
-  EXPECT_NE(beyond.line.find("simulation differs from frame 8 beyond 1.0 mm: largest"), std::string::npos) << beyond.line;
+  EXPECT_NE(beyond.line.find("simulation differs from frame 8 beyond 1.0 mm: largest"), std::string::npos)
+      << beyond.line;
 }
 
 TEST(Verdict, AlternativesWithoutAManifestAndWithoutImages) {

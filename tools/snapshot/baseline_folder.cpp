@@ -115,8 +115,9 @@ void replace_report_folder(const std::string& option, const std::string& dir) {
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
     const fs::path rel = fs::relative(e.path(), dir);
     const std::string name = e.path().filename().string();
-    const bool ours = e.is_directory() ? rel == "actual"
-                                       : is_report_file(name) && (rel.parent_path().empty() || rel.parent_path() == "actual");
+    const bool ours = e.is_directory()
+                          ? rel == "actual"
+                          : is_report_file(name) && (rel.parent_path().empty() || rel.parent_path() == "actual");
     if (!ours)
       throw SceneError(option + " " + dir + ": holds " + rel.string() +
                        ", which is not a snapshot report's: give a new or empty folder");

@@ -8,7 +8,7 @@
 namespace swish::snapshot {
 
 struct CaseResult {
-  std::string name;     // "frame 15"
+  std::string name;  // "frame 15"
   bool passed = false;
   std::string message;  // one line: why it failed (or how it passed)
   std::string details;  // more lines, for the failure's body

@@ -84,7 +84,8 @@ std::string manifest_json(const Manifest& m) {
   j["samples"] = m.samples;
   j["gl"] = {{"renderer", m.gl_renderer}, {"version", m.gl_version}};
   j["masks"] = json::array();
-  for (const render::Rect& r : m.masks) j["masks"].push_back({{"x", r.x}, {"y", r.y}, {"width", r.width}, {"height", r.height}});
+  for (const render::Rect& r : m.masks)
+    j["masks"].push_back({{"x", r.x}, {"y", r.y}, {"width", r.width}, {"height", r.height}});
   j["frames"] = json::array();
   for (const FrameEntry& f : m.frames) {
     json images = json::array();
@@ -145,7 +146,8 @@ Manifest parse_manifest(const std::string& text, const std::string& path) {
     std::smatch at;
     const std::string what = e.what();
     static const std::regex line_col("at line ([0-9]+), column ([0-9]+): (.*)");
-    if (std::regex_search(what, at, line_col)) throw std::runtime_error(path + ":" + at[1].str() + ":" + at[2].str() + ": " + at[3].str());
+    if (std::regex_search(what, at, line_col))
+      throw std::runtime_error(path + ":" + at[1].str() + ":" + at[2].str() + ": " + at[3].str());
     throw std::runtime_error(path + ": " + what);
   }
   if (!j.is_object()) throw std::runtime_error(path + ": expected a JSON object");
@@ -176,7 +178,8 @@ Manifest parse_manifest(const std::string& text, const std::string& path) {
   m.gl_version = field<std::string>(gl, "version", "gl", path);
   m.masks = parse_masks(j, path);
   int n = 0;
-  for (const json& f : array_field(j, "frames", path)) m.frames.push_back(parse_frame(f, "frames[" + std::to_string(n++) + "]", path));
+  for (const json& f : array_field(j, "frames", path))
+    m.frames.push_back(parse_frame(f, "frames[" + std::to_string(n++) + "]", path));
   return m;
 }
 

@@ -113,7 +113,8 @@ Displacement displacement(const StateCopy& base, const StateCopy& now) {
       d.largest_knot = k;
     }
   }
-  for (Eigen::Index b = 0; b < base.balls.cols(); ++b) d.ball_m.push_back((now.balls.col(b) - base.balls.col(b)).norm());
+  for (Eigen::Index b = 0; b < base.balls.cols(); ++b)
+    d.ball_m.push_back((now.balls.col(b) - base.balls.col(b)).norm());
   return d;
 }
 

@@ -32,9 +32,9 @@ Judge::Judge(render::Tolerance tol, std::vector<render::Rect> masks, double phys
 
 std::string Judge::short_figures(const render::Comparison& c) const {
   if (!c.same_size) return "another size";
-  const std::string first = tol_.metric == render::Metric::kSsim ? "worst tile's SSIM " + number(c.ssim_worst_tile, 4)
-                                                                 : percent(c.fraction_beyond) + " beyond " +
-                                                                       number(tol_.channel, 3);
+  const std::string first = tol_.metric == render::Metric::kSsim
+                                ? "worst tile's SSIM " + number(c.ssim_worst_tile, 4)
+                                : percent(c.fraction_beyond) + " beyond " + number(tol_.channel, 3);
   return first + ", max " + number(c.max_diff, 2);
 }
 
@@ -43,11 +43,10 @@ std::string Judge::figures(const render::Comparison& c) const {
   std::string out;
   if (tol_.metric == render::Metric::kSsim)
     out = "worst tile's SSIM " + number(c.ssim_worst_tile, 4) + ", " + number(tol_.min_ssim, 4) + " needed (mean " +
-          number(c.ssim, 6) + "), " +
-          percent(c.fraction_beyond) + " of pixels beyond " + number(tol_.channel, 3);
+          number(c.ssim, 6) + "), " + percent(c.fraction_beyond) + " of pixels beyond " + number(tol_.channel, 3);
   else
-    out = percent(c.fraction_beyond) + " of pixels beyond " + number(tol_.channel, 3) + ", " +
-          percent(tol_.fraction) + " allowed";
+    out = percent(c.fraction_beyond) + " of pixels beyond " + number(tol_.channel, 3) + ", " + percent(tol_.fraction) +
+          " allowed";
   out += "; max difference " + number(c.max_diff, 3);
   if (!masks_.empty()) out += ", " + std::to_string(masks_.size()) + (masks_.size() == 1 ? " mask" : " masks");
   return out;
@@ -57,9 +56,10 @@ Judge::Best Judge::closest(const io::Image& img, const std::vector<Candidate>& c
   Best best;
   for (const Candidate& cand : candidates) {
     const render::Comparison c = render::compare(cand.image, img, tol_, masks_);
-    const bool better = !best.candidate || (c.same_size && !best.c.same_size) ||
-                        (c.same_size && (tol_.metric == render::Metric::kSsim ? c.ssim_worst_tile > best.c.ssim_worst_tile
-                                                                              : c.fraction_beyond < best.c.fraction_beyond));
+    const bool better =
+        !best.candidate || (c.same_size && !best.c.same_size) ||
+        (c.same_size && (tol_.metric == render::Metric::kSsim ? c.ssim_worst_tile > best.c.ssim_worst_tile
+                                                              : c.fraction_beyond < best.c.fraction_beyond));
     if (better) best = {c, &cand};
     if (c.pass) break;
   }
@@ -121,9 +121,10 @@ Verdict Judge::judge(int frame, const io::Image& actual, const StateCopy& state,
   // The simulation moved: does the baseline's state, drawn now, still look as it did?
   const Best redrawn = closest(draw_(*baseline->copy), candidates);
   const std::string renderer =
-      redrawn.c.pass ? "the baseline's state drawn now matches " + redrawn.candidate->file + ": the renderer did not change"
-                     : "the baseline's state drawn now differs from " + redrawn.candidate->file + " too (" +
-                           figures(redrawn.c) + "): the renderer changed as well";
+      redrawn.c.pass
+          ? "the baseline's state drawn now matches " + redrawn.candidate->file + ": the renderer did not change"
+          : "the baseline's state drawn now differs from " + redrawn.candidate->file + " too (" + figures(redrawn.c) +
+                "): the renderer changed as well";
   if (v.physics == Physics::kWithinTolerance && redrawn.c.pass) {
     v.pass = true;
     v.line = "ok: " + v.physics_text + ", and " + renderer;

@@ -4,6 +4,7 @@
 // baseline folder's files, the manifest, the verdicts, the report images
 // and the JUnit XML are tools/snapshot's.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -67,12 +68,6 @@ std::string joined(const std::vector<std::string>& v) {
   std::string out;
   for (const std::string& s : v) out += (out.empty() ? "" : " ") + s;
   return out.empty() ? "(none)" : out;
-}
-
-std::string frame_list_text(const std::vector<int>& frames) {
-  std::string out;
-  for (int k : frames) out += (out.empty() ? "" : ",") + std::to_string(k);
-  return out;
 }
 
 // --mask X,Y,W,H (or none), checked against the frame.
@@ -148,14 +143,19 @@ Plan plan_run(const SnapshotArgs& a) {
     throw SceneError("--add-alternative: " + a.baseline + " has no " + snapshot::kManifestName +
                      " (make the baseline with --update first)");
   settle_frame(a, p);
-  std::string frames = a.frames;
+  const int total = frame_count(p.scene.duration_s, p.fps, "simulation.duration_s");
   if (!a.frames_given && p.existing && !p.existing->frames.empty()) {
-    std::vector<int> listed;
-    for (const snapshot::FrameEntry& f : p.existing->frames) listed.push_back(f.frame);
-    frames = frame_list_text(listed);
+    // The baseline's frames, which a shortened scene may no longer reach.
+    for (const snapshot::FrameEntry& f : p.existing->frames) {
+      if (f.frame >= total)
+        throw SceneError(a.baseline + "/" + snapshot::kManifestName + ": frame " + std::to_string(f.frame) +
+                         " is past the run, which has frames 0:" + std::to_string(total - 1) +
+                         " (simulation.duration_s at " + std::to_string(p.fps) + " fps): give --frames, or --update");
+      p.frames.push_back(f.frame);
+    }
+  } else {
+    p.frames = parse_frame_list(a.frames, total, "simulation.duration_s");
   }
-  p.frames = parse_frame_list(frames, frame_count(p.scene.duration_s, p.fps, "simulation.duration_s"),
-                              "simulation.duration_s");
   check_run_size(p.scene, static_cast<double>(p.frames.back()) / p.fps, "");
   if (!a.masks.empty())
     p.masks = parse_masks(a.masks, p.width, p.height);
@@ -264,23 +264,29 @@ int run_update(const SnapshotArgs& a, const Plan& p, render::Renderer& renderer)
   const render::Tolerance tol = tolerance_of(a);
   States states;
   std::vector<std::string> said;
+  Progress progress("snapshot --update", static_cast<double>(p.frames.size()), "frames");
   frames::render_frames(
       p.scene, renderer, p.fps, p.frames,
       [&](int k, io::Image img) {
         auto [state, hash] = states.take(k);
         std::string matches;
-        for (const std::string& file : a.add_alternative ? snapshot::image_files(a.baseline, k)
-                                                         : std::vector<std::string>{})
+        for (const std::string& file :
+             a.add_alternative ? snapshot::image_files(a.baseline, k) : std::vector<std::string>{})
           if (render::compare(io::read_png(a.baseline + "/" + file), img, tol, p.masks).pass && matches.empty())
             matches = file;
         said.push_back("frame " + std::to_string(k) + ": " + update.add(k, img, state, hash, matches));
+        progress.update(static_cast<double>(said.size()));
       },
       [] { return caught_signal() == 0; }, nullptr, [&](int k, const State& s) { states.keep(k, s); });
+  progress.finish();
   if (caught_signal() != 0) return stopped();
   for (const std::string& s : said) std::cout << s << "\n";
   for (const std::string& name : update.commit()) std::cout << "removed " << name << " (not made by this update)\n";
-  std::cout << "baseline " << a.baseline << ": " << p.frames.size() << " frames of " << p.width << "x" << p.height
-            << " at " << p.fps << " fps, " << renderer.gl_renderer() << "\n";
+  const auto added = std::count_if(said.begin(), said.end(), [](const std::string& s) {
+    return s.find(": alternative ") != std::string::npos || s.find(": baseline written") != std::string::npos;
+  });
+  std::cout << "baseline " << a.baseline << ": " << added << " of " << p.frames.size() << " frames written (" << p.width
+            << "x" << p.height << " at " << p.fps << " fps, " << renderer.gl_renderer() << ")\n";
   if (!a.junit.empty()) {
     std::vector<snapshot::CaseResult> cases;
     for (int k : p.frames) cases.push_back({"frame " + std::to_string(k), true, "baseline updated", "", 0.0});
@@ -318,18 +324,21 @@ void write_report_image(const Plan& p, int k, const io::Image& actual, const std
   const std::string accepted =
       cands.size() > 1 ? " (closest of " + std::to_string(cands.size()) + " accepted)" : std::string();
   io::write_png(io::frame_path(p.report, k),
-                snapshot::report_image(expected ? *expected : none, actual, p.masks,
-                                       {"expected: " + v.against + accepted,
-                                        "actual, frame " + std::to_string(k) + ": " +
-                                            v.physics_text.substr(0, v.physics_text.find(':')),
-                                        "difference (log scale): " + judge.short_figures(v.pixels)}));
+                snapshot::report_image(
+                    expected ? *expected : none, actual, p.masks,
+                    {"expected: " + v.against + accepted,
+                     "actual, frame " + std::to_string(k) + ": " + v.physics_text.substr(0, v.physics_text.find(':')),
+                     "difference (log scale): " + judge.short_figures(v.pixels)}));
 }
 
 int run_check(const SnapshotArgs& a, const Plan& p, render::Renderer& renderer) {
   const ViewSpec view = framed_view(p.scene.view, renderer.aspect());
-  snapshot::Judge judge(tolerance_of(a), p.masks, a.physics_tolerance, [&](const snapshot::StateCopy& c) {
-    return renderer.draw(render::make_draw_list(p.scene.model, snapshot::drawable_state(c), view));
-  }, !p.notes.empty());
+  snapshot::Judge judge(
+      tolerance_of(a), p.masks, a.physics_tolerance,
+      [&](const snapshot::StateCopy& c) {
+        return renderer.draw(render::make_draw_list(p.scene.model, snapshot::drawable_state(c), view));
+      },
+      !p.notes.empty());
   std::vector<std::string> lines;
   for (const std::string& n : p.notes) {
     std::cout << "note: " << n << "\n";
@@ -395,14 +404,15 @@ int run_snapshot(const SnapshotArgs& a) {
   else
     snapshot::replace_report_folder("--report", p.report);
   if (!p.update && !p.mismatch.empty()) return run_mismatch(a, p);
-  check_frame_memory(p.width, p.height, a.samples, "--size " + std::to_string(p.width) + "x" + std::to_string(p.height));
+  check_frame_memory(p.width, p.height, a.samples,
+                     "--size " + std::to_string(p.width) + "x" + std::to_string(p.height));
   auto ctx = render::make_gl_context(render::parse_gl_backend(a.gl));
   const GlLimitsSeen gl = check_gl_options(*ctx, p.width, p.height, a.samples);
   render::RenderAssets assets = render::load_scene_assets(p.scene, gl.max_texture);
   render::Renderer renderer(*ctx, assets, {p.width, p.height, a.samples, render::shadow_map_for(p.width, p.height)});
   if (p.update) return run_update(a, p, renderer);
-  if (p.existing && (p.existing->gl_renderer != renderer.gl_renderer() ||
-                     p.existing->gl_version != renderer.gl_version()))
+  if (p.existing &&
+      (p.existing->gl_renderer != renderer.gl_renderer() || p.existing->gl_version != renderer.gl_version()))
     std::cout << "note: the baselines were made by " << p.existing->gl_renderer << ", " << p.existing->gl_version
               << "; this is " << renderer.gl_renderer() << ", " << renderer.gl_version() << "\n";
   return run_check(a, p, renderer);
@@ -450,7 +460,8 @@ Runner add_snapshot(CLI::App& app) {
   cmd->add_option("--max-fraction", a->fraction, "Largest fraction of pixels allowed beyond the tolerance")
       ->check(finite_number(0.0, 1.0))
       ->default_val(render::Tolerance{}.fraction);
-  cmd->add_option("--min-ssim", a->min_ssim, "With --metric ssim: the least SSIM a 16 x 16 tile may have (0.99 passes rounding by a level, fails "
+  cmd->add_option("--min-ssim", a->min_ssim,
+                  "With --metric ssim: the least SSIM a 16 x 16 tile may have (0.99 passes rounding by a level, fails "
                   "one string fewer)")
       ->check(finite_number(-1.0, 1.0))
       ->default_val(render::kDefaultMinSsim);
