@@ -193,6 +193,10 @@ mkdir mine && echo keep >mine/notes.txt
 snap theirs 2 "$basket" --baseline b --report mine
 [ "$(cat mine/notes.txt)" = keep ] || bad "--report emptied someone's folder"
 
+# JUnit inside the report folder would be removed with it: refused.
+snap junit_in_report 2 "$basket" --baseline b --junit b.report/j.xml
+grep -q "inside the report folder b.report" junit_in_report.err || bad "junit in the report: $(cat junit_in_report.err)"
+
 # An interrupted update leaves the baseline as it was, and no staging folder.
 before=$(cat b/manifest.json b/*.png | md5sum)
 "$swish" snapshot "$basket" --baseline b --update --frames 0:180 --size 1280x720 >int.out 2>&1 &

@@ -189,6 +189,11 @@ TEST(Manifest, ErrorsSayWhereAndWhat) {
   EXPECT_EQ(syntax.rfind("b/manifest.json:", 0), 0u) << syntax;
   EXPECT_NE(syntax.find(":1"), std::string::npos) << syntax;  // a line and a column
   EXPECT_EQ(error_of("[1, 2]"), "b/manifest.json: expected a JSON object");
+  // Names, not paths: a manifest cannot send a run to read or remove files elsewhere.
+  EXPECT_EQ(error_of(with("\"frame_00150.state\"", "\"../../etc/passwd\"")),
+            "b/manifest.json: frames[1].state: expected a name such as frame_00015.state, found \"../../etc/passwd\"");
+  EXPECT_EQ(error_of(with("\"file\": \"frame_00004.png\"", "\"file\": \"/tmp/x.png\"")),
+            "b/manifest.json: frames[0].images[0].file: expected a name such as frame_00015.png, found \"/tmp/x.png\"");
 }
 
 TEST(Manifest, FileHashIsFnv1a64OfTheBytes) {

@@ -124,6 +124,10 @@ FrameEntry parse_frame(const json& f, const std::string& at, const std::string& 
   e.t_s = field<double>(f, "t_s", at, path);
   e.state_hash = parse_hash(field<std::string>(f, "state_hash", at, path), at + ".state_hash", path);
   e.state_file = field<std::string>(f, "state", at, path);
+  static const std::regex state_name("frame_[0-9]{5,}\\.state"), image_name("frame_[0-9]{5,}(_[0-9]+)?\\.png");
+  if (!std::regex_match(e.state_file, state_name))
+    throw std::runtime_error(path + ": " + at + ".state: expected a name such as frame_00015.state, found \"" +
+                             e.state_file + "\"");
   if (!f.contains("images") || !f.at("images").is_array())
     throw std::runtime_error(path + ": " + at + ".images: expected an array");
   int n = 0;
@@ -132,6 +136,9 @@ FrameEntry parse_frame(const json& f, const std::string& at, const std::string& 
     e.images.push_back({field<std::string>(i, "file", ia, path), field<std::string>(i, "gl_renderer", ia, path),
                         field<std::string>(i, "gl_version", ia, path),
                         parse_hash(field<std::string>(i, "state_hash", ia, path), ia + ".state_hash", path)});
+    if (!std::regex_match(e.images.back().file, image_name))
+      throw std::runtime_error(path + ": " + ia + ".file: expected a name such as frame_00015.png, found \"" +
+                               e.images.back().file + "\"");
   }
   return e;
 }

@@ -165,7 +165,8 @@ Plan plan_run(const SnapshotArgs& a) {
     if (r.x + r.width > p.width || r.y + r.height > p.height)
       throw SceneError(a.baseline + "/" + snapshot::kManifestName + ": a mask (" + std::to_string(r.x) + "," +
                        std::to_string(r.y) + "," + std::to_string(r.width) + "," + std::to_string(r.height) +
-                       ") is not inside the " + std::to_string(p.width) + "x" + std::to_string(p.height) + " frame");
+                       ") is not inside the " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+                       " frame (--update --mask none drops the masks)");
   note_scene_differences(a, p);
   p.report = a.report.empty() ? a.baseline + ".report" : a.report;
   return p;
@@ -181,7 +182,9 @@ render::Tolerance tolerance_of(const SnapshotArgs& a) {
 }
 
 std::string suite_name(const SnapshotArgs& a) {
-  return "swish snapshot " + fs::path(a.baseline).lexically_normal().filename().string();
+  fs::path dir = fs::absolute(a.baseline).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "snapshots/basket/"
+  return "swish snapshot " + dir.filename().string();
 }
 
 // The run's end, shared by every outcome: the JUnit file, the report's
@@ -398,7 +401,13 @@ void apply_update_environment(SnapshotArgs& a) {
 int run_snapshot(const SnapshotArgs& a) {
   a.apply();
   const Plan p = plan_run(a);
-  if (!a.junit.empty()) check_output_file("--junit", a.junit);
+  if (!a.junit.empty()) {
+    const fs::path report = fs::absolute(p.report).lexically_normal(), junit = fs::absolute(a.junit).lexically_normal();
+    if (std::mismatch(report.begin(), report.end(), junit.begin(), junit.end()).first == report.end())
+      throw SceneError("--junit " + a.junit + ": inside the report folder " + p.report +
+                       ", which each run replaces and a passing run removes");
+    check_output_file("--junit", a.junit);
+  }
   if (p.update)
     check_output_folder("--baseline", a.baseline);
   else
