@@ -144,13 +144,17 @@ add_test(NAME cli.example_snapshot_project COMMAND bash ${CMAKE_CURRENT_SOURCE_D
 # Fuzz harnesses: every input that ever crashed one (tests/fuzz/regressions/)
 # and the shipped scenes, run as an ordinary test in every build; with
 # SWISH_FUZZ (clang) the harnesses are also built as libFuzzer programs.
-foreach(harness scene set)
+# The snapshot harness reads what a baseline folder holds (manifest.json, state files).
+set(FUZZ_LIBS_scene swish_scene)
+set(FUZZ_LIBS_set swish_scene)
+set(FUZZ_LIBS_snapshot swish_snapshot)
+foreach(harness scene set snapshot)
   add_executable(swish_fuzz_${harness}_regressions fuzz/${harness}_fuzz.cpp fuzz/regressions_main.cpp)
-  target_link_libraries(swish_fuzz_${harness}_regressions PRIVATE swish_scene swish_flags)
+  target_link_libraries(swish_fuzz_${harness}_regressions PRIVATE ${FUZZ_LIBS_${harness}} swish_flags)
   target_compile_definitions(swish_fuzz_${harness}_regressions PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(SWISH_FUZZ)
     add_executable(swish_fuzz_${harness} fuzz/${harness}_fuzz.cpp)
-    target_link_libraries(swish_fuzz_${harness} PRIVATE swish_scene swish_flags)
+    target_link_libraries(swish_fuzz_${harness} PRIVATE ${FUZZ_LIBS_${harness}} swish_flags)
     target_link_options(swish_fuzz_${harness} PRIVATE -fsanitize=fuzzer)
     target_compile_definitions(swish_fuzz_${harness} PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
@@ -158,6 +162,8 @@ endforeach()
 add_test(NAME fuzz.scene_regressions COMMAND swish_fuzz_scene_regressions
          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/scene ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME fuzz.set_regressions COMMAND swish_fuzz_set_regressions ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/set)
+add_test(NAME fuzz.snapshot_regressions COMMAND swish_fuzz_snapshot_regressions
+         ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/snapshot ${CMAKE_CURRENT_SOURCE_DIR}/snapshots)
 
 # The bad-input suite: one test per class of what a hostile or careless user
 # can type (tests/cli/bad_input_test.sh says what each asserts).

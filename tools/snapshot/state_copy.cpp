@@ -68,7 +68,10 @@ void write_state_copy(const std::string& path, const StateCopy& c) {
 StateCopy read_state_copy(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot be read");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return decode_state_copy(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path);
+}
+
+StateCopy decode_state_copy(const std::string& bytes, const std::string& path) {
   constexpr std::size_t head = sizeof kMagic + 2 * sizeof(std::uint32_t) + sizeof(double);
   if (bytes.size() < head || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     throw std::runtime_error(path + ": not a swish state file (no SWSTATE1 header)");

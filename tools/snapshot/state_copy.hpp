@@ -34,6 +34,8 @@ State drawable_state(const StateCopy& c);
 std::vector<char> encode_state_copy(const StateCopy& c);
 void write_state_copy(const std::string& path, const StateCopy& c);
 StateCopy read_state_copy(const std::string& path);
+// The same from the file's bytes; `name` is the file's, for the errors.
+StateCopy decode_state_copy(const std::string& bytes, const std::string& name);
 
 // How far a run's state is from the baseline's.
 struct Displacement {
