@@ -90,6 +90,7 @@ StateCopy decode_state_copy(const std::string& bytes, const std::string& path) {
   c.orientations.resize(4, balls);
   const char* p = bytes.data() + head;
   auto take = [&p](double* dst, Eigen::Index n) {
+    if (n == 0) return;  // an empty matrix's data() may be null, which memcpy must not be given
     std::memcpy(dst, p, sizeof(double) * static_cast<std::size_t>(n));
     p += sizeof(double) * static_cast<std::size_t>(n);
   };
