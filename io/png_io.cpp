@@ -52,7 +52,10 @@ void check_size(const std::string& path, std::uint64_t w, std::uint64_t h, const
 
 Image read_png(const std::string& path, const PngLimits& limits) {
   File file{std::fopen(path.c_str(), "rb")};
-  if (!file.f) throw std::runtime_error(path + ": cannot open the image");
+  if (!file.f) {
+    const std::string problem = file_problem(path);
+    throw std::runtime_error(path + ": " + (problem.empty() ? "cannot be read" : problem));
+  }
   // The size from the header (signature, then the IHDR chunk), before
   // libpng reads anything: a short file may claim any size.
   unsigned char head[24] = {};

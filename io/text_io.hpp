@@ -43,6 +43,12 @@ class WholeFile {
 void write_file_whole(const std::string& path, const void* data, std::size_t n);
 void write_text_whole(const std::string& path, const std::string& text);
 
+// Why a file given as input cannot be read, in the words every input file
+// is refused with ("no such file", "is a folder, not a file", "is not a
+// regular file ...", "cannot be read: Permission denied"); "" when it can
+// be opened for reading.
+std::string file_problem(const std::string& path);
+
 // A file's text ("" if unreadable), trailing newlines dropped.
 std::string read_text(const std::string& path);
 

@@ -6,13 +6,15 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <filesystem>
 #include <stdexcept>
+
+#include "io/text_io.hpp"
 
 namespace swish::render {
 
 Mesh load_mesh(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such mesh file");
+  if (const std::string problem = io::file_problem(path); !problem.empty())
+    throw std::runtime_error(path + ": " + problem);
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices);

@@ -12,7 +12,8 @@ RenderAssets load_scene_assets(const Scene& scene, int max_texture_side) {
   // A key the scene set is the scene's fault (bad input); swish's own asset
   // missing is the install's (another failure), and says where it looked.
   auto fail = [&](const AssetRef& ref, const std::exception& e) {
-    if (!ref.key.empty()) throw SceneError(scene.path + ": " + ref.key + ": " + e.what());
+    if (!ref.key.empty())
+      throw SceneError((ref.where.empty() ? scene.path + ": " : ref.where) + ref.key + ": " + e.what());
     throw std::runtime_error("swish's data: " + std::string(e.what()) + " (data folder " + ref.data +
                              ": set SWISH_DATA_DIR to a folder holding assets/, or reinstall)");
   };

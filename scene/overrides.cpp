@@ -30,7 +30,7 @@ bool is_index(const std::string& part) {
 // Entry parts[k + 1] of the array of tables at parts[k] ("throws.0.time_s"):
 // an existing entry, or a new one just past the last.
 toml::table* array_entry(toml::array& a, const std::vector<std::string>& parts, std::size_t k,
-                         const std::string& where) {
+                         const std::string& where, bool& added) {
   const std::string& name = parts[k];
   if (k + 2 >= parts.size() || !is_index(parts[k + 1]))
     throw SceneError(where + ": \"" + name + "\" is an array of tables ([[" + name +
@@ -44,7 +44,8 @@ toml::table* array_entry(toml::array& a, const std::vector<std::string>& parts, 
                       : a.size() == 1 ? " (" + name + ".0)"
                                       : " (" + name + ".0 to " + name + "." + std::to_string(a.size() - 1) + ")") +
                      "; " + name + "." + std::to_string(a.size()) + " adds one");
-  if (i == a.size()) a.push_back(toml::table{});
+  added = i == a.size();
+  if (added) a.push_back(toml::table{});
   toml::node* e = a.get(i);
   if (!e->is_table()) throw SceneError(where + ": " + name + "." + parts[k + 1] + " is a value, not a table");
   return e->as_table();
@@ -76,19 +77,29 @@ std::map<std::string, std::string> apply_overrides(toml::table& root, const std:
     const std::string key = o.substr(0, eq);
     const std::vector<std::string> parts = split_path(key, where);
     toml::table* t = &root;
+    // A table, array or entry this --set makes is its doing: what is wrong
+    // inside it (an unknown key, a missing one) is blamed on the --set, not
+    // on the file, where no line holds it.
+    std::string path;
+    auto made = [&](const std::string& p) { origin.emplace(p, where); };
     for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
       toml::node* n = t->get(parts[k]);
       const bool indexed = k + 2 < parts.size() && is_index(parts[k + 1]);
+      path += (path.empty() ? "" : ".") + parts[k];
       if (!n) {
         if (indexed)
           t->insert(parts[k], toml::array{});
         else
           t->insert(parts[k], toml::table{});
         n = t->get(parts[k]);
+        made(path);
       }
       if (n->is_array()) {
-        t = array_entry(*n->as_array(), parts, k, where);
+        bool added = false;
+        t = array_entry(*n->as_array(), parts, k, where, added);
         ++k;  // past the index
+        path += "." + parts[k];
+        if (added) made(path);
         continue;
       }
       if (!n->is_table())

@@ -150,6 +150,9 @@ void add_world(std::vector<SceneKey>& k) {
                      "effects.wind: drag per knot and ball relative to the wind"));
   k.push_back(number("world.rolling_resistance", "", m.ground_rolling_resistance, Range::non_negative(),
                      "a ball rolling on the ground loses this fraction of its load (grass: 0.15)"));
+  k.push_back(flag("world.allow_start_overlaps", false,
+                   "true: a ball may start in the ground or in a ball thrown with it, and the net's knots under "
+                   "the ground (degenerate input, which the contacts push apart); false: check refuses such a scene"));
   k.push_back(number("magnus.coefficient_kg", "kg", MagnusLift().coefficient_kg, Range::non_negative(),
                      "effects.magnus: S in F = S (omega x v)"));
   k.push_back(number("cell_wind.drag_n_s_m3", "N s/m^3", CellWind().drag_n_s_m3, Range::non_negative(),

@@ -11,6 +11,7 @@
 #include "engine/effects/magnus.hpp"
 #include "engine/limits.hpp"
 #include "engine/thrower.hpp"
+#include "io/text_io.hpp"
 #include "scene/camera_fit.hpp"
 #include "scene/data_dir.hpp"
 #include "scene/overrides.hpp"
@@ -38,7 +39,7 @@ void read_simulation(TableReader& root, Scene& scene) {
   m.dt_s = t->number("dt_s");
   for (const char* key : {"dt_s", "duration_s"})
     if (t->has(key)) scene.located[std::string("simulation.") + key] = t->location(key);
-  if (m.dt_s > 1.0) t->fail("dt_s", "a step of more than 1 s is not a time step");
+  if (m.dt_s > 1.0) t->error("dt_s", "a step of more than 1 s is not a time step");
   scene.duration_s = t->number("duration_s");
   m.cg_tolerance = t->number("cg_tolerance");
   m.cg_max_iterations = t->integer("cg_max_iterations");
@@ -78,9 +79,10 @@ void set_effects(const NamedEffects& named, Scene& scene, std::size_t balls, boo
   scene.model.set_effects(on);
 }
 
-void read_world(TableReader& root, Model& m) {
+void read_world(TableReader& root, Model& m, bool& allow_start_overlaps) {
   auto t = root.table("world");
   if (!t) return;
+  allow_start_overlaps = t->boolean("allow_start_overlaps");
   m.gravity_m_s2 = t->vec3("gravity_m_s2");
   m.ground_y_m = t->number("ground_y_m");
   m.epsilon_m = t->number("epsilon_m");
@@ -154,7 +156,7 @@ void read_net_shape(TableReader& t, NetSpec& n) {
   }
   if (n.shape == NetShape::kBox) {
     n.faces = t.strings("faces");
-    if (n.faces.empty()) t.fail("faces", "a box net needs at least one face");
+    if (n.faces.empty()) t.error("faces", "a box net needs at least one face");
   } else if (t.has("faces")) {
     t.strings("faces", {}, face_names());  // checked, and then ignored with a warning
   }
@@ -172,18 +174,19 @@ struct Tie {
 
 std::vector<Tie> read_ties(TableReader& t) {
   std::vector<Tie> ties;
-  for (TableReader& tie : t.tables("ties")) {
-    const std::vector<double> knots = tie.numbers("knots", {}, 2);
-    for (double k : knots)
-      if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
-    const double rest = tie.number("rest_m", -1.0);
-    const std::string kind = tie.choice("kind");
-    const int kind_index = kind == "structural" ? 0 : kind == "shear" ? 1 : 2;
-    tie.finish();
-    if (knots[0] == knots[1]) tie.fail("knots", "a tie joins two different knots");
-    ties.push_back({tie, static_cast<std::int32_t>(knots[0]), static_cast<std::int32_t>(knots[1]),
-                    tie.has("rest_m") ? rest : -1.0, kind_index});
-  }
+  // Each tie on its own: a mistake in one leaves it out and the next is read.
+  for (TableReader& tie : t.tables("ties")) tie.context().collect([&] {
+      const std::vector<double> knots = tie.numbers("knots", {}, 2);
+      for (double k : knots)
+        if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
+      const double rest = tie.number("rest_m", -1.0);
+      const std::string kind = tie.choice("kind");
+      const int kind_index = kind == "structural" ? 0 : kind == "shear" ? 1 : 2;
+      tie.finish();
+      if (knots[0] == knots[1]) tie.fail("knots", "a tie joins two different knots");
+      ties.push_back({tie, static_cast<std::int32_t>(knots[0]), static_cast<std::int32_t>(knots[1]),
+                      tie.has("rest_m") ? rest : -1.0, kind_index});
+    });
   return ties;
 }
 
@@ -206,11 +209,15 @@ NetGeometry build_checked(TableReader& t, const NetSpec& n, std::vector<Tie>& ti
   }
   for (Tie& tie : ties) {
     const auto n_knots = static_cast<std::int32_t>(g.x.cols());
-    if (tie.a >= n_knots || tie.b >= n_knots)
-      tie.where.fail("knots", "the net has knots 0 to " + std::to_string(n_knots - 1));
+    if (tie.a >= n_knots || tie.b >= n_knots) {
+      tie.where.error("knots", "the net has knots 0 to " + std::to_string(n_knots - 1));
+      continue;
+    }
     SpringSet& set = g.springs[static_cast<std::size_t>(tie.kind)];
-    if (!n.springs[static_cast<std::size_t>(tie.kind)].enabled)
-      tie.where.fail("kind", "that kind of spring is not enabled in this net");
+    if (!n.springs[static_cast<std::size_t>(tie.kind)].enabled) {
+      tie.where.error("kind", "that kind of spring is not enabled in this net");
+      continue;
+    }
     set.i.push_back(tie.a);
     set.j.push_back(tie.b);
     set.rest_m.push_back(tie.rest_m >= 0.0 ? tie.rest_m : (g.x.col(tie.a) - g.x.col(tie.b)).norm());
@@ -220,13 +227,15 @@ NetGeometry build_checked(TableReader& t, const NetSpec& n, std::vector<Tie>& ti
 
 void read_net(TableReader& root, Scene& scene) {
   NetSpec& n = scene.net;
+  const std::size_t mistakes_before = root.context().error_count();
   auto t = root.table("net");
   if (!t) root.fail("net", "a scene needs a [net] table");
   read_net_shape(*t, n);
+  scene.located["net.origin_m"] = t->has("origin_m") ? t->location("origin_m") : t->where_table();
   n.particle_mass_kg = t->number("particle_mass_kg");
   n.total_mass_kg = t->number("total_mass_kg", 0.0);
   if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
-    t->fail("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
+    t->error("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
   const bool cells = t->boolean("cells_collide");
   scene.model.max_stretch = t->number("max_stretch");
   scene.model.net_rolling_resistance = t->number("rolling_resistance");
@@ -243,6 +252,9 @@ void read_net(TableReader& root, Scene& scene) {
     f->finish();
   }
   n.legs_to_y_m = scene.model.ground_y_m;
+  // A net read with mistakes is not built: what its build would say
+  // follows from them.
+  if (root.context().error_count() != mistakes_before) return;
 
   NetGeometry g = build_checked(*t, n, ties);
   Model& m = scene.model;
@@ -286,9 +298,16 @@ Eigen::Vector3d opening_centre(const Model& m) {
   return 0.5 * (lo + hi);
 }
 
-void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
+// A throw and the place that gave it ("scene.toml:30:14: throws.2.position_m"),
+// for what is said of where its ball starts.
+struct PlacedThrow {
+  Throw th;
+  std::string where;
+};
+
+std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
   Model& m = scene.model;
-  std::vector<Throw> throws;
+  std::vector<PlacedThrow> throws;
   if (auto t = root.table("thrower")) {
     ThrowerSpec spec;
     spec.seed = static_cast<std::uint32_t>(t->integer("seed"));
@@ -303,9 +322,9 @@ void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
     spec.flight_s = t->number("flight_s", 0.0);
     if (spec.rule == ThrowRule::kReference)
       for (const char* key : {"apex_above_rim_m", "flight_s"})
-        if (t->has(key)) t->fail(key, "only the aimed rule takes it (thrower.rule = \"aimed\")");
+        if (t->has(key)) t->error(key, "only the aimed rule takes it (thrower.rule = \"aimed\")");
     if (t->has("apex_above_rim_m") && t->has("flight_s"))
-      t->fail("flight_s", "give apex_above_rim_m or flight_s, not both");
+      t->error("flight_s", "give apex_above_rim_m or flight_s, not both");
     spec.target_m = opening_centre(m);
     spec.gravity_m_s2 = m.has(Effect::kGravity) ? m.gravity_m_s2 : Eigen::Vector3d::Zero();
     if (m.has(Effect::kAirDrag)) spec.drag_n_s_m += m.air_drag_n_s_m;
@@ -314,22 +333,81 @@ void read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
       spec.drag_force_n = m.wind_drag_n_s_m * m.wind_m_s;
     }
     t->finish();
-    throws = seeded_throws(spec);
+    const std::vector<Throw> seeded = seeded_throws(spec);
+    for (std::size_t k = 0; k < seeded.size(); ++k)
+      throws.push_back({seeded[k], t->where_table() + "thrower (its throw " + std::to_string(k + 1) + " of " +
+                                       std::to_string(seeded.size()) + ")"});
   }
   for (TableReader& t : root.tables("throws")) {
     Throw th;
     th.time_s = t.number("time_s");
     th.position_m = t.vec3("position_m", Eigen::Vector3d::Zero());
-    if (!t.has("position_m")) t.fail("position_m", "a throw needs a position_m");
+    if (!t.has("position_m")) {
+      t.error("position_m", "a throw needs a position_m");
+      continue;
+    }
     th.velocity_m_s = t.vec3("velocity_m_s");
     th.spin_rad_s = t.vec3("spin_rad_s");
     th.radius_m = t.number("radius_m", d.radius_m);
     th.mass_kg = t.number("mass_kg", d.mass_kg);
     t.finish();
-    throws.push_back(th);
+    throws.push_back({th, t.location("position_m") + t.path() + ".position_m"});
   }
-  std::stable_sort(throws.begin(), throws.end(), [](const Throw& a, const Throw& b) { return a.time_s < b.time_s; });
-  m.throws = std::move(throws);
+  std::stable_sort(throws.begin(), throws.end(),
+                   [](const PlacedThrow& a, const PlacedThrow& b) { return a.th.time_s < b.th.time_s; });
+  m.throws.clear();
+  for (const PlacedThrow& p : throws) m.throws.push_back(p.th);
+  return throws;
+}
+
+std::string metres(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << v << " m";
+  return o.str();
+}
+
+// Bodies that start inside what they collide with: a ball under the ground
+// or in another ball thrown at the same time, the net's knots under the
+// ground. The contact would fling them out in the first step (or, deep
+// enough, hold them on the wrong side), so they are mistakes of the scene,
+// unless it says it means them (world.allow_start_overlaps).
+void check_starts(TableReader& root, const Scene& scene, const std::vector<PlacedThrow>& throws) {
+  const Model& m = scene.model;
+  const double ground = m.ground_y_m, slack = m.epsilon_m;
+  // The ground's height may be a --set's: say so beside the file's key.
+  const std::string* ground_set = root.context().override_of("world.ground_y_m");
+  const std::string ground_at = "the ground at y = " + metres(ground) + (ground_set ? " by " + *ground_set : "");
+  if (m.has(Effect::kBallGround))
+    for (const PlacedThrow& p : throws) {
+      const double bottom = p.th.position_m.y() - p.th.radius_m;
+      if (bottom >= ground - slack) continue;
+      const bool centre_under = p.th.position_m.y() < ground;
+      root.context().note(SceneError(
+          p.where + ": the ball starts " + (centre_under ? "under" : "in") + " the ground (its centre at y = " +
+          metres(p.th.position_m.y()) + ", radius " + metres(p.th.radius_m) + ", " + ground_at +
+          "); its centre must be at least y = " + metres(ground + p.th.radius_m) +
+          " (or set world.allow_start_overlaps = true)"));
+    }
+  if (m.has(Effect::kBallBall))
+    for (std::size_t a = 0; a < throws.size(); ++a)
+      for (std::size_t b = a + 1; b < throws.size() && throws[b].th.time_s == throws[a].th.time_s; ++b) {
+        const Throw &x = throws[a].th, &y = throws[b].th;
+        const double gap = (x.position_m - y.position_m).norm() - x.radius_m - y.radius_m;
+        if (gap >= -slack) continue;
+        root.context().note(SceneError(throws[b].where + ": the ball starts " + metres(-gap) + " into the ball of " +
+                                       throws[a].where.substr(throws[a].where.rfind(": ") + 2) +
+                                       ", thrown at the same time; move one of them (or set world.allow_start_overlaps = true)"));
+      }
+  const auto origin = scene.located.find("net.origin_m");
+  if (m.has(Effect::kNetGround) && m.rest_position_m.cols() > 0 && origin != scene.located.end()) {
+    const double low = m.rest_position_m.row(1).minCoeff();
+    if (low < ground - slack)
+      root.context().note(SceneError(origin->second + "net.origin_m: the net's lowest knots start " +
+                                     metres(ground - low) + " under the ground (at y = " + metres(low) +
+                                     ", " + ground_at +
+                                     "); raise net.origin_m or lower world.ground_y_m (or set world.allow_start_overlaps = true)"));
+  }
 }
 
 void read_view(TableReader& root, Scene& scene, const std::string& folder) {
@@ -346,7 +424,9 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
       scene.warnings.push_back(t->location("view") + "camera.view does nothing when camera.eye_m is given");
     t->finish();
   }
-  if (v.fit_eye) {
+  // The camera is fitted to the net, which a scene with mistakes may not
+  // have: it is not run anyway.
+  if (v.fit_eye && root.context().error_count() == 0) {
     v.framing = framing_points(scene.model, scene.duration_s);
     v = framed_view(v, 16.0 / 9.0);
   }
@@ -354,10 +434,14 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
   // swish's own assets/ folder is used, wherever the scene lives.
   const DataDir data = find_data_dir();
   auto asset = [&](std::optional<TableReader>& t, const char* key, const char* def) {
-    if (!t || !t->has(key)) return AssetRef{data.path + "/assets/" + def, "", data.path + " (" + data.how + ")"};
+    if (!t || !t->has(key)) return AssetRef{data.path + "/assets/" + def, "", data.path + " (" + data.how + ")", ""};
     std::string rel = t->text(key, def);
     const std::string path = rel.empty() || rel[0] == '/' ? rel : folder + rel;
-    return AssetRef{path, std::string("render.") + key, ""};
+    // Missing is said here, at the key, with the scene's other mistakes;
+    // what a file that is there holds is the asset loader's to judge.
+    if (const std::string problem = io::file_problem(path); !problem.empty())
+      t->error(key, path + ": " + problem);
+    return AssetRef{path, std::string("render.") + key, "", t->location(key)};
   };
   auto t = root.table("render");
   SceneAssets& a = scene.assets;
@@ -417,21 +501,31 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   TableReader root(doc, "", ctx);
   Scene scene;
   scene.path = name;
-  read_simulation(root, scene);
-  const NamedEffects effects = read_effects(root, ctx, scene);
+  // Each part in its turn; a mistake is noted and the next part read, so
+  // that one run says every mistake (the order matters: the effects before
+  // the world and the throws, the net before the throws aimed at it and the
+  // camera fitted to it, the throws before the ball contacts' defaults).
+  ctx.collect([&] { read_simulation(root, scene); });
+  NamedEffects effects;
+  ctx.collect([&] { effects = read_effects(root, ctx, scene); });
   // The aimed thrower needs gravity, drag and wind (no default of theirs
   // depends on the balls); the ball contacts' defaults need the throws.
   set_effects(effects, scene, 0, false);
-  read_world(root, scene.model);
-  read_net(root, scene);
-  const BallDefaults d = read_balls(root, scene.model);
-  read_throws(root, scene, d);
+  bool allow_start_overlaps = false;
+  ctx.collect([&] { read_world(root, scene.model, allow_start_overlaps); });
+  ctx.collect([&] { read_net(root, scene); });
+  BallDefaults d;
+  ctx.collect([&] { d = read_balls(root, scene.model); });
+  std::vector<PlacedThrow> throws;
+  ctx.collect([&] { throws = read_throws(root, scene, d); });
   set_effects(effects, scene, scene.model.throws.size(), !scene.model.capsules.empty());
-  read_magnus(root, scene.model);
-  read_cell_wind(root, scene.model);
-  read_monitor(root, scene.model);
-  read_view(root, scene, folder);
+  if (!allow_start_overlaps) check_starts(root, scene, throws);
+  ctx.collect([&] { read_magnus(root, scene.model); });
+  ctx.collect([&] { read_cell_wind(root, scene.model); });
+  ctx.collect([&] { read_monitor(root, scene.model); });
+  ctx.collect([&] { read_view(root, scene, folder); });
   root.finish();
+  ctx.throw_noted();
   warn_shape_keys(doc, ctx, scene);
   return scene;
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/model.hpp"
@@ -38,10 +39,17 @@ struct ViewSpec {
 // folder and how it was chosen: scene/data_dir.hpp).
 struct AssetRef {
   std::string path, key, data;
+  std::string where;  // "file:line:col: " or "--set ...: " of the key
 };
 
 struct SceneAssets {
   AssetRef ball_mesh, ball_texture, frame_mesh, ground_texture;
+  // Every asset with the name of its role ("ball_mesh"): what a consumer
+  // of all of them (the snapshot manifest's hashes) walks.
+  std::vector<std::pair<std::string, const AssetRef*>> all() const {
+    return {{"ball_mesh", &ball_mesh}, {"ball_texture", &ball_texture}, {"frame_mesh", &frame_mesh},
+            {"ground_texture", &ground_texture}};
+  }
 };
 
 struct Scene {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -82,6 +83,46 @@ const std::string* ReadContext::override_of(const std::string& key_path) const {
   }
 }
 
+void ReadContext::note(const SceneError& e) const {
+  for (const std::string& m : e.messages()) {
+    // The same mistake reached twice (a value read again) is told once.
+    if (std::find(errors_.begin(), errors_.end(), m) != errors_.end()) continue;
+    if (errors_.size() < kMaxErrors)
+      errors_.push_back(m);
+    else
+      ++dropped_;
+  }
+}
+
+namespace {
+
+// Where a message is: --set ones first (in their order), then the file's by
+// line and column, then the file's without a line.
+std::pair<long, long> place_of(const std::string& message, const std::string& file) {
+  if (message.rfind("--set ", 0) == 0) return {-1, 0};
+  if (message.rfind(file + ":", 0) != 0) return {1L << 40, 0};
+  long line = 0, col = 0;
+  if (std::sscanf(message.c_str() + file.size(), ":%ld:%ld:", &line, &col) != 2) return {1L << 40, 0};
+  return {line, col};
+}
+
+}  // namespace
+
+void ReadContext::throw_noted() const {
+  if (errors_.empty()) return;
+  std::vector<std::string> all = errors_;
+  // In the file's order, as a compiler lists them (the loader reads its
+  // parts in the order they depend on each other).
+  std::stable_sort(all.begin(), all.end(), [&](const std::string& a, const std::string& b) {
+    return place_of(a, file) < place_of(b, file);
+  });
+  if (error_count() > 1)
+    all.push_back(file + ": " + std::to_string(error_count()) + " mistakes" +
+                  (dropped_ > 0 ? " (the first " + std::to_string(kMaxErrors) + " shown)" : std::string()) +
+                  "; nothing was run");
+  throw SceneError(all);
+}
+
 std::string TableReader::where(const toml::node* n, const std::string& key) const {
   if (const std::string* o = ctx_.override_of(full(key))) return *o + ": ";
   if (n && n->source().begin.line > 0)
@@ -92,7 +133,9 @@ std::string TableReader::where(const toml::node* n, const std::string& key) cons
 
 std::string TableReader::where_table() const {
   if (const std::string* o = ctx_.override_of(path_)) return *o + ": ";
-  if (t_.source().begin.line > 0)
+  // The document's own table has no line of its own: a key missing from it
+  // is missing from the file.
+  if (t_.source().begin.line > 0 && !path_.empty())
     return ctx_.file + ":" + std::to_string(t_.source().begin.line) + ":" + std::to_string(t_.source().begin.column) +
            ": ";
   return ctx_.file + ": ";
@@ -100,6 +143,10 @@ std::string TableReader::where_table() const {
 
 void TableReader::fail(const std::string& key, const std::string& message) const {
   throw SceneError(where(t_.get(key), key) + full(key) + ": " + message);
+}
+
+void TableReader::error(const std::string& key, const std::string& message) const {
+  ctx_.note(SceneError(where(t_.get(key), key) + full(key) + ": " + message));
 }
 
 const toml::node* TableReader::get(const std::string& key) {
@@ -144,36 +191,51 @@ static T default_of(const SceneKey& k) {
   throw std::logic_error(k.path + ": scene/scene_keys.cpp gives no default of this type; pass one");
 }
 
+// What a value that is wrong reads as: the key's default, where it has one
+// of this type (an effect's depends on the scene, and has none).
+template <typename T>
+static T fallback_of(const SceneKey& k) {
+  if (const T* v = std::get_if<T>(&k.def)) return *v;
+  return T{};
+}
+
 double TableReader::number(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kNumber);
   const toml::node* n = get(key);
-  return n ? read_number(*n, key, k.range) : default_of<double>(k);
+  return n ? recover([&] { return read_number(*n, key, k.range); }, fallback_of<double>(k)) : default_of<double>(k);
 }
 
 double TableReader::number(const std::string& key, double def) {
   const SceneKey& k = spec(key, KeyType::kNumber);
   const toml::node* n = get(key);
-  return n ? read_number(*n, key, k.range) : def;
+  return n ? recover([&] { return read_number(*n, key, k.range); }, def) : def;
 }
 
 int TableReader::integer(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kInteger);
   const toml::node* n = get(key);
   if (!n) return default_of<int>(k);
-  if (!n->is_integer()) throw SceneError(where(n, key) + full(key) + ": expected an integer, found " + type_name(*n));
-  const std::int64_t v = n->value<std::int64_t>().value_or(0);
-  if (v < k.lo || v > k.hi)
-    throw SceneError(where(n, key) + full(key) + ": must be between " + std::to_string(k.lo) + " and " +
-                     std::to_string(k.hi) + ", got " + std::to_string(v));
-  return static_cast<int>(v);
+  return recover(
+      [&] {
+        if (!n->is_integer())
+          throw SceneError(where(n, key) + full(key) + ": expected an integer, found " + type_name(*n));
+        const std::int64_t v = n->value<std::int64_t>().value_or(0);
+        if (v < k.lo || v > k.hi)
+          throw SceneError(where(n, key) + full(key) + ": must be between " + std::to_string(k.lo) + " and " +
+                           std::to_string(k.hi) + ", got " + std::to_string(v));
+        return static_cast<int>(v);
+      },
+      fallback_of<int>(k));
 }
 
 bool TableReader::boolean(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kBoolean);
   const toml::node* n = get(key);
   if (!n) return default_of<bool>(k);
-  if (!n->is_boolean())
-    throw SceneError(where(n, key) + full(key) + ": expected true or false, found " + type_name(*n));
+  if (!n->is_boolean()) {
+    ctx_.note(SceneError(where(n, key) + full(key) + ": expected true or false, found " + type_name(*n)));
+    return fallback_of<bool>(k);
+  }
   return n->value<bool>().value_or(false);
 }
 
@@ -181,24 +243,35 @@ std::string TableReader::choice(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kChoice);
   const toml::node* n = get(key);
   if (!n) return default_of<std::string>(k);
-  if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
-  const std::string v = n->value<std::string>().value_or("");
-  if (std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
-    throw SceneError(where(n, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(k.choices));
-  return v;
+  return recover(
+      [&] {
+        if (!n->is_string())
+          throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
+        const std::string v = n->value<std::string>().value_or("");
+        if (std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
+          throw SceneError(where(n, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(k.choices));
+        return v;
+      },
+      fallback_of<std::string>(k));
 }
 
 std::string TableReader::text(const std::string& key, const std::string& def) {
   spec(key, KeyType::kText);
   const toml::node* n = get(key);
   if (!n) return def;
-  if (!n->is_string()) throw SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n));
+  if (!n->is_string()) {
+    ctx_.note(SceneError(where(n, key) + full(key) + ": expected a string, found " + type_name(*n)));
+    return def;
+  }
   return n->value<std::string>().value_or(def);
 }
 
 std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& def, std::size_t n) {
   const SceneKey& k = spec(key, KeyType::kNumbers);
-  return read_numbers(key, def, n, n, k.range);
+  // A required array that is wrong reads as zeros (the mistake noted).
+  std::vector<double> fallback = def;
+  fallback.resize(n, 0.0);
+  return recover([&] { return read_numbers(key, def, n, n, k.range); }, fallback);
 }
 
 std::vector<double> TableReader::read_numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
@@ -224,25 +297,26 @@ std::vector<double> TableReader::read_numbers(const std::string& key, const std:
 Eigen::Vector3d TableReader::vec3(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kVec3);
   const Eigen::Vector3d def = default_of<Eigen::Vector3d>(k);
-  const auto v = read_numbers(key, {def.x(), def.y(), def.z()}, 3, 3, k.range);
-  return {v[0], v[1], v[2]};
+  return vec3(key, def);
 }
 
 Eigen::Vector3d TableReader::vec3(const std::string& key, const Eigen::Vector3d& def) {
   const SceneKey& k = spec(key, KeyType::kVec3);
-  const auto v = read_numbers(key, {def.x(), def.y(), def.z()}, 3, 3, k.range);
+  const std::vector<double> d{def.x(), def.y(), def.z()};
+  const auto v = recover([&] { return read_numbers(key, d, 3, 3, k.range); }, d);
   return {v[0], v[1], v[2]};
 }
 
 std::vector<std::string> TableReader::strings(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kStrings);
-  return read_strings(key, default_of<std::vector<std::string>>(k), k.choices);
+  const auto def = default_of<std::vector<std::string>>(k);
+  return recover([&] { return read_strings(key, def, k.choices); }, def);
 }
 
 std::vector<std::string> TableReader::strings(const std::string& key, const std::vector<std::string>& def,
                                               const std::vector<std::string>& allowed) {
   spec(key, KeyType::kStrings);
-  return read_strings(key, def, allowed);
+  return recover([&] { return read_strings(key, def, allowed); }, def);
 }
 
 std::vector<std::string> TableReader::read_strings(const std::string& key, const std::vector<std::string>& def,
@@ -266,7 +340,10 @@ std::vector<std::string> TableReader::read_strings(const std::string& key, const
 std::optional<TableReader> TableReader::table(const std::string& key) {
   const toml::node* n = get(key);
   if (!n) return std::nullopt;
-  if (!n->is_table()) throw SceneError(where(n, key) + full(key) + ": expected a table, found " + type_name(*n));
+  if (!n->is_table()) {
+    ctx_.note(SceneError(where(n, key) + full(key) + ": expected a table, found " + type_name(*n)));
+    return std::nullopt;
+  }
   return TableReader(*n->as_table(), full(key), ctx_);
 }
 
@@ -275,10 +352,16 @@ std::vector<TableReader> TableReader::tables(const std::string& key) {
   const toml::node* n = get(key);
   if (!n) return out;
   const toml::array* a = n->as_array();
-  if (!a) throw SceneError(where(n, key) + full(key) + ": expected an array of tables ([[" + full(key) + "]])");
+  if (!a) {
+    ctx_.note(SceneError(where(n, key) + full(key) + ": expected an array of tables ([[" + full(key) + "]])"));
+    return out;
+  }
   for (std::size_t k = 0; k < a->size(); ++k) {
     const toml::node* e = a->get(k);
-    if (!e->is_table()) throw SceneError(where(e, key) + full(key) + ": expected tables, found " + type_name(*e));
+    if (!e->is_table()) {
+      ctx_.note(SceneError(where(e, key) + full(key) + ": expected tables, found " + type_name(*e)));
+      continue;
+    }
     out.emplace_back(*e->as_table(), full(key) + "." + std::to_string(k), ctx_);
   }
   return out;
@@ -298,7 +381,7 @@ void TableReader::finish() const {
             ": ";
     else
       loc = where(&node, key);
-    throw SceneError(loc + msg);
+    ctx_.note(SceneError(loc + msg));
   }
 }
 

@@ -21,13 +21,35 @@ namespace swish {
 struct SceneKey;
 enum class KeyType : int;
 
-// What every reader of one document shares: file name, and which key paths
-// came from --set (for messages).
+// What every reader of one document shares: file name, which key paths
+// came from --set (for messages), and the mistakes found so far. A reader
+// goes on past a mistake, as a compiler does: a value it cannot take is
+// noted and its default used, so that one run reports every mistake of a
+// file (up to kMaxErrors).
 struct ReadContext {
+  static constexpr std::size_t kMaxErrors = 20;
   std::string file;
   std::map<std::string, std::string> overridden;  // key path -> "--set ..."
   // The "--set ..." that gave this key path (or a table holding it), or null.
   const std::string* override_of(const std::string& key_path) const;
+  // Notes a mistake (each of the error's lines).
+  void note(const SceneError& e) const;
+  std::size_t error_count() const { return errors_.size() + dropped_; }
+  // Runs `part`; a SceneError it throws is noted and the run goes on.
+  template <typename F>
+  void collect(F&& part) const {
+    try {
+      part();
+    } catch (const SceneError& e) {
+      note(e);
+    }
+  }
+  // Throws every mistake noted (none: returns).
+  void throw_noted() const;
+
+ private:
+  mutable std::vector<std::string> errors_;
+  mutable std::size_t dropped_ = 0;
 };
 
 // Accepted range of a number; NaN and infinities are never accepted, and no
@@ -73,7 +95,7 @@ class TableReader {
   std::vector<TableReader> tables(const std::string& key);
   bool has(const std::string& key) const { return t_.contains(key); }
 
-  // Reports the first key that was never read.
+  // Notes every key that was never read.
   void finish() const;
 
   // "file:line:col: " for a node (or "--set k=v: " when --set put it there).
@@ -81,7 +103,11 @@ class TableReader {
   std::string where_table() const;
   // "file:line:col: " (or "--set ...: ") of a key present, else "".
   std::string location(const std::string& key) const { return has(key) ? where(t_.get(key), key) : ""; }
+  // A mistake in the key's value: fail() stops the reader's part of the
+  // scene (what follows depends on it); error() notes it and goes on.
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  void error(const std::string& key, const std::string& message) const;
+  const ReadContext& context() const { return ctx_; }
   const std::string& path() const { return path_; }
 
  private:
@@ -95,6 +121,16 @@ class TableReader {
                                         const std::vector<std::string>& allowed);
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   double read_number(const toml::node& n, const std::string& key, Range range) const;
+  // read(), or `fallback` when it throws (the mistake noted).
+  template <typename T, typename F>
+  T recover(F&& read, T fallback) const {
+    try {
+      return read();
+    } catch (const SceneError& e) {
+      ctx_.note(e);
+      return fallback;
+    }
+  }
   const toml::table& t_;
   std::string path_;
   const ReadContext& ctx_;

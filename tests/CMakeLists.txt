@@ -167,7 +167,8 @@ add_test(NAME fuzz.snapshot_regressions COMMAND swish_fuzz_snapshot_regressions
 
 # The bad-input suite: one test per class of what a hostile or careless user
 # can type (tests/cli/bad_input_test.sh says what each asserts).
-foreach(class sizes work numbers gl_limits assets signals outputs faults loader files cli)
+foreach(class sizes work numbers gl_limits assets signals outputs faults loader files set_blame mistakes asset_places
+              starts cli)
   add_test(NAME bad_input.${class} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
            $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR} ${class})
 endforeach()

@@ -14,7 +14,8 @@ trap 'rm -rf "$tmp"' EXIT
 fail=0
 
 # run CODE DESCRIPTION -- command...: runs it (60 s at most: a hang fails),
-# checks its exit code and that stderr is one line of sensible length.
+# checks its exit code and that stderr is one line of sensible length (or
+# $want_lines lines, for a file with several mistakes).
 run() {
   local want=$1 what=$2
   shift 3
@@ -27,7 +28,7 @@ run() {
     local lines longest
     lines=$(grep -c . "$tmp/err")
     longest=$(awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }' "$tmp/err")
-    if [ "$lines" -ne 1 ] || [ "$longest" -gt 400 ]; then
+    if [ "$lines" -ne "${want_lines:-1}" ] || [ "$longest" -gt 400 ]; then
       echo "FAIL: $what: the error is $lines lines, the longest $longest characters:"; cat "$tmp/err"; fail=1; return
     fi
   fi
@@ -439,9 +440,120 @@ files)
   printf '[simulation]\ndt_s = 0.001\ndt_s = 0.002\n' >"$tmp/dup.toml"
   run 2 "a duplicate key" -- "$swish" check "$tmp/dup.toml"
   says "dup.toml:3:"
-  printf '[simulation]\ndt_s = "fast"\n' >"$tmp/type.toml"
+  printf '[simulation]\ndt_s = "fast"\n[net]\nshape = "flat"\npoints = [4, 4]\n' >"$tmp/type.toml"
   run 2 "a wrong type" -- "$swish" check "$tmp/type.toml"
   says "type.toml:2:8: simulation.dt_s: expected a number"
+  ;;
+
+# A --set is blamed for what it adds (a table, an entry of an array of
+# tables, a key of either), never a line of the file, which holds none of
+# it; in every command that reads a scene.
+set_blame)
+  for set in "bogus.x=1" "render.extra.depth=2" "net.structural.nonsense=2" "throws.0.time_s=1" \
+             "throws.0.spin_rad_s=[0,0,1]" "camera.view=sideways" "world.wind=[1,0,0]" "effects.lift=true"; do
+    for cmd in check simulate render; do
+      extra=()
+      [ $cmd = render ] && extra=(-o "$tmp/r")
+      [ $cmd = simulate ] && extra=(-q)
+      run 2 "$cmd --set $set" -- "$swish" $cmd "$basket" "${extra[@]}" --set "$set"
+      says "swish: --set $set: "
+      grep -q "basket.toml" "$tmp/err" && { echo "FAIL: the file is blamed for --set $set"; fail=1; }
+      absent "$tmp/r"
+    done
+  done
+  run 2 "snapshot --set bogus.y=1" -- "$swish" snapshot "$basket" --baseline "$tmp/b" --update --set bogus.y=1
+  says "swish: --set bogus.y=1: unknown key \"bogus\""; absent "$tmp/b"
+  ;;
+
+# Every mistake of a file in one run, in the file's order, each at its
+# place, then how many; nothing written by any command.
+mistakes)
+  sed -e 's/^stiffness_n_m = 1000.0/stiffness_n_m = -1000.0/' -e 's/^integrator = .*/integrator = "rk5"/' \
+      -e 's/^mass_kg = 1.0 /mass_kgs = 1.0 /' -e 's/^restitution = 0.5  /restitution = 1.5  /' "$basket" >"$tmp/m.toml"
+  printf '[render]\nball_texture = "textures/basketball.png"\ndraw_knots = "yes"\n' >>"$tmp/m.toml"
+  for cmd in check simulate render; do
+    extra=()
+    [ $cmd = render ] && extra=(-o "$tmp/r")
+    [ $cmd = simulate ] && extra=(-q --csv "$tmp/m.csv")
+    want_lines=8 run 2 "$cmd: seven mistakes" -- "$swish" $cmd "$tmp/m.toml" "${extra[@]}"
+    says "m.toml:$(grep -n '^integrator' "$tmp/m.toml" | cut -d: -f1):14: simulation.integrator: \"rk5\" is not one of"
+    says "m.toml:$(grep -n '^stiffness_n_m = -1000' "$tmp/m.toml" | cut -d: -f1):17: net.shear.stiffness_n_m: must be at least 0"
+    says "m.toml:$(grep -n '^mass_kgs' "$tmp/m.toml" | cut -d: -f1):1: unknown key \"mass_kgs\" in [balls]; did you mean \"mass_kg\"?"
+    says "world.restitution: must be between 0 and 1, got 1.5"
+    says "balls.restitution: must be between 0 and 1, got 1.5"
+    says "render.ball_texture: $tmp/textures/basketball.png: no such file"
+    says "render.draw_knots: expected true or false, found a string"
+    says "swish: $tmp/m.toml: 7 mistakes; nothing was run"
+    # In the file's order.
+    grep -o 'm.toml:[0-9][0-9]*' "$tmp/err" | cut -d: -f2 >"$tmp/lines"
+    sort -n -c "$tmp/lines" 2>/dev/null || { echo "FAIL: not in the file's order: $(tr '\n' ' ' <"$tmp/lines")"; fail=1; }
+    absent "$tmp/r" "$tmp/m.csv"
+  done
+  # Past twenty, the rest counted.
+  { cat "$basket"; for i in $(seq 30); do printf '[extra_%s]\nx = 1\n' "$i"; done; } >"$tmp/many.toml"
+  want_lines=21 run 2 "thirty unknown tables" -- "$swish" check "$tmp/many.toml"
+  says "30 mistakes (the first 20 shown); nothing was run"
+  ;;
+
+# Assets: a file the scene names that is missing, a folder, or not what it
+# should be is said at its key's line (or its --set), in the same words for
+# meshes and textures.
+asset_places)
+  mkdir -p "$tmp/s/folder.png"
+  printf 'not a mesh at all\n' >"$tmp/s/bad.obj"
+  head -c 300 /dev/urandom >"$tmp/s/bad.png"
+  for key in ball_mesh frame_mesh ball_texture ground_texture; do
+    for file in "missing/none.x" "folder.png" "bad.obj" "bad.png"; do
+      case $key:$file in *mesh:bad.png | *texture:bad.obj) continue ;; esac
+      { cat "$basket"; printf '[render]\n%s = "%s"\n' "$key" "$file"; } >"$tmp/s/a.toml"
+      line=$(grep -n "^$key = " "$tmp/s/a.toml" | cut -d: -f1)
+      col=$((${#key} + 4))
+      for cmd in check render; do
+        extra=()
+        [ $cmd = render ] && extra=(-o "$tmp/r")
+        run 2 "$cmd: render.$key = $file" -- "$swish" $cmd "$tmp/s/a.toml" "${extra[@]}"
+        says "a.toml:$line:$col: render.$key: $tmp/s/$file: "
+        case $file in
+          missing/*) says ": no such file" ;;
+          folder.png) says ": is a folder, not a file" ;;
+        esac
+        absent "$tmp/r"
+      done
+    done
+    run 2 "--set render.$key to a missing file" -- "$swish" check "$basket" --set "render.$key=$tmp/gone"
+    says "swish: --set render.$key=$tmp/gone: render.$key: $tmp/gone: no such file"
+  done
+  ;;
+
+# Bodies that start inside what they hit: refused by check, simulate and
+# render with the key's place and what would do; allowed where the contact
+# is off or the scene says it means it.
+starts)
+  for pos in "[4,-2,0]" "[2,-0.9,2]" "[0,-1.29,0]" "[9,-50,9]"; do
+    for cmd in check simulate render; do
+      extra=()
+      [ $cmd = render ] && extra=(-o "$tmp/r")
+      [ $cmd = simulate ] && extra=(-q)
+      run 2 "$cmd: a ball at $pos" -- "$swish" $cmd "$basket" "${extra[@]}" --set "throws.0.position_m=$pos"
+      says "--set throws.0.position_m=$pos: throws.0.position_m: the ball starts"
+      says "the ground at y = -1 m); its centre must be at least y = -0.7 m"
+      absent "$tmp/r"
+    done
+  done
+  { cat "$basket"; printf '[[throws]]\ntime_s = 0.5\nposition_m = [2.0, -3.0, 2.0]\n'; } >"$tmp/under.toml"
+  run 2 "a ball under the ground in the file" -- "$swish" check "$tmp/under.toml"
+  says "under.toml:$(grep -n 'position_m = \[2.0, -3.0' "$tmp/under.toml" | cut -d: -f1):14: throws.0.position_m: the ball starts under the ground"
+  # The ground raised by a --set: the three balls and the net, each saying so.
+  want_lines=5 run 2 "the thrower's balls under a raised ground" -- "$swish" check "$basket" --set world.ground_y_m=40
+  says "thrower (its throw 1 of 3): the ball starts under the ground (its centre at y = 6 m, radius 0.3 m, the ground at y = 40 m by --set world.ground_y_m=40)"
+  run 2 "the basket's knots under a raised ground" -- "$swish" check "$basket" --set world.ground_y_m=0 --set thrower.count=0
+  says "net.origin_m: the net's lowest knots start"
+  run 2 "two balls at once in one place" -- "$swish" check "$src/scenes/cloth.toml" --set "throws.0.position_m=[0,2,0]" \
+    --set "throws.0.time_s=0" --set "throws.1.position_m=[0.1,2,0]" --set "throws.1.time_s=0"
+  says "throws.1.position_m: the ball starts"
+  run 0 "the ball contact off" -- "$swish" check "$basket" --probe 0 --set "throws.0.position_m=[4,-2,0]" --set effects.ball_ground=false
+  run 0 "world.allow_start_overlaps" -- "$swish" check "$basket" --probe 0 --set "throws.0.position_m=[4,-2,0]" --set world.allow_start_overlaps=true
+  run 0 "resting on the ground" -- "$swish" check "$basket" --probe 0 --set "throws.0.position_m=[4,-0.7,0]"
   ;;
 
 # The command line itself.

@@ -2,7 +2,8 @@
 # swish snapshot as a user's CI runs it, on baselines made here (the
 # project's own in tests/snapshots are never written): the manifest's
 # contents; a failure that says whether the picture or the physics changed
-# (a camera moved, a damper, a scene file edited), with the first frame that
+# (a camera moved, a damper, a scene file edited, a texture or mesh
+# replaced), with the first frame that
 # differs and how far; --physics-tolerance; a size or fps not the baseline's
 # reported as that; report folders replaced each run and removed when all
 # pass, their captioned images, a folder of someone else's refused; JUnit
@@ -71,6 +72,33 @@ import struct
 w, h = struct.unpack(">II", open("b.report/frame_00004.png", "rb").read()[16:24])
 assert w == 3 * 640 + 2 * 8 and 360 < h < 420, (w, h)
 EOF
+
+# The assets: every file the scene draws with is hashed in the manifest
+# (swish's own by name); a texture or mesh changed with the scene and the
+# simulation as they were is said to be that, not the renderer.
+python3 - <<'EOF' || bad "the manifest's assets"
+import json
+m = json.load(open("b/manifest.json"))
+assert [a["role"] for a in m["assets"]] == ["ball_mesh", "ball_texture", "frame_mesh", "ground_texture"], m["assets"]
+assert [a["file"] for a in m["assets"]] == ["swish:assets/ball.obj", "swish:assets/ball.png", "swish:assets/cylinder.obj", "swish:assets/ground.png"], m["assets"]
+assert all(len(a["hash"]) == 16 for a in m["assets"])
+EOF
+mkdir -p own/tex
+cp "$src/assets/ground.png" own/tex/ground.png
+cp "$src/assets/cylinder.obj" own/bar.obj
+{ cat "$basket"; printf '[render]\nground_texture = "tex/ground.png"\nframe_mesh = "bar.obj"\n'; } >own/scene.toml
+snap own_make 0 own/scene.toml --baseline ob --frames 4 --update
+grep -q '"file": "../own/tex/ground.png"' ob/manifest.json || { bad "the scene's own texture is not in the manifest"; cat ob/manifest.json; }
+cp "$src/assets/ball.png" own/tex/ground.png  # another texture under the same name
+snap own_texture 4 own/scene.toml --baseline ob
+has own_texture "note: the ground_texture asset differs from the baseline's: ../own/tex/ground.png hashes to"
+has own_texture "frame 4: FAIL simulation identical; pixels differ: an asset changed: ground_texture (../own/tex/ground.png)"
+cp "$src/assets/ground.png" own/tex/ground.png
+snap own_back 0 own/scene.toml --baseline ob
+# A mesh: the frame's bars drawn from the ball's mesh.
+cp "$src/assets/ball.obj" own/bar.obj
+snap own_mesh 4 own/scene.toml --baseline ob
+has own_mesh "an asset changed: frame_mesh (../own/bar.obj)"
 
 # The physics: the structural damper 1% stronger. The net settling under
 # gravity differs at frame 4 already, by micrometres (not visibly); frame

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace swish {
 namespace {
 
@@ -65,7 +67,8 @@ TEST(SceneLoader, BallContactsAreOnByDefaultWhereTheSceneHasTheirParts) {
   EXPECT_FALSE(a.model.has(Effect::kBallBall));  // one ball
   EXPECT_EQ(a.effect_why[static_cast<int>(Effect::kBallBall)], "default: one ball");
   EXPECT_FALSE(a.model.has(Effect::kBallFrame));  // corners pinned: no frame
-  const Scene b = load_scene_text(std::string(kMinimal) + "pins = [\"border\"]\n" + one + one, "scene.toml");
+  const std::string two = "[[throws]]\nposition_m = [0.0, 4.0, 0.0]\n";
+  const Scene b = load_scene_text(std::string(kMinimal) + "pins = [\"border\"]\n" + one + two, "scene.toml");
   EXPECT_TRUE(b.model.has(Effect::kBallBall));
   EXPECT_TRUE(b.model.has(Effect::kBallFrame));
   // --set names an effect as the file does.
@@ -90,8 +93,8 @@ TEST(SceneLoader, UnknownKeysSuggestTheNearestKnownKey) {
 }
 
 TEST(SceneLoader, WrongTypesAreLocated) {
-  const std::string e = error_of("[simulation]\ndt_s = \"fast\"\n");
-  EXPECT_EQ(e, "scene.toml:2:8: simulation.dt_s: expected a number, found a string");
+  const std::string e = error_of(std::string(kMinimal) + "[balls]\nradius_m = \"big\"\n");
+  EXPECT_EQ(e, "scene.toml:8:12: balls.radius_m: expected a number, found a string");
 }
 
 TEST(SceneLoader, OutOfRangeValuesAreRejected) {
@@ -205,6 +208,147 @@ TEST(SceneLoader, SetErrorsNameTheSet) {
 TEST(SceneLoader, RequiredArraysAreNamed) {
   const std::string e = error_of(std::string(kMinimal) + "[[net.ties]]\nkind = \"shear\"\n");
   EXPECT_NE(e.find("net.ties.0.knots: is needed"), std::string::npos) << e;
+}
+
+// What a --set adds (a table, an entry of an array of tables) is the --set's:
+// a mistake inside it names the --set, never a line of the file that does
+// not hold it.
+TEST(SceneLoader, WhatASetAddsIsBlamedOnTheSet) {
+  const std::string two = std::string(kMinimal) + "[[throws]]\nposition_m = [0.0, 3.0, 0.0]\n";
+  EXPECT_EQ(error_of(kMinimal, {"bogus.x=1"}), "--set bogus.x=1: unknown key \"bogus\"");
+  EXPECT_EQ(error_of(kMinimal, {"render.deep.key=1"}).rfind("--set render.deep.key=1: unknown key \"deep\" in [render]", 0),
+            0u)
+      << error_of(kMinimal, {"render.deep.key=1"});
+  EXPECT_EQ(error_of(kMinimal, {"net.structural.nonsense=2"})
+                .rfind("--set net.structural.nonsense=2: unknown key \"nonsense\" in [net.structural]", 0),
+            0u);
+  // A new throw without its position: the --set that made the entry.
+  EXPECT_EQ(error_of(two, {"throws.1.time_s=0.5"}),
+            "--set throws.1.time_s=0.5: throws.1.position_m: a throw needs a position_m");
+  EXPECT_EQ(error_of(kMinimal, {"throws.0.spin_rad_s=[0,0,1]"}),
+            "--set throws.0.spin_rad_s=[0,0,1]: throws.0.position_m: a throw needs a position_m");
+  // Two --set into one new table: the first made it.
+  const std::string e = error_of(kMinimal, {"extra.a=1", "extra.b=2"});
+  EXPECT_EQ(e, "--set extra.a=1: unknown key \"extra\"") << e;
+  // A key the file has, set wrong: the --set, as before.
+  EXPECT_EQ(error_of(kMinimal, {"net.points=[4]"}).rfind("--set net.points=[4]: net.points: expected 2 numbers", 0), 0u);
+}
+
+// One run says every mistake of a file, each at its place, and then how many.
+TEST(SceneLoader, EveryMistakeOfAFileIsSaidInOneRun) {
+  const std::string text = std::string(kMinimal) +            // lines 1-6
+                           "particle_mas_kg = 0.2\n"           // 7: misspelt
+                           "[net.bending]\n"                   // 8
+                           "stiffness_n_m = -5.0\n"            // 9: negative
+                           "damper_n_s_m = \"soft\"\n"         // 10: a string
+                           "[world]\n"                         // 11
+                           "friction = nan\n"                  // 12: NaN
+                           "[[throws]]\n"                      // 13
+                           "position_m = [0.0, 3.0]\n"         // 14: two numbers
+                           "[render]\n"                        // 15
+                           "ball_texture = \"no/such.png\"\n"  // 16: missing file
+                           "draw_knots = 1\n";                 // 17: not a boolean
+  try {
+    load_scene_text(text, "scene.toml");
+    FAIL() << "loaded";
+  } catch (const SceneError& e) {
+    const std::vector<std::string> want = {
+        "scene.toml:7:1: unknown key \"particle_mas_kg\" in [net]",
+        "scene.toml:9:17: net.bending.stiffness_n_m: must be at least 0, got -5",
+        "scene.toml:10:16: net.bending.damper_n_s_m: expected a number, found a string",
+        "scene.toml:12:12: world.friction: NaN is not a value",
+        "scene.toml:14:14: throws.0.position_m: expected 3 numbers, found 2",
+        "scene.toml:16:16: render.ball_texture: no/such.png: no such file",
+        "scene.toml:17:14: render.draw_knots: expected true or false, found an integer",
+    };
+    ASSERT_EQ(e.messages().size(), want.size() + 1) << e.what();
+    for (const std::string& w : want)
+      EXPECT_TRUE(std::any_of(e.messages().begin(), e.messages().end(),
+                              [&](const std::string& m) { return m.rfind(w, 0) == 0; }))
+          << w << "\n in:\n"
+          << e.what();
+    EXPECT_EQ(e.messages().back(), "scene.toml: 7 mistakes; nothing was run");
+  }
+}
+
+// Past kMaxErrors the rest are counted, not listed.
+TEST(SceneLoader, MistakesPastTheLimitAreCounted) {
+  std::string text = kMinimal;
+  for (int i = 0; i < 27; ++i) text += "unknown_" + std::to_string(i) + " = 1\n";
+  try {
+    load_scene_text(text, "scene.toml");
+    FAIL() << "loaded";
+  } catch (const SceneError& e) {
+    ASSERT_EQ(e.messages().size(), 21u);  // twenty, then the count
+    EXPECT_EQ(e.messages().back(), "scene.toml: 27 mistakes (the first 20 shown); nothing was run");
+  }
+}
+
+// A mistake that the net's build would only repeat is not said again: the
+// net is not built from values that were wrong.
+TEST(SceneLoader, ANetWithMistakesIsNotBuiltToo) {
+  try {
+    load_scene_text(std::string(kMinimal) + "particle_mass_kg = -1\n[[net.ties]]\nknots = [0, 99]\n", "scene.toml");
+    FAIL() << "loaded";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.messages().size(), 1u) << e.what();
+  }
+}
+
+// Where a ball, or the net, starts inside what it collides with.
+TEST(SceneLoader, BodiesThatStartInsideWhatTheyHitAreRefused) {
+  const std::string net = std::string(kMinimal) + "origin_m = [0.0, 2.0, 0.0]\n[world]\nground_y_m = 0.0\n";
+  auto ball = [](const std::string& pos, double r = 0.1, double t = 0.0) {
+    return "[[throws]]\ntime_s = " + std::to_string(t) + "\nposition_m = " + pos +
+           "\nradius_m = " + std::to_string(r) + "\n";
+  };
+  // Under the ground (y = 0 by default), partly in it, under a raised one.
+  const std::string under = error_of(net + ball("[4.0, -2.0, 0.0]"));
+  EXPECT_EQ(under.rfind("scene.toml:12:14: throws.0.position_m: the ball starts under the ground (its centre at y = "
+                        "-2 m, radius 0.1 m, the ground at y = 0 m); its centre must be at least y = 0.1 m",
+                        0),
+            0u)
+      << under;
+  EXPECT_NE(error_of(net + ball("[1.0, 0.05, 1.0]")).find("the ball starts in the ground"), std::string::npos);
+  EXPECT_NE(error_of(net + ball("[1.0, 1.55, 1.0]", 0.3), {"world.ground_y_m=1.5"})
+                .find("its centre must be at least y = 1.8 m"),
+            std::string::npos);
+  // Resting on it, or just within the contact tolerance: fine.
+  EXPECT_EQ(error_of(net + ball("[1.0, 0.1, 1.0]")), "(no error)");
+  EXPECT_EQ(error_of(net + ball("[1.0, 0.095, 1.0]")), "(no error)");
+  // A seeded throw under a raised ground names the thrower.
+  const std::string seeded = error_of(net + "[thrower]\ncount = 2\n", {"world.ground_y_m=50"});
+  EXPECT_NE(seeded.find("thrower (its throw 1 of 2): the ball starts under the ground"), std::string::npos) << seeded;
+  // Two balls thrown at once into each other; at different times they may.
+  const std::string pair = error_of(net + ball("[0.0, 3.0, 0.0]") + ball("[0.05, 3.0, 0.0]"));
+  EXPECT_NE(pair.find("throws.1.position_m: the ball starts 0.15 m into the ball of throws.0.position_m"),
+            std::string::npos)
+      << pair;
+  EXPECT_EQ(error_of(net + ball("[0.0, 3.0, 0.0]") + ball("[0.05, 3.0, 0.0]", 0.1, 1.0)), "(no error)");
+  // The net's knots under the ground.
+  EXPECT_NE(error_of(std::string(kMinimal) + "origin_m = [0.0, -1.5, 0.0]\n")
+                .find("scene.toml:7:12: net.origin_m: the net's lowest knots start 0.5 m under the ground"),
+            std::string::npos);
+  // Without the contact, or when the scene means it, they may.
+  EXPECT_EQ(error_of(net + ball("[4.0, -2.0, 0.0]"), {"effects.ball_ground=false"}), "(no error)");
+  EXPECT_EQ(error_of(net + ball("[4.0, -2.0, 0.0]"), {"world.allow_start_overlaps=true"}), "(no error)");
+  // Given by --set, blamed on it.
+  EXPECT_EQ(error_of(net + ball("[0.0, 3.0, 0.0]"), {"throws.0.position_m=[0,-1,0]"})
+                .rfind("--set throws.0.position_m=[0,-1,0]: throws.0.position_m: the ball starts under", 0),
+            0u);
+}
+
+// An asset the scene names is said missing at its key's line, in the same
+// words whatever the asset.
+TEST(SceneLoader, MissingAssetsAreSaidAtTheirKey) {
+  for (const char* key : {"ball_mesh", "ball_texture", "frame_mesh", "ground_texture"}) {
+    const std::string e = error_of(std::string(kMinimal) + "[render]\n" + key + " = \"gone/file.x\"\n");
+    EXPECT_EQ(e, std::string("scene.toml:8:") + std::to_string(std::string(key).size() + 4) + ": render." + key +
+                     ": gone/file.x: no such file")
+        << e;
+  }
+  const std::string folder = error_of(std::string(kMinimal) + "[render]\nball_mesh = \"" + SWISH_SOURCE_DIR + "\"\n");
+  EXPECT_NE(folder.find(": is a folder, not a file"), std::string::npos) << folder;
 }
 
 }  // namespace

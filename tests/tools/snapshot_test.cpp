@@ -220,14 +220,14 @@ TEST(Junit, OneTestcasePerFrameWithEscapedFailures) {
 struct JudgeRig {
   io::Image redrawn = flat(100);
   int draws = 0;
-  Judge judge(double physics_tolerance = -1.0, bool scene_differs = false) {
+  Judge judge(double physics_tolerance = -1.0, std::string cause = "the renderer changed") {
     return Judge(
         render::Tolerance{}, {}, physics_tolerance,
         [this](const StateCopy&) {
           ++draws;
           return redrawn;
         },
-        scene_differs);
+        std::move(cause));
   }
 };
 
@@ -245,7 +245,7 @@ TEST(Verdict, SameStateOtherPixelsIsTheRenderer) {
   EXPECT_EQ(v.line.rfind("FAIL simulation identical; pixels differ: the renderer changed: 100% of pixels", 0), 0u)
       << v.line;
   EXPECT_EQ(rig.draws, 0);  // nothing to draw again when the state is the baseline's
-  Judge noted = rig.judge(-1.0, true);
+  Judge noted = rig.judge(-1.0, "the picture changed (the scene's camera or looks, or the renderer)");
   EXPECT_NE(noted.judge(5, flat(140), s, 42, base, BaselineState{42, s}).line.find("the picture changed"),
             std::string::npos);
 }

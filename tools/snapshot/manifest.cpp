@@ -79,6 +79,8 @@ std::string manifest_json(const Manifest& m) {
   j["format"] = Manifest::kFormat;
   j["swish_version"] = m.swish_version;
   j["scene"] = {{"file", m.scene_file}, {"hash", m.scene_hash}, {"set", m.set}};
+  j["assets"] = json::array();
+  for (const AssetEntry& a : m.assets) j["assets"].push_back({{"role", a.role}, {"file", a.file}, {"hash", a.hash}});
   j["size"] = {m.width, m.height};
   j["fps"] = m.fps;
   j["samples"] = m.samples;
@@ -183,6 +185,16 @@ Manifest parse_manifest(const std::string& text, const std::string& path) {
   const json gl = j.value("gl", json::object());
   m.gl_renderer = field<std::string>(gl, "renderer", "gl", path);
   m.gl_version = field<std::string>(gl, "version", "gl", path);
+  // Manifests made before assets were hashed have none: nothing to compare.
+  if (j.contains("assets")) {
+    int k = 0;
+    for (const json& a : array_field(j, "assets", path)) {
+      const std::string at = "assets[" + std::to_string(k++) + "]";
+      m.assets.push_back(
+          {field<std::string>(a, "role", at, path), field<std::string>(a, "file", at, path),
+           field<std::string>(a, "hash", at, path)});
+    }
+  }
   m.masks = parse_masks(j, path);
   int n = 0;
   for (const json& f : array_field(j, "frames", path))

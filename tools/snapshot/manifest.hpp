@@ -29,11 +29,19 @@ struct FrameEntry {
   std::vector<ImageEntry> images;
 };
 
+// A file the scene draws with (a mesh, a texture): which of the scene's
+// assets it is ("ball_texture"), the file (from the baseline folder, or
+// "swish:assets/ball.png" for swish's own) and its FNV-1a 64 in hex.
+struct AssetEntry {
+  std::string role, file, hash;
+};
+
 struct Manifest {
   static constexpr int kFormat = 1;
   std::string swish_version;
   std::string scene_file, scene_hash;  // the path from the baseline folder; the file's FNV-1a 64 in hex
   std::vector<std::string> set;        // the --set list, in order
+  std::vector<AssetEntry> assets;      // every file the scene draws with (absent in older manifests)
   int width = 0, height = 0, fps = 0, samples = 0;
   std::string gl_renderer, gl_version;
   std::vector<render::Rect> masks;

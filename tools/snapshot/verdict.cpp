@@ -23,12 +23,12 @@ std::string number(double v, int digits) {
 }  // namespace
 
 Judge::Judge(render::Tolerance tol, std::vector<render::Rect> masks, double physics_tolerance_m,
-             std::function<io::Image(const StateCopy&)> draw, bool scene_differs)
+             std::function<io::Image(const StateCopy&)> draw, std::string cause)
     : tol_(tol),
       masks_(std::move(masks)),
       physics_tolerance_m_(physics_tolerance_m),
       draw_(std::move(draw)),
-      scene_differs_(scene_differs) {}
+      cause_(std::move(cause)) {}
 
 std::string Judge::short_figures(const render::Comparison& c) const {
   if (!c.same_size) return "another size";
@@ -108,10 +108,7 @@ Verdict Judge::judge(int frame, const io::Image& actual, const StateCopy& state,
     return v;
   }
   if (v.physics == Physics::kIdentical) {
-    v.line = std::string("FAIL simulation identical; pixels differ: ") +
-             (scene_differs_ ? "the picture changed (the scene's camera or looks, or the renderer): "
-                             : "the renderer changed: ") +
-             pixels;
+    v.line = "FAIL simulation identical; pixels differ: " + cause_ + ": " + pixels;
     return v;
   }
   if (v.physics == Physics::kUnknown || !baseline->copy) {

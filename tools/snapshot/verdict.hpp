@@ -47,11 +47,12 @@ class Judge {
  public:
   // `draw` draws a state now (the baseline's, to tell the renderer's part).
   // `physics_tolerance_m` < 0: none.
-  // `scene_differs`: the scene file or --set list is not the baseline's (a
-  // picture that changed with the simulation identical is then not blamed
-  // on the renderer alone).
+  // `cause`: what a picture that changed with the simulation identical is
+  // blamed on: the renderer, unless the scene file, the --set list or an
+  // asset is not the baseline's ("the ball_texture asset changed
+  // (textures/ball.png)").
   Judge(render::Tolerance tol, std::vector<render::Rect> masks, double physics_tolerance_m,
-        std::function<io::Image(const StateCopy&)> draw, bool scene_differs = false);
+        std::function<io::Image(const StateCopy&)> draw, std::string cause = "the renderer changed");
 
   // Frames in ascending order: "differs from frame N" names the first of
   // them whose state differed. `baseline` absent: a baseline without a
@@ -78,7 +79,7 @@ class Judge {
   std::vector<render::Rect> masks_;
   double physics_tolerance_m_;
   std::function<io::Image(const StateCopy&)> draw_;
-  bool scene_differs_;
+  std::string cause_;
   int first_differing_ = -1;
 };
 

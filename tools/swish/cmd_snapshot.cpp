@@ -60,6 +60,8 @@ struct Plan {
   std::optional<Manifest> existing;  // the baseline's manifest
   std::string report;
   std::vector<std::string> notes;  // said first: the scene differs from the baseline's, ...
+  // What a picture that changed with the simulation identical is blamed on.
+  std::string cause = "the renderer changed";
   std::string mismatch;            // the size or fps differ: every frame fails with this
   std::vector<render::Rect> masks;
 };
@@ -121,6 +123,20 @@ void settle_frame(const SnapshotArgs& a, Plan& p) {
   p.mismatch = "this run asks for " + differs + ": give the baseline's or leave --size and --fps out, or --update";
 }
 
+// The scene's asset files as the manifest names them: from the baseline
+// folder, or swish's own by their name in its assets/ folder.
+std::vector<snapshot::AssetEntry> asset_entries(const SnapshotArgs& a, const Scene& scene) {
+  std::vector<snapshot::AssetEntry> out;
+  for (const auto& [role, ref] : scene.assets.all()) {
+    const std::string file =
+        ref->key.empty()
+            ? "swish:assets/" + fs::path(ref->path).filename().string()
+            : fs::proximate(fs::absolute(ref->path), fs::absolute(a.baseline)).lexically_normal().string();
+    out.push_back({role, file, snapshot::file_hash(ref->path)});
+  }
+  return out;
+}
+
 void note_scene_differences(const SnapshotArgs& a, Plan& p) {
   if (!p.existing || p.update) return;
   const Manifest& m = *p.existing;
@@ -130,6 +146,20 @@ void note_scene_differences(const SnapshotArgs& a, Plan& p) {
                       m.scene_file + " did to " + m.scene_hash + " when the baseline was made");
   if (a.set != m.set)
     p.notes.push_back("--set differs from the baseline's: " + joined(a.set) + " against " + joined(m.set));
+  if (!p.notes.empty()) p.cause = "the picture changed (the scene's camera or looks, or the renderer)";
+  // Each asset the baseline recorded against the file drawn with now.
+  std::string changed;
+  for (const snapshot::AssetEntry& now : asset_entries(a, p.scene))
+    for (const snapshot::AssetEntry& then : m.assets) {
+      if (then.role != now.role || then.hash == now.hash) continue;
+      p.notes.push_back("the " + now.role + " asset differs from the baseline's: " + now.file + " hashes to " +
+                        now.hash + ", " + then.file + " did to " + then.hash + " when the baseline was made");
+      changed += (changed.empty() ? "" : ", ") + now.role + " (" + now.file + ")";
+    }
+  if (!changed.empty() && hash == m.scene_hash && a.set == m.set)
+    p.cause = "an asset changed: " + changed;
+  else if (!changed.empty())
+    p.cause = "the picture changed (the scene, its assets " + changed + ", or the renderer)";
 }
 
 Plan plan_run(const SnapshotArgs& a) {
@@ -229,6 +259,7 @@ Manifest manifest_of(const SnapshotArgs& a, const Plan& p, const render::Rendere
   m.scene_file = fs::proximate(fs::absolute(a.scene), fs::absolute(a.baseline)).lexically_normal().string();
   m.scene_hash = snapshot::file_hash(a.scene);
   m.set = a.set;
+  m.assets = asset_entries(a, p.scene);
   m.width = p.width;
   m.height = p.height;
   m.fps = p.fps;
@@ -341,7 +372,7 @@ int run_check(const SnapshotArgs& a, const Plan& p, render::Renderer& renderer) 
       [&](const snapshot::StateCopy& c) {
         return renderer.draw(render::make_draw_list(p.scene.model, snapshot::drawable_state(c), view));
       },
-      !p.notes.empty());
+      p.cause);
   std::vector<std::string> lines;
   for (const std::string& n : p.notes) {
     std::cout << "note: " << n << "\n";

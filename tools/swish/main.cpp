@@ -317,7 +317,9 @@ int main(int argc, char** argv) {
     try {
       return run();
     } catch (const swish::SceneError& e) {
-      std::cerr << "swish: " << e.what() << "\n";
+      // Every mistake found, one line each (the loader's last line says
+      // how many, as a compiler's does).
+      for (const std::string& m : e.messages()) std::cerr << "swish: " << m << "\n";
       return kExitBadInput;
     } catch (const swish::StopRequested&) {
       std::cerr << "swish: " << caught_what() << "\n";
