@@ -22,6 +22,7 @@ int frames_in_progress_file(const std::string& path);
 struct FfmpegJob {
   std::vector<std::string> args;
   int output_fd = -1;
+  int input_fd = -1;  // when >= 0: ffmpeg's /dev/fd/4 (an unnamed file read back, as compare's GIF from its video)
   std::string progress_file;             // when set: -progress FILE, read for frames_done
   std::function<void(int)> frames_done;  // frames encoded so far, about five times a second
   std::function<bool()> stop;            // polled; true ends ffmpeg (Stopped is thrown)

@@ -2,7 +2,8 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <spawn.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,7 +31,7 @@ std::string find_program(const std::string& name) {
 }
 
 namespace {
-// argv as posix_spawn takes it: pointers into a copy that lives as long as this.
+// argv as execve takes it: pointers into a copy that lives as long as this.
 class CArgs {
  public:
   explicit CArgs(const std::vector<std::string>& argv) : own_(argv) {
@@ -49,15 +50,88 @@ std::runtime_error cannot_start(const std::string& program, int err) {
 }
 }  // namespace
 
+namespace {
+
+// What a child gets, in the order the child applies it.
+struct Launch {
+  int in = -1, out = -1, err = -1, fd3 = -1, fd4 = -1;
+  bool own_group = false;
+  int death_signal = 0;  // sent to the child when the thread that started it ends (0: none)
+};
+
+// Starts argv[0] by fork and execve: posix_spawn cannot ask the kernel to
+// end the child with its parent (PR_SET_PDEATHSIG), which is what makes a
+// kill -9 of swish end its ffmpeg too instead of leaving it encoding to its
+// end. Between fork and execve the child makes only async-signal-safe calls.
+pid_t launch(const std::vector<std::string>& argv, char* const* envp, const Launch& l) {
+  CArgs args(argv);
+  int report[2];  // the child's errno if execve fails; closed by a successful one
+  if (::pipe2(report, O_CLOEXEC) != 0) throw cannot_start(argv.at(0), errno);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    const int err = errno;
+    ::close(report[0]);
+    ::close(report[1]);
+    throw cannot_start(argv[0], err);
+  }
+  if (pid == 0) {
+    auto fail = [&](int err) {
+      (void)!::write(report[1], &err, sizeof err);
+      ::_exit(127);
+    };
+    if (l.death_signal != 0) {
+      if (::prctl(PR_SET_PDEATHSIG, l.death_signal) != 0) fail(errno);
+      if (::getppid() != parent) ::_exit(127);  // the parent died before the request took
+    }
+    if (l.own_group && ::setpgid(0, 0) != 0) fail(errno);
+    if (l.own_group) {
+      sigset_t none;
+      sigemptyset(&none);
+      ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    }
+    // Every source above the targets first, so that no dup2 overwrites a
+    // source still to be moved (a pipe's end may be numbered 3 or 4).
+    const int targets[5] = {STDIN_FILENO, STDOUT_FILENO, STDERR_FILENO, 3, 4};
+    int sources[5] = {l.in, l.out, l.err, l.fd3, l.fd4};
+    for (int& fd : sources)
+      if (fd >= 0 && (fd = ::fcntl(fd, F_DUPFD_CLOEXEC, 10)) < 0) fail(errno);
+    for (int k = 0; k < 5; ++k)
+      if (sources[k] >= 0 && ::dup2(sources[k], targets[k]) < 0) fail(errno);
+    ::execve(argv[0].c_str(), args.data(), envp);
+    fail(errno);
+  }
+  ::close(report[1]);
+  int err = 0;
+  ssize_t n = 0;
+  while ((n = ::read(report[0], &err, sizeof err)) < 0 && errno == EINTR) {
+  }
+  ::close(report[0]);
+  if (n == static_cast<ssize_t>(sizeof err)) {
+    wait_exit(pid);
+    throw cannot_start(argv[0], err);
+  }
+  return pid;
+}
+
+// A file opened for a child's descriptor, closed when this goes.
+struct OwnFd {
+  int fd = -1;
+  ~OwnFd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+OwnFd open_for_child(const std::string& path, int flags) {
+  OwnFd f{::open(path.c_str(), flags | O_CLOEXEC, 0644)};
+  if (f.fd < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  return f;
+}
+
+}  // namespace
+
 pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file, const std::string& stderr_file,
             const std::vector<std::string>& env) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!stdout_file.empty())
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (!stderr_file.empty())
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  CArgs args(argv);
   std::vector<char*> envp;
   std::vector<std::string> extra(env);
   for (char** e = environ; *e; ++e) {
@@ -67,36 +141,26 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& stdout_file
   }
   for (std::string& x : extra) envp.push_back(x.data());
   envp.push_back(nullptr);
-  pid_t pid = -1;
-  const int err = posix_spawn(&pid, argv.at(0).c_str(), &actions, nullptr, args.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) throw cannot_start(argv[0], err);
-  return pid;
+  const OwnFd out = stdout_file.empty() ? OwnFd{} : open_for_child(stdout_file, O_WRONLY | O_CREAT | O_TRUNC);
+  const OwnFd err = stderr_file.empty() ? OwnFd{} : open_for_child(stderr_file, O_WRONLY | O_CREAT | O_TRUNC);
+  Launch l;
+  l.out = out.fd;
+  l.err = err.fd;
+  l.death_signal = SIGKILL;
+  return launch(argv, envp.data(), l);
 }
 
 pid_t spawn_child(const std::vector<std::string>& argv, const ChildIo& io) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (io.in >= 0) posix_spawn_file_actions_adddup2(&actions, io.in, STDIN_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  if (io.err >= 0) posix_spawn_file_actions_adddup2(&actions, io.err, STDERR_FILENO);
-  if (io.fd3 >= 0) posix_spawn_file_actions_adddup2(&actions, io.fd3, 3);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  if (io.own_group) {
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
-    posix_spawnattr_setpgroup(&attr, 0);
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&attr, &none);
-  }
-  CArgs args(argv);
-  pid_t pid = -1;
-  const int err = posix_spawn(&pid, argv.at(0).c_str(), &actions, &attr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (err != 0) throw cannot_start(argv[0], err);
-  return pid;
+  const OwnFd null = open_for_child("/dev/null", O_WRONLY);
+  Launch l;
+  l.in = io.in;
+  l.out = null.fd;
+  l.err = io.err;
+  l.fd3 = io.fd3;
+  l.fd4 = io.fd4;
+  l.own_group = io.own_group;
+  l.death_signal = io.outlives_us ? 0 : SIGKILL;
+  return launch(argv, environ, l);
 }
 
 namespace {
@@ -119,7 +183,11 @@ Finished run_to_end(const std::vector<std::string>& argv, const RunOptions& opti
   if (::pipe2(err_pipe, O_CLOEXEC) != 0) throw std::runtime_error("cannot start " + argv.at(0) + ": no pipe");
   pid_t pid = -1;
   try {
-    pid = spawn_child(argv, {-1, err_pipe[1], options.inherit_fd, false});
+    ChildIo io;
+    io.err = err_pipe[1];
+    io.fd3 = options.inherit_fd;
+    io.fd4 = options.inherit_fd4;
+    pid = spawn_child(argv, io);
   } catch (...) {
     ::close(err_pipe[0]);
     ::close(err_pipe[1]);
@@ -153,6 +221,42 @@ Finished run_to_end(const std::vector<std::string>& argv, const RunOptions& opti
   f.code = wait_exit(pid);
   if (stopped) throw Stopped();
   return f;
+}
+
+RemovedOnDeath::RemovedOnDeath(const std::vector<std::string>& paths) {
+  // A socket rather than a pipe: the "all is well" is sent with
+  // MSG_NOSIGNAL, so that a guard gone already cannot end swish by SIGPIPE.
+  int ends[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
+    throw std::runtime_error(std::string("cannot start the clean-up guard: ") + std::strerror(errno));
+  // At end of file (swish gone) the guard waits for swish's children, which
+  // the kernel kills with it, to have stopped writing, then removes.
+  std::vector<std::string> argv = {"/bin/sh", "-c",
+                                   "read -r word; [ \"$word\" = done ] && exit 0; sleep 0.3; exec rm -rf -- \"$@\"",
+                                   "swish-guard"};
+  argv.insert(argv.end(), paths.begin(), paths.end());
+  const OwnFd null = open_for_child("/dev/null", O_WRONLY);
+  ChildIo io;
+  io.in = ends[1];
+  io.err = null.fd;
+  io.own_group = true;
+  io.outlives_us = true;
+  try {
+    pid_ = spawn_child(argv, io);
+  } catch (...) {
+    ::close(ends[0]);
+    ::close(ends[1]);
+    throw;
+  }
+  ::close(ends[1]);
+  pipe_ = ends[0];
+}
+
+RemovedOnDeath::~RemovedOnDeath() {
+  static const char kDone[] = "done\n";
+  (void)!::send(pipe_, kDone, sizeof kDone - 1, MSG_NOSIGNAL);
+  ::close(pipe_);
+  wait_exit(pid_);
 }
 
 int poll_exit(pid_t pid) {

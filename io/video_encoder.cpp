@@ -24,14 +24,6 @@ namespace {
 constexpr std::size_t kQueue = 3;
 
 // A temporary file for ffmpeg's -progress, in TMPDIR; "" when none can be made.
-std::string temporary_progress_file() {
-  const char* dir = std::getenv("TMPDIR");
-  std::string path = std::string(dir && *dir ? dir : "/tmp") + "/swish-video-XXXXXX";
-  const int fd = ::mkstemp(path.data());
-  if (fd < 0) return "";
-  ::close(fd);
-  return path;
-}
 
 // Writes all of `n` bytes; false when the reader has gone.
 bool write_all(int fd, const std::uint8_t* p, std::size_t n) {
@@ -54,9 +46,12 @@ VideoEncoder::VideoEncoder(const std::string& out, const VideoFormat& format, co
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error("cannot start ffmpeg: no pipe");
   stderr_fd_ = ::memfd_create("swish-ffmpeg-stderr", MFD_CLOEXEC);
-  progress_path_ = temporary_progress_file();
+  // ffmpeg's progress reports go into an unnamed file too (its fd 4), so
+  // that a kill -9 leaves no file behind; read back through /proc.
+  progress_fd_ = ::memfd_create("swish-ffmpeg-progress", MFD_CLOEXEC);
+  if (progress_fd_ >= 0) progress_path_ = "/proc/self/fd/" + std::to_string(progress_fd_);
   std::vector<std::string> argv = {ffmpeg, "-nostdin", "-y", "-loglevel", "error", "-nostats"};
-  if (!progress_path_.empty()) argv.insert(argv.end(), {"-progress", progress_path_, "-stats_period", "0.2"});
+  if (progress_fd_ >= 0) argv.insert(argv.end(), {"-progress", "/dev/fd/4", "-stats_period", "0.2"});
   argv.insert(argv.end(), {"-f", "rawvideo", "-pix_fmt", "rgba", "-video_size",
                            std::to_string(width) + "x" + std::to_string(height), "-framerate",
                            std::to_string(settings.fps), "-i", "pipe:0"});
@@ -65,7 +60,13 @@ VideoEncoder::VideoEncoder(const std::string& out, const VideoFormat& format, co
   argv.insert(argv.end(), output.args.begin(), output.args.end());
   argv.emplace_back("/dev/fd/3");
   try {
-    pid_ = spawn_child(argv, {pipe_fds[0], stderr_fd_, file_.fd(), true});
+    ChildIo io;
+    io.in = pipe_fds[0];
+    io.err = stderr_fd_;
+    io.fd3 = file_.fd();
+    io.fd4 = progress_fd_;
+    io.own_group = true;
+    pid_ = spawn_child(argv, io);
   } catch (...) {
     ::close(pipe_fds[0]);
     ::close(pipe_fds[1]);
@@ -92,7 +93,7 @@ VideoEncoder::~VideoEncoder() {
     wait_exit(pid_);
   }
   if (stderr_fd_ >= 0) ::close(stderr_fd_);
-  if (!progress_path_.empty()) ::unlink(progress_path_.c_str());
+  if (progress_fd_ >= 0) ::close(progress_fd_);
 }
 
 void VideoEncoder::work() {

@@ -47,7 +47,8 @@ class VideoEncoder {
   [[noreturn]] void fail_with_ffmpeg_message(int code);
   std::string out_;
   WholeFile file_;
-  std::string progress_path_;
+  std::string progress_path_;  // ours, to read ffmpeg's reports in progress_fd_
+  int progress_fd_ = -1;
   int encoded_ = 0;
   std::chrono::steady_clock::time_point last_read_{};
   pid_t pid_ = -1;

@@ -58,7 +58,7 @@ add_executable(swish_render_tests
   render/renderer_test.cpp render/view_test.cpp render/camera_test.cpp render/camera_fit_test.cpp render/impostors_test.cpp
   render/shadow_rects_test.cpp render/shader_program_test.cpp render/gl_objects_test.cpp render/gl_context_test.cpp
   render/asset_import_test.cpp render/image_compare_test.cpp render/caption_test.cpp render/mesh_lod_test.cpp
-  io/text_io_test.cpp io/png_io_test.cpp)
+  io/text_io_test.cpp io/png_io_test.cpp io/process_test.cpp)
 target_link_libraries(swish_render_tests PRIVATE swish_render swish_scene swish_io GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
@@ -167,13 +167,13 @@ add_test(NAME fuzz.snapshot_regressions COMMAND swish_fuzz_snapshot_regressions
 
 # The bad-input suite: one test per class of what a hostile or careless user
 # can type (tests/cli/bad_input_test.sh says what each asserts).
-foreach(class sizes work numbers gl_limits assets signals outputs faults loader files set_blame mistakes asset_places
-              starts cli)
+foreach(class sizes work numbers gl_limits assets signals kills outputs faults loader files set_blame mistakes
+              asset_places starts cli)
   add_test(NAME bad_input.${class} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
            $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR} ${class})
 endforeach()
 # The signal timings need the cores to themselves.
-set_tests_properties(bad_input.signals PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(bad_input.signals bad_input.kills PROPERTIES RUN_SERIAL TRUE)
 
 # The state-hash table: every shipped scene under every integrator. A
 # refactor leaves it as it is (tests/engine/state_hashes.sh --update after a

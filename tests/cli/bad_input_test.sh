@@ -556,6 +556,61 @@ starts)
   run 0 "resting on the ground" -- "$swish" check "$basket" --probe 0 --set "throws.0.position_m=[4,-0.7,0]"
   ;;
 
+# kill -9 (and SIGSEGV, which no handler catches) of a command while its
+# children work: ffmpeg and the variants' renders end with it, and nothing
+# is left under a name: not the video, not compare's frames folder beside
+# it, not a temporary folder or progress file ($TMPDIR is watched).
+kills)
+  export TMPDIR=$tmp/tmpdir
+  mkdir -p "$TMPDIR"
+  # children_of PID: its children's pids (ffmpeg, swish render, ...).
+  children_of() { pgrep -P "$1" | tr '\n' ' '; }
+  # killed_leaves_nothing SIG WAIT_FOR DESCRIPTION -- command...: starts it,
+  # waits until a child whose command line matches WAIT_FOR runs, sends SIG,
+  # then expects its children gone within 2 s and nothing new in $tmp/k or
+  # $TMPDIR.
+  killed_leaves_nothing() {
+    local sig=$1 match=$2 what=$3
+    shift 4
+    rm -rf "$tmp/k" && mkdir -p "$tmp/k"
+    "$@" >"$tmp/out" 2>"$tmp/err" &
+    local pid=$! kids="" found=0
+    for _ in $(seq 600); do
+      for c in $(pgrep -P "$pid"); do
+        { tr '\0' ' ' <"/proc/$c/cmdline"; } 2>/dev/null | grep -q -- "$match" && found=1
+      done
+      [ $found -eq 1 ] && break
+      sleep 0.05
+    done
+    [ $found -eq 1 ] || { echo "FAIL: $what: no child matching $match ran"; fail=1; }
+    sleep 0.3
+    kids=$(children_of "$pid")
+    kill -"$sig" "$pid"
+    wait "$pid" 2>/dev/null
+    local left=""
+    for _ in $(seq 40); do
+      left=""
+      for k in $kids; do
+        [ -d "/proc/$k" ] && ! grep -q '^State:.*Z' "/proc/$k/status" 2>/dev/null && left="$left $k"
+      done
+      [ -z "$left" ] && [ -z "$(ls -A "$tmp/k")" ] && [ -z "$(ls -A "$TMPDIR")" ] && break
+      sleep 0.1
+    done
+    [ -z "$left" ] || { echo "FAIL: $what: children left running:$left"; ps -o pid,args -p "${left# }"; fail=1; }
+    [ -z "$(ls -A "$tmp/k")" ] || { echo "FAIL: $what: left in the output folder: $(ls -A "$tmp/k")"; fail=1; }
+    [ -z "$(ls -A "$TMPDIR")" ] || { echo "FAIL: $what: left in \$TMPDIR: $(ls -A "$TMPDIR")"; fail=1; }
+    rm -rf "${TMPDIR:?}"/* "${TMPDIR:?}"/.[!.]* 2>/dev/null
+    echo "ok: $what: SIG$sig leaves no child and no file"
+  }
+  long=(--seconds 30 --size 640x360)
+  killed_leaves_nothing KILL ffmpeg "render --video while ffmpeg encodes" -- "$swish" render "$basket" "${long[@]}" --video "$tmp/k/v.mp4" -q
+  killed_leaves_nothing SEGV ffmpeg "render --video, a crash" -- "$swish" render "$basket" "${long[@]}" --video "$tmp/k/v.webm" -q
+  killed_leaves_nothing KILL " render " "compare while the variants render" -- "$swish" compare "$basket" --vary thrower.seed=1,2 "${long[@]}" -o "$tmp/k/c.mp4" -q
+  killed_leaves_nothing KILL "filter_complex" "compare --gif while ffmpeg tiles" -- "$swish" compare "$basket" --vary thrower.seed=1,2,3,4 --seconds 8 --size 640x360 -o "$tmp/k/c.mp4" --gif "$tmp/k/c.gif" -q
+  killed_leaves_nothing SEGV " render " "compare to a GIF, a crash" -- "$swish" compare "$basket" --vary net.structural.damper_n_s_m=40,60 "${long[@]}" -o "$tmp/k/c.gif" -q
+  unset TMPDIR
+  ;;
+
 # The command line itself.
 cli)
   for pair in "rendr|render" "simulat|simulate" "chek|check" "snapshots|snapshot"; do

@@ -6,10 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "engine/limits.hpp"
 #include "io/ffmpeg.hpp"
 #include "io/frame_files.hpp"
+#include "io/process.hpp"
+#include "io/text_io.hpp"
 #include "io/video_format.hpp"
 #include "render/caption.hpp"
 #include "scene/scene_error.hpp"
@@ -30,6 +33,7 @@ std::string font_option() {
 // A temporary folder, removed with its contents when it goes out of scope.
 struct TempDir {
   std::string path;
+  std::unique_ptr<io::RemovedOnDeath> guard;  // removes it should swish be killed
   // Its path goes into ffmpeg's filter script unquoted-safe: a $TMPDIR with
   // characters the filter syntax uses falls back to /tmp.
   TempDir() {
@@ -40,6 +44,7 @@ struct TempDir {
     std::string t = base + "/swish-compare-XXXXXX";
     if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + base);
     path = t;
+    guard = std::make_unique<io::RemovedOnDeath>(std::vector<std::string>{path});
   }
   ~TempDir() {
     std::error_code ec;
@@ -47,12 +52,16 @@ struct TempDir {
   }
 };
 
-// Runs ffmpeg with `args`, reporting "frame=N" from its -progress file.
-// Throws with ffmpeg's complaint on failure, io::Stopped on Ctrl-C.
+// Runs ffmpeg with `args` into `out` (its /dev/fd/3), `in` its /dev/fd/4
+// when given, reporting "frame=N" from its -progress file. Throws with
+// ffmpeg's complaint on failure, io::Stopped on Ctrl-C.
 void run_ffmpeg(const std::vector<std::string>& args, const std::string& work, const std::string& what,
-                const std::function<void(int)>& frames_done) {
+                const std::function<void(int)>& frames_done, const io::WholeFile& out,
+                const io::WholeFile* in = nullptr) {
   io::FfmpegJob job;
   job.args = args;
+  job.output_fd = out.fd();
+  job.input_fd = in ? in->fd() : -1;
   job.progress_file = work + "/progress.txt";
   job.frames_done = frames_done;
   job.stop = [] { return swish::stop_requested() != 0; };
@@ -147,37 +156,31 @@ const io::VideoFormat& video_format_of(const std::string& out) {
 }
 
 // Runs ffmpeg on `args` (the inputs and the filter graph) into `out`, and
-// the GIF from it when asked; each written under a part name, then renamed.
+// the GIF from it when asked. Both are unnamed files (io::WholeFile) while
+// ffmpeg writes them, named when both are whole: a failure or a kill -9
+// leaves neither, nor replaces an earlier run's.
 void encode(std::vector<std::string> args, const std::string& work, const std::string& out, const std::string& gif,
             int total, const io::VideoSettings& video, const std::function<void(int, int)>& progress) {
-  const std::string ext = fs::path(out).extension().string();
-  const std::string tmp = out + ".part" + (ext.empty() ? ".mp4" : ext);
+  io::WholeFile video_file(out);
   args.insert(args.end(), {"-map", "[out]", "-frames:v", std::to_string(total)});
   const io::VideoOutput output = io::video_output(video_format_of(out), video);
   args.insert(args.end(), output.args.begin(), output.args.end());
-  args.push_back(tmp);
-  try {
-    run_ffmpeg(args, work, out, [&](int done) {
-      if (progress) progress(done, total);
-    });
-    if (!gif.empty()) {
-      const std::string gif_tmp = gif + ".part.gif";
-      try {
-        run_ffmpeg({"-i", tmp, "-filter_complex",
-                    "[0:v]split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3",
-                    "-f", "gif", gif_tmp},
-                   work, gif, {});
-      } catch (...) {
-        fs::remove(gif_tmp);
-        throw;
-      }
-      fs::rename(gif_tmp, gif);
-    }
-  } catch (...) {
-    fs::remove(tmp);
-    throw;
+  args.emplace_back("/dev/fd/3");
+  run_ffmpeg(
+      args, work, out,
+      [&](int done) {
+        if (progress) progress(done, total);
+      },
+      video_file);
+  if (!gif.empty()) {
+    io::WholeFile gif_file(gif);
+    run_ffmpeg({"-i", "/dev/fd/4", "-filter_complex",
+                "[0:v]split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3", "-f",
+                "gif", "/dev/fd/3"},
+               work, gif, {}, gif_file, &video_file);
+    gif_file.commit();
   }
-  fs::rename(tmp, out);
+  video_file.commit();
   if (progress) progress(total, total);
 }
 

@@ -274,6 +274,7 @@ int run_compare(const CompareArgs& a) {
   std::string root;
   struct Cleanup {
     std::string dir;
+    std::unique_ptr<io::RemovedOnDeath> guard;  // should compare be killed, kill -9 included
     ~Cleanup() {
       std::error_code ec;
       if (!dir.empty()) fs::remove_all(dir, ec);
@@ -293,6 +294,7 @@ int run_compare(const CompareArgs& a) {
     std::string t = (parent / ("." + fs::path(a.out).filename().string() + ".frames-XXXXXX")).string();
     if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder in " + parent.string());
     root = cleanup.dir = t;
+    cleanup.guard = std::make_unique<io::RemovedOnDeath>(std::vector<std::string>{t});
   }
   Plan plan;
   for (const compare::Variant& v : variants) {
