@@ -100,6 +100,8 @@ add_test(NAME cli.new COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/new_test.sh $
 # --gl auto with OSMesa made unavailable: EGL, the same bytes.
 add_test(NAME cli.gl_auto COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gl_auto_test.sh $<TARGET_FILE:swish>
          ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.llvmpipe_env COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/llvmpipe_env_test.sh $<TARGET_FILE:swish>
+         ${PROJECT_SOURCE_DIR})
 
 # cpack -G DEB: the package's dependencies and files, unpacked and run.
 add_test(NAME cli.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/deb_test.sh ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR})
