@@ -8,7 +8,7 @@ add_executable(swish_engine_tests
   engine/contacts/ball_ball_test.cpp
   engine/contacts/ground_contacts_test.cpp
   engine/contacts/ball_net_test.cpp
-  engine/contacts/sweep_test.cpp
+  engine/contacts/sweep_test.cpp engine/contacts/net_passage_test.cpp
   engine/net_builder_test.cpp
   engine/stable_step_test.cpp
   engine/monitor_test.cpp
@@ -53,6 +53,13 @@ set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_c
 # The through-the-net sweep (tools/through): a sample of its grid, every
 # integrator and step; `swish_through` runs the whole grid and prints its table.
 add_test(NAME through_net.sample COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DIR}/engine/data/flatnet.toml --every 24 --list)
+# A ball must stay on its side of the net at every step's end, not only at
+# the end: small fast balls slanting at knots, strings and diagonals (where
+# the crossing test was blind), and the net blown up past a resting ball.
+add_test(NAME through_net.small_fast COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DIR}/engine/data/flatnet.toml
+         --only "r 0.02 m at 200 m/s, 45 deg" --list)
+add_test(NAME through_net.moving_net COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DIR}/engine/data/flatnet.toml
+         --only "r 0.05 m resting" --list)
 
 add_executable(swish_render_tests
   render/renderer_test.cpp render/view_test.cpp render/camera_test.cpp render/camera_fit_test.cpp render/impostors_test.cpp
@@ -175,7 +182,7 @@ foreach(class sizes work numbers gl_limits assets signals kills outputs faults l
            $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR} ${class})
 endforeach()
 # The signal timings need the cores to themselves.
-set_tests_properties(bad_input.signals bad_input.kills PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(bad_input.signals PROPERTIES RUN_SERIAL TRUE)
 
 # The state-hash table: every shipped scene under every integrator. A
 # refactor leaves it as it is (tests/engine/state_hashes.sh --update after a
