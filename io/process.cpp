@@ -231,9 +231,8 @@ RemovedOnDeath::RemovedOnDeath(const std::vector<std::string>& paths) {
     throw std::runtime_error(std::string("cannot start the clean-up guard: ") + std::strerror(errno));
   // At end of file (swish gone) the guard waits for swish's children, which
   // the kernel kills with it, to have stopped writing, then removes.
-  std::vector<std::string> argv = {"/bin/sh", "-c",
-                                   "read -r word; [ \"$word\" = done ] && exit 0; sleep 0.3; exec rm -rf -- \"$@\"",
-                                   "swish-guard"};
+  std::vector<std::string> argv = {
+      "/bin/sh", "-c", "read -r word; [ \"$word\" = done ] && exit 0; sleep 0.3; exec rm -rf -- \"$@\"", "swish-guard"};
   argv.insert(argv.end(), paths.begin(), paths.end());
   const OwnFd null = open_for_child("/dev/null", O_WRONLY);
   ChildIo io;

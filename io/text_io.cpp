@@ -126,7 +126,8 @@ void write_text_whole(const std::string& path, const std::string& text) {
 std::string file_problem(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
-    return errno == ENOENT || errno == ENOTDIR ? "no such file" : std::string("cannot be read: ") + std::strerror(errno);
+    return errno == ENOENT || errno == ENOTDIR ? "no such file"
+                                               : std::string("cannot be read: ") + std::strerror(errno);
   if (S_ISDIR(st.st_mode)) return "is a folder, not a file";
   if (!S_ISREG(st.st_mode)) return "is not a regular file (a device, pipe or socket)";
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);

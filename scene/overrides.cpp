@@ -29,8 +29,8 @@ bool is_index(const std::string& part) {
 
 // Entry parts[k + 1] of the array of tables at parts[k] ("throws.0.time_s"):
 // an existing entry, or a new one just past the last.
-toml::table* array_entry(toml::array& a, const std::vector<std::string>& parts, std::size_t k,
-                         const std::string& where, bool& added) {
+toml::table* array_entry(toml::array& a, const std::vector<std::string>& parts, std::size_t k, const std::string& where,
+                         bool& added) {
   const std::string& name = parts[k];
   if (k + 2 >= parts.size() || !is_index(parts[k + 1]))
     throw SceneError(where + ": \"" + name + "\" is an array of tables ([[" + name +

@@ -175,7 +175,8 @@ struct Tie {
 std::vector<Tie> read_ties(TableReader& t) {
   std::vector<Tie> ties;
   // Each tie on its own: a mistake in one leaves it out and the next is read.
-  for (TableReader& tie : t.tables("ties")) tie.context().collect([&] {
+  for (TableReader& tie : t.tables("ties"))
+    tie.context().collect([&] {
       const std::vector<double> knots = tie.numbers("knots", {}, 2);
       for (double k : knots)
         if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
@@ -383,11 +384,10 @@ void check_starts(TableReader& root, const Scene& scene, const std::vector<Place
       const double bottom = p.th.position_m.y() - p.th.radius_m;
       if (bottom >= ground - slack) continue;
       const bool centre_under = p.th.position_m.y() < ground;
-      root.context().note(SceneError(
-          p.where + ": the ball starts " + (centre_under ? "under" : "in") + " the ground (its centre at y = " +
-          metres(p.th.position_m.y()) + ", radius " + metres(p.th.radius_m) + ", " + ground_at +
-          "); its centre must be at least y = " + metres(ground + p.th.radius_m) +
-          " (or set world.allow_start_overlaps = true)"));
+      root.context().note(SceneError(p.where + ": the ball starts " + (centre_under ? "under" : "in") +
+                                     " the ground (its centre at y = " + metres(p.th.position_m.y()) + ", radius " +
+                                     metres(p.th.radius_m) + ", " + ground_at + "); its centre must be at least y = " +
+                                     metres(ground + p.th.radius_m) + " (or set world.allow_start_overlaps = true)"));
     }
   if (m.has(Effect::kBallBall))
     for (std::size_t a = 0; a < throws.size(); ++a)
@@ -395,18 +395,19 @@ void check_starts(TableReader& root, const Scene& scene, const std::vector<Place
         const Throw &x = throws[a].th, &y = throws[b].th;
         const double gap = (x.position_m - y.position_m).norm() - x.radius_m - y.radius_m;
         if (gap >= -slack) continue;
-        root.context().note(SceneError(throws[b].where + ": the ball starts " + metres(-gap) + " into the ball of " +
-                                       throws[a].where.substr(throws[a].where.rfind(": ") + 2) +
-                                       ", thrown at the same time; move one of them (or set world.allow_start_overlaps = true)"));
+        root.context().note(
+            SceneError(throws[b].where + ": the ball starts " + metres(-gap) + " into the ball of " +
+                       throws[a].where.substr(throws[a].where.rfind(": ") + 2) +
+                       ", thrown at the same time; move one of them (or set world.allow_start_overlaps = true)"));
       }
   const auto origin = scene.located.find("net.origin_m");
   if (m.has(Effect::kNetGround) && m.rest_position_m.cols() > 0 && origin != scene.located.end()) {
     const double low = m.rest_position_m.row(1).minCoeff();
     if (low < ground - slack)
-      root.context().note(SceneError(origin->second + "net.origin_m: the net's lowest knots start " +
-                                     metres(ground - low) + " under the ground (at y = " + metres(low) +
-                                     ", " + ground_at +
-                                     "); raise net.origin_m or lower world.ground_y_m (or set world.allow_start_overlaps = true)"));
+      root.context().note(
+          SceneError(origin->second + "net.origin_m: the net's lowest knots start " + metres(ground - low) +
+                     " under the ground (at y = " + metres(low) + ", " + ground_at +
+                     "); raise net.origin_m or lower world.ground_y_m (or set world.allow_start_overlaps = true)"));
   }
 }
 
@@ -439,8 +440,7 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
     const std::string path = rel.empty() || rel[0] == '/' ? rel : folder + rel;
     // Missing is said here, at the key, with the scene's other mistakes;
     // what a file that is there holds is the asset loader's to judge.
-    if (const std::string problem = io::file_problem(path); !problem.empty())
-      t->error(key, path + ": " + problem);
+    if (const std::string problem = io::file_problem(path); !problem.empty()) t->error(key, path + ": " + problem);
     return AssetRef{path, std::string("render.") + key, "", t->location(key)};
   };
   auto t = root.table("render");

@@ -47,7 +47,9 @@ struct SceneAssets {
   // Every asset with the name of its role ("ball_mesh"): what a consumer
   // of all of them (the snapshot manifest's hashes) walks.
   std::vector<std::pair<std::string, const AssetRef*>> all() const {
-    return {{"ball_mesh", &ball_mesh}, {"ball_texture", &ball_texture}, {"frame_mesh", &frame_mesh},
+    return {{"ball_mesh", &ball_mesh},
+            {"ball_texture", &ball_texture},
+            {"frame_mesh", &frame_mesh},
             {"ground_texture", &ground_texture}};
   }
 };

@@ -113,9 +113,8 @@ void ReadContext::throw_noted() const {
   std::vector<std::string> all = errors_;
   // In the file's order, as a compiler lists them (the loader reads its
   // parts in the order they depend on each other).
-  std::stable_sort(all.begin(), all.end(), [&](const std::string& a, const std::string& b) {
-    return place_of(a, file) < place_of(b, file);
-  });
+  std::stable_sort(all.begin(), all.end(),
+                   [&](const std::string& a, const std::string& b) { return place_of(a, file) < place_of(b, file); });
   if (error_count() > 1)
     all.push_back(file + ": " + std::to_string(error_count()) + " mistakes" +
                   (dropped_ > 0 ? " (the first " + std::to_string(kMaxErrors) + " shown)" : std::string()) +

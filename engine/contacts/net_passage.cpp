@@ -87,8 +87,10 @@ bool centre_crossing(const Vec3& a0, const Vec3& b0, const Vec3& e0, const Vec3&
     double t_lo = cuts[piece], t_hi = cuts[piece + 1];
     double s_lo = piece == 0 ? s0 : height(t_lo);
     const double s_hi = piece + 2 == n_cuts ? s1 : height(t_hi);
-    if (s_lo == 0.0) t_hi = t_lo;  // a root at the piece's start
-    else if (s_hi != 0.0 && (s_lo > 0.0) == (s_hi > 0.0)) continue;
+    if (s_lo == 0.0)
+      t_hi = t_lo;  // a root at the piece's start
+    else if (s_hi != 0.0 && (s_lo > 0.0) == (s_hi > 0.0))
+      continue;
     for (int k = 0; k < 60 && t_hi - t_lo > 1e-14; ++k) {
       const double mid = 0.5 * (t_lo + t_hi), sm = height(mid);
       if (sm != 0.0 && (sm > 0.0) == (s_lo > 0.0)) {

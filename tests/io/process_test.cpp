@@ -28,7 +28,10 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-bool alive(pid_t pid) { return ::kill(pid, 0) == 0 && io::read_text("/proc/" + std::to_string(pid) + "/stat").find(") Z") == std::string::npos; }
+bool alive(pid_t pid) {
+  return ::kill(pid, 0) == 0 &&
+         io::read_text("/proc/" + std::to_string(pid) + "/stat").find(") Z") == std::string::npos;
+}
 
 // Polls `done` for up to `seconds`.
 template <typename F>

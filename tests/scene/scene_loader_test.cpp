@@ -216,8 +216,9 @@ TEST(SceneLoader, RequiredArraysAreNamed) {
 TEST(SceneLoader, WhatASetAddsIsBlamedOnTheSet) {
   const std::string two = std::string(kMinimal) + "[[throws]]\nposition_m = [0.0, 3.0, 0.0]\n";
   EXPECT_EQ(error_of(kMinimal, {"bogus.x=1"}), "--set bogus.x=1: unknown key \"bogus\"");
-  EXPECT_EQ(error_of(kMinimal, {"render.deep.key=1"}).rfind("--set render.deep.key=1: unknown key \"deep\" in [render]", 0),
-            0u)
+  EXPECT_EQ(
+      error_of(kMinimal, {"render.deep.key=1"}).rfind("--set render.deep.key=1: unknown key \"deep\" in [render]", 0),
+      0u)
       << error_of(kMinimal, {"render.deep.key=1"});
   EXPECT_EQ(error_of(kMinimal, {"net.structural.nonsense=2"})
                 .rfind("--set net.structural.nonsense=2: unknown key \"nonsense\" in [net.structural]", 0),
@@ -231,12 +232,13 @@ TEST(SceneLoader, WhatASetAddsIsBlamedOnTheSet) {
   const std::string e = error_of(kMinimal, {"extra.a=1", "extra.b=2"});
   EXPECT_EQ(e, "--set extra.a=1: unknown key \"extra\"") << e;
   // A key the file has, set wrong: the --set, as before.
-  EXPECT_EQ(error_of(kMinimal, {"net.points=[4]"}).rfind("--set net.points=[4]: net.points: expected 2 numbers", 0), 0u);
+  EXPECT_EQ(error_of(kMinimal, {"net.points=[4]"}).rfind("--set net.points=[4]: net.points: expected 2 numbers", 0),
+            0u);
 }
 
 // One run says every mistake of a file, each at its place, and then how many.
 TEST(SceneLoader, EveryMistakeOfAFileIsSaidInOneRun) {
-  const std::string text = std::string(kMinimal) +            // lines 1-6
+  const std::string text = std::string(kMinimal) +             // lines 1-6
                            "particle_mas_kg = 0.2\n"           // 7: misspelt
                            "[net.bending]\n"                   // 8
                            "stiffness_n_m = -5.0\n"            // 9: negative
@@ -299,8 +301,8 @@ TEST(SceneLoader, ANetWithMistakesIsNotBuiltToo) {
 TEST(SceneLoader, BodiesThatStartInsideWhatTheyHitAreRefused) {
   const std::string net = std::string(kMinimal) + "origin_m = [0.0, 2.0, 0.0]\n[world]\nground_y_m = 0.0\n";
   auto ball = [](const std::string& pos, double r = 0.1, double t = 0.0) {
-    return "[[throws]]\ntime_s = " + std::to_string(t) + "\nposition_m = " + pos +
-           "\nradius_m = " + std::to_string(r) + "\n";
+    return "[[throws]]\ntime_s = " + std::to_string(t) + "\nposition_m = " + pos + "\nradius_m = " + std::to_string(r) +
+           "\n";
   };
   // Under the ground (y = 0 by default), partly in it, under a raised one.
   const std::string under = error_of(net + ball("[4.0, -2.0, 0.0]"));

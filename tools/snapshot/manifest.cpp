@@ -190,9 +190,8 @@ Manifest parse_manifest(const std::string& text, const std::string& path) {
     int k = 0;
     for (const json& a : array_field(j, "assets", path)) {
       const std::string at = "assets[" + std::to_string(k++) + "]";
-      m.assets.push_back(
-          {field<std::string>(a, "role", at, path), field<std::string>(a, "file", at, path),
-           field<std::string>(a, "hash", at, path)});
+      m.assets.push_back({field<std::string>(a, "role", at, path), field<std::string>(a, "file", at, path),
+                          field<std::string>(a, "hash", at, path)});
     }
   }
   m.masks = parse_masks(j, path);

@@ -62,7 +62,7 @@ struct Plan {
   std::vector<std::string> notes;  // said first: the scene differs from the baseline's, ...
   // What a picture that changed with the simulation identical is blamed on.
   std::string cause = "the renderer changed";
-  std::string mismatch;            // the size or fps differ: every frame fails with this
+  std::string mismatch;  // the size or fps differ: every frame fails with this
   std::vector<render::Rect> masks;
 };
 
@@ -129,9 +129,8 @@ std::vector<snapshot::AssetEntry> asset_entries(const SnapshotArgs& a, const Sce
   std::vector<snapshot::AssetEntry> out;
   for (const auto& [role, ref] : scene.assets.all()) {
     const std::string file =
-        ref->key.empty()
-            ? "swish:assets/" + fs::path(ref->path).filename().string()
-            : fs::proximate(fs::absolute(ref->path), fs::absolute(a.baseline)).lexically_normal().string();
+        ref->key.empty() ? "swish:assets/" + fs::path(ref->path).filename().string()
+                         : fs::proximate(fs::absolute(ref->path), fs::absolute(a.baseline)).lexically_normal().string();
     out.push_back({role, file, snapshot::file_hash(ref->path)});
   }
   return out;

@@ -1,12 +1,7 @@
 #include "tools/through/through_grid.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
-#include <map>
-#include <memory>
-#include <set>
 #include <sstream>
 
 #include "engine/contacts/net_passage.hpp"
@@ -94,9 +89,7 @@ double signed_distance(const Model& m, const State& s, Eigen::Index ball) {
   return crossings % 2 == 0 ? nearest : -nearest;
 }
 
-Result run(const std::string& flatnet_path, const Case& c) {
-  return run_scene(flatnet_path, overrides(c), c.radius_m);
-}
+Result run(const std::string& flatnet_path, const Case& c) { return run_scene(flatnet_path, overrides(c), c.radius_m); }
 
 Result run_scene(const std::string& path, const std::vector<std::string>& overrides, double radius_m,
                  bool skip_unstable) {
@@ -121,10 +114,7 @@ Result run_scene(const std::string& path, const std::vector<std::string>& overri
       if (s.bx.cols() > 0) {
         const double d = signed_distance(m, s, 0);
         if (side == 0.0 && std::abs(d) > 0.5 * radius_m) side = d > 0.0 ? 1.0 : -1.0;
-        if (std::getenv("SWISH_THROUGH_TRACE"))
-          std::fprintf(stderr, "t %.4f ball %.4f %.4f %.4f v %.2f %.2f height %.4f\n", s.t_s, s.bx(0, 0), s.bx(1, 0),
-                       s.bx(2, 0), s.bv(0, 0), s.bv(1, 0), d);
-        if (!std::isnan(d) && side * d < -r.deepest_m) {
+        if (side * d < -r.deepest_m) {
           r.deepest_m = -side * d;
           r.deepest_t_s = s.t_s;
         }

@@ -36,8 +36,8 @@ int crossings(const NetGeometry& g, const Eigen::Matrix3Xd& x0, const Eigen::Mat
   for (const auto& t : g.cells) {
     double u = 0.0, side = 0.0;
     Vec3 w;
-    if (centre_crossing(x0.col(t[0]), x0.col(t[1]), x0.col(t[2]), x1.col(t[0]), x1.col(t[1]), x1.col(t[2]), c0, c1,
-                        &u, &side, &w)) {
+    if (centre_crossing(x0.col(t[0]), x0.col(t[1]), x0.col(t[2]), x1.col(t[0]), x1.col(t[1]), x1.col(t[2]), c0, c1, &u,
+                        &side, &w)) {
       ++n;
       EXPECT_GE(u, 0.0);
       EXPECT_LE(u, 1.0);
