@@ -304,11 +304,15 @@ Eigen::Vector3d opening_centre(const Model& m) {
 struct PlacedThrow {
   Throw th;
   std::string where;
+  bool read_clean = true;  // read without a mistake (a position read as its default is not checked)
 };
 
 std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
   Model& m = scene.model;
   std::vector<PlacedThrow> throws;
+  // The seeded throws aim at the net and fly through the world: read with a
+  // mistake anywhere before them, their places are not the scene's.
+  const std::size_t mistakes_before = root.context().error_count();
   if (auto t = root.table("thrower")) {
     ThrowerSpec spec;
     spec.seed = static_cast<std::uint32_t>(t->integer("seed"));
@@ -335,11 +339,15 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
     }
     t->finish();
     const std::vector<Throw> seeded = seeded_throws(spec);
+    const bool clean = mistakes_before == 0 && root.context().error_count() == 0;
     for (std::size_t k = 0; k < seeded.size(); ++k)
-      throws.push_back({seeded[k], t->where_table() + "thrower (its throw " + std::to_string(k + 1) + " of " +
-                                       std::to_string(seeded.size()) + ")"});
+      throws.push_back({seeded[k],
+                        t->where_table() + "thrower (its throw " + std::to_string(k + 1) + " of " +
+                            std::to_string(seeded.size()) + ")",
+                        clean});
   }
   for (TableReader& t : root.tables("throws")) {
+    const std::size_t before = t.context().error_count();
     Throw th;
     th.time_s = t.number("time_s");
     th.position_m = t.vec3("position_m", Eigen::Vector3d::Zero());
@@ -352,7 +360,7 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
     th.radius_m = t.number("radius_m", d.radius_m);
     th.mass_kg = t.number("mass_kg", d.mass_kg);
     t.finish();
-    throws.push_back({th, t.location("position_m") + t.path() + ".position_m"});
+    throws.push_back({th, t.location("position_m") + t.path() + ".position_m", t.context().error_count() == before});
   }
   std::stable_sort(throws.begin(), throws.end(),
                    [](const PlacedThrow& a, const PlacedThrow& b) { return a.th.time_s < b.th.time_s; });
@@ -381,6 +389,7 @@ void check_starts(TableReader& root, const Scene& scene, const std::vector<Place
   const std::string ground_at = "the ground at y = " + metres(ground) + (ground_set ? " by " + *ground_set : "");
   if (m.has(Effect::kBallGround))
     for (const PlacedThrow& p : throws) {
+      if (!p.read_clean) continue;
       const double bottom = p.th.position_m.y() - p.th.radius_m;
       if (bottom >= ground - slack) continue;
       const bool centre_under = p.th.position_m.y() < ground;
@@ -392,6 +401,7 @@ void check_starts(TableReader& root, const Scene& scene, const std::vector<Place
   if (m.has(Effect::kBallBall))
     for (std::size_t a = 0; a < throws.size(); ++a)
       for (std::size_t b = a + 1; b < throws.size() && throws[b].th.time_s == throws[a].th.time_s; ++b) {
+        if (!throws[a].read_clean || !throws[b].read_clean) continue;
         const Throw &x = throws[a].th, &y = throws[b].th;
         const double gap = (x.position_m - y.position_m).norm() - x.radius_m - y.radius_m;
         if (gap >= -slack) continue;

@@ -334,6 +334,14 @@ TEST(SceneLoader, BodiesThatStartInsideWhatTheyHitAreRefused) {
   // Without the contact, or when the scene means it, they may.
   EXPECT_EQ(error_of(net + ball("[4.0, -2.0, 0.0]"), {"effects.ball_ground=false"}), "(no error)");
   EXPECT_EQ(error_of(net + ball("[4.0, -2.0, 0.0]"), {"world.allow_start_overlaps=true"}), "(no error)");
+  // A position that is itself a mistake is not judged again where its
+  // default would put it; nor are the thrower's balls of a net with mistakes.
+  const std::string typo = error_of(net + "[[throws]]\nposition_m = [1.0, \"up\", 1.0]\n", {"world.ground_y_m=5"});
+  EXPECT_EQ(typo.find("starts"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("throws.0.position_m: expected a number, found a string"), std::string::npos) << typo;
+  const std::string seeded_typo =
+      error_of(net + "[thrower]\ncount = 2\n", {"net.particle_mass_kg=-1", "world.ground_y_m=50"});
+  EXPECT_EQ(seeded_typo.find("thrower (its throw"), std::string::npos) << seeded_typo;
   // Given by --set, blamed on it.
   EXPECT_EQ(error_of(net + ball("[0.0, 3.0, 0.0]"), {"throws.0.position_m=[0,-1,0]"})
                 .rfind("--set throws.0.position_m=[0,-1,0]: throws.0.position_m: the ball starts under", 0),
