@@ -27,7 +27,10 @@ void run_ffmpeg(const FfmpegJob& job, const std::string& needed_by, const std::s
   std::vector<std::string> argv = {ffmpeg, "-nostdin", "-y", "-loglevel", "error"};
   if (!job.progress_file.empty()) argv.insert(argv.end(), {"-progress", job.progress_file, "-nostats"});
   argv.insert(argv.end(), job.args.begin(), job.args.end());
-  RunOptions options{job.output_fd, job.stop, {}, job.input_fd};
+  RunOptions options;
+  options.inherit_fd = job.output_fd;
+  options.inherit_fd4 = job.input_fd;
+  options.stop = job.stop;
   if (job.frames_done && !job.progress_file.empty())
     options.tick = [&] {
       const int done = frames_in_progress_file(job.progress_file);

@@ -248,13 +248,13 @@ RemovedOnDeath::RemovedOnDeath(const std::vector<std::string>& paths) {
     throw;
   }
   ::close(ends[1]);
-  pipe_ = ends[0];
+  socket_ = ends[0];
 }
 
 RemovedOnDeath::~RemovedOnDeath() {
   static const char kDone[] = "done\n";
-  (void)!::send(pipe_, kDone, sizeof kDone - 1, MSG_NOSIGNAL);
-  ::close(pipe_);
+  (void)!::send(socket_, kDone, sizeof kDone - 1, MSG_NOSIGNAL);
+  ::close(socket_);
   wait_exit(pid_);
 }
 

@@ -36,8 +36,8 @@ struct ChildIo {
   int in = -1;
   int err = -1;
   int fd3 = -1;
-  bool own_group = false;
   int fd4 = -1;
+  bool own_group = false;
   bool outlives_us = false;
 };
 
@@ -52,14 +52,15 @@ class Stopped : public std::runtime_error {
 };
 
 // How run_to_end runs a child: `inherit_fd` and `inherit_fd4`, when >= 0,
-// are handed to it as its fds 3 and 4; `stop` is polled about ten times a second, and once it says true
-// the child is ended with SIGTERM and run_to_end throws Stopped; `tick` is
-// called about five times a second while the child runs.
+// are handed to it as its fds 3 and 4; `stop` is polled about ten times a
+// second, and once it says true the child is ended with SIGTERM and
+// run_to_end throws Stopped; `tick` is called about five times a second
+// while the child runs.
 struct RunOptions {
   int inherit_fd = -1;
+  int inherit_fd4 = -1;
   std::function<bool()> stop;
   std::function<void()> tick;
-  int inherit_fd4 = -1;
 };
 
 // Runs argv[0] (a full path) to its end, its stdout discarded and its stderr
@@ -71,8 +72,8 @@ struct Finished {
 Finished run_to_end(const std::vector<std::string>& argv, const RunOptions& options = {});
 
 // Paths that are removed should swish die before this is destroyed, kill -9
-// included: a guard process (sh, in a process group of its own) holds the
-// read end of a pipe whose write end only swish has; at its end of file it
+// included: a guard process (sh, in a process group of its own) reads one
+// end of a socket pair whose other end only swish holds; at its end of file it
 // waits for swish's children to have gone and removes the paths. Destroying
 // this tells the guard all went well: the owner removes or keeps the paths
 // itself. For what a run must make under a name while it works (compare's
@@ -85,7 +86,7 @@ class RemovedOnDeath {
   RemovedOnDeath& operator=(const RemovedOnDeath&) = delete;
 
  private:
-  int pipe_ = -1;
+  int socket_ = -1;
   pid_t pid_ = -1;
 };
 

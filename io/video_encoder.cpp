@@ -23,8 +23,6 @@ namespace swish::io {
 namespace {
 constexpr std::size_t kQueue = 3;
 
-// A temporary file for ffmpeg's -progress, in TMPDIR; "" when none can be made.
-
 // Writes all of `n` bytes; false when the reader has gone.
 bool write_all(int fd, const std::uint8_t* p, std::size_t n) {
   while (n > 0) {

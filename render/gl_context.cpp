@@ -51,8 +51,12 @@ void keep_shader_caches_apart() {
     base = std::string(x) + "/mesa_shader_cache";
   else if (const char* h = std::getenv("HOME"); h && *h)
     base = std::string(h) + "/.cache/mesa_shader_cache";
+  // A second context, or a child swish that inherited the setting, finds
+  // the folder set already.
+  const std::string leaf = "/swish-" + key;
+  if (base.size() >= leaf.size() && base.compare(base.size() - leaf.size(), leaf.size(), leaf) == 0) return;
   std::error_code ec;
-  const std::string dir = base + "/swish-" + key;
+  const std::string dir = base + leaf;
   if (!base.empty()) std::filesystem::create_directories(dir, ec);
   if (base.empty() || ec)
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);

@@ -303,7 +303,7 @@ Eigen::Vector3d opening_centre(const Model& m) {
 // for what is said of where its ball starts.
 struct PlacedThrow {
   Throw th;
-  std::string where;
+  std::string at, key;     // "scene.toml:30:14: " and "throws.2.position_m"
   bool read_clean = true;  // read without a mistake (a position read as its default is not checked)
 };
 
@@ -341,9 +341,8 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
     const std::vector<Throw> seeded = seeded_throws(spec);
     const bool clean = mistakes_before == 0 && root.context().error_count() == 0;
     for (std::size_t k = 0; k < seeded.size(); ++k)
-      throws.push_back({seeded[k],
-                        t->where_table() + "thrower (its throw " + std::to_string(k + 1) + " of " +
-                            std::to_string(seeded.size()) + ")",
+      throws.push_back({seeded[k], t->where_table(),
+                        "thrower (its throw " + std::to_string(k + 1) + " of " + std::to_string(seeded.size()) + ")",
                         clean});
   }
   for (TableReader& t : root.tables("throws")) {
@@ -360,7 +359,7 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
     th.radius_m = t.number("radius_m", d.radius_m);
     th.mass_kg = t.number("mass_kg", d.mass_kg);
     t.finish();
-    throws.push_back({th, t.location("position_m") + t.path() + ".position_m", t.context().error_count() == before});
+    throws.push_back({th, t.location("position_m"), t.path() + ".position_m", t.context().error_count() == before});
   }
   std::stable_sort(throws.begin(), throws.end(),
                    [](const PlacedThrow& a, const PlacedThrow& b) { return a.th.time_s < b.th.time_s; });
@@ -393,7 +392,7 @@ void check_starts(TableReader& root, const Scene& scene, const std::vector<Place
       const double bottom = p.th.position_m.y() - p.th.radius_m;
       if (bottom >= ground - slack) continue;
       const bool centre_under = p.th.position_m.y() < ground;
-      root.context().note(SceneError(p.where + ": the ball starts " + (centre_under ? "under" : "in") +
+      root.context().note(SceneError(p.at + p.key + ": the ball starts " + (centre_under ? "under" : "in") +
                                      " the ground (its centre at y = " + metres(p.th.position_m.y()) + ", radius " +
                                      metres(p.th.radius_m) + ", " + ground_at + "); its centre must be at least y = " +
                                      metres(ground + p.th.radius_m) + " (or set world.allow_start_overlaps = true)"));
@@ -405,10 +404,9 @@ void check_starts(TableReader& root, const Scene& scene, const std::vector<Place
         const Throw &x = throws[a].th, &y = throws[b].th;
         const double gap = (x.position_m - y.position_m).norm() - x.radius_m - y.radius_m;
         if (gap >= -slack) continue;
-        root.context().note(
-            SceneError(throws[b].where + ": the ball starts " + metres(-gap) + " into the ball of " +
-                       throws[a].where.substr(throws[a].where.rfind(": ") + 2) +
-                       ", thrown at the same time; move one of them (or set world.allow_start_overlaps = true)"));
+        root.context().note(SceneError(
+            throws[b].at + throws[b].key + ": the ball starts " + metres(-gap) + " into the ball of " + throws[a].key +
+            ", thrown at the same time; move one of them (or set world.allow_start_overlaps = true)"));
       }
   const auto origin = scene.located.find("net.origin_m");
   if (m.has(Effect::kNetGround) && m.rest_position_m.cols() > 0 && origin != scene.located.end()) {
