@@ -7,6 +7,7 @@
 #include "engine/contacts/collision_pairs.hpp"
 #include "engine/contacts/contact_response.hpp"
 #include "engine/geometry.hpp"
+#include "engine/integrators/integrators.hpp"
 
 namespace swish {
 
@@ -14,13 +15,76 @@ namespace {
 
 // Fraction of a ball's sinking into the net undone per step.
 constexpr double kSinkRecovery = 0.2;
+// How far past the tolerance band a slowly closing pair is looked at, in
+// radii (it is a contact only if it would reach the band within the step).
+constexpr double kSpeculativeReach = 0.05;
+// A resting contact's approach over the step is undone up to this share of
+// the tolerance band.
+constexpr double kUndoLimit = 0.1;
+// The most closing speed, in rest speeds, that one step's forces may make
+// of a resting contact (ten: 0.5 m/s at the default rest speed).
+constexpr double kForcedRest = 10.0;
+
+// Where a contact's pair was when the step began: the net point's move over
+// the step (same weights), and the pair's normal speed then. Without a
+// remembered start (no ball could meet the net then), as if nothing moved.
+struct PairStart {
+  Vec3 point_moved = Vec3::Zero();
+  Vec3 ball_moved = Vec3::Zero();
+  double vn = 0.0;
+  bool known = false;
+};
+
+PairStart pair_start(const State& s, const CollisionBuffers& buf, Eigen::Index ball, const std::int32_t* idx,
+                     const double* b, int n, const Vec3& nrm) {
+  PairStart start;
+  if (!buf.have_start || buf.bx0.cols() != s.bx.cols() || buf.x0.cols() != s.x.cols()) return start;
+  Vec3 vp0 = Vec3::Zero();
+  for (int k = 0; k < n; ++k) {
+    start.point_moved += b[k] * (s.x.col(idx[k]) - buf.x0.col(idx[k]));
+    vp0 += b[k] * buf.v0.col(idx[k]);
+  }
+  start.ball_moved = s.bx.col(ball) - buf.bx0.col(ball);
+  start.vn = (buf.bv0.col(ball) - vp0).dot(nrm);
+  start.known = true;
+  return start;
+}
+
+// How far the pair closed along the normal over the step.
+double approach_over_step(const PairStart& start, const Vec3& nrm) {
+  return start.known ? -(start.ball_moved - start.point_moved).dot(nrm) : 0.0;
+}
+
+// A resting contact holds the pair where its end velocities keep it: the
+// integrator moved the ball and the knots by velocities the contact had not
+// yet answered (a symplectic step by the step's fall, h^2 g (1 + M/m) into
+// the knots; an explicit one by the start's), so their approach along the
+// normal over the step is undone, shared by inverse mass as the impulse is.
+// Left alone, the push-out below held the ball against that sinking and its
+// velocity stayed at the approach's: 15 mm/s on the basket, the ball still.
+// Returns how far the pair came apart.
+double undo_approach(const Model& m, State& s, const BallBody& ball, const std::int32_t* idx, const double* wk, int n,
+                     const Vec3& nrm, double w_sum, const PairStart& start, Profile& profile) {
+  const double approach = approach_over_step(start, nrm);
+  if (!start.known || !(approach > 0.0)) return 0.0;
+  const Vec3 lift = (ball.w / w_sum * approach) * nrm;
+  profile.projected_j += lift_energy(m, 1.0 / ball.w, lift);
+  s.bx.col(ball.b) += lift;
+  for (int k = 0; k < n; ++k) {
+    if (!(wk[k] > 0.0)) continue;
+    const Vec3 drop = -(wk[k] / w_sum * approach) * nrm;
+    profile.projected_j += lift_energy(m, 1.0 / m.inv_mass[idx[k]], drop);
+    s.x.col(idx[k]) += drop;
+  }
+  return approach;
+}
 
 // One contact of a ball with the net point p = sum_k b_k x_k over n = 1 (a
 // knot), 2 (a string) or 3 (a cell) particles with weights b_k. The impulse on
 // p goes to the particles by their weights, so p's inverse mass is
 // sum_k b_k^2 w_k; a pinned particle (w = 0) takes none.
 void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std::int32_t* idx, const double* b, int n,
-                      NetSupport& support, Profile& profile) {
+                      CollisionBuffers& buf, Profile& profile) {
   Vec3 p = Vec3::Zero(), vp = Vec3::Zero();
   double wk[3], w_point = 0.0;
   for (int k = 0; k < n; ++k) {
@@ -31,22 +95,50 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
   }
   const Vec3 d = s.bx.col(ball.b) - p;
   const double dist = d.norm();
-  if (dist >= ball.radius + m.epsilon_m || dist <= 0.0) return;
+  if (dist >= ball.radius + m.epsilon_m + kSpeculativeReach * ball.radius || dist <= 0.0) return;
   const Vec3 nrm = d / dist;
   const double w_sum = ball.w + w_point;
   const double vn = (s.bv.col(ball.b) - vp).dot(nrm);
+  const bool closing = vn < 0.0;
+  const PairStart start = pair_start(s, buf, ball.b, idx, b, n, nrm);
+  // It bounces if it closes faster than the rest speed, unless it did not
+  // when the step began and closes now by less than kForcedRest rest
+  // speeds: a closing speed the step's own forces made is resting (a heavy
+  // ball's weight on light knots, h g (1 + M/m) a step: 0.16 m/s for 3 kg on
+  // 0.2 kg knots at 1 ms), a net snapping into a ball is not.
+  const bool bounces = closing && -vn >= m.rest_speed_m_s &&
+                       (!start.known || -start.vn >= m.rest_speed_m_s || -vn >= kForcedRest * m.rest_speed_m_s);
+  // Outside the tolerance band: a contact only if it is resting and closes
+  // fast enough to pass the band's edge within the next step, and then only
+  // that much of the closing is taken out. A ball at rest lies at that edge;
+  // without this the contact flickered on and off there (the light knots
+  // beneath, pushed up by their springs, close h (F/m + g) a step), and
+  // each time it came back it bounced.
+  const double gap = dist - (ball.radius + m.epsilon_m);
+  if (gap >= 0.0 && !(closing && !bounces && gap + m.dt_s * vn < 0.0)) return;
+  double depth = ball.radius - dist;
+  // A resting contact inside the band: its approach over the step undone
+  // (undo_approach), while that approach is a small part of the band (a
+  // tenth: what a step's fall makes at rest, not what an implicit solve left
+  // when its iterations stopped short, which moved the peer net's knots by
+  // millimetres and put energy in). Not where the knots were just placed:
+  // by the strain limiter (moving them again stretched strings past its
+  // limit) or by local-global's holds, which keep the ball on the net in
+  // positions within its solve.
+  const bool placed = m.has(Effect::kStrainLimit) || integrator_info(m.integrator).kind == IntegratorKind::kLocalGlobal;
+  if (closing && !bounces && gap < 0.0 && !placed && approach_over_step(start, nrm) < kUndoLimit * m.epsilon_m)
+    depth -= undo_approach(m, s, ball, idx, wk, n, nrm, w_sum, start, profile);
   // What has sunk in is undone by moving the ball out by a fraction of the
   // depth per step (a split impulse): moving the knots out would stretch the
   // net for nothing, and a separating velocity made a resting ball jitter and,
   // along leaning normals, drift.
-  const double depth = ball.radius - dist;
   if (depth > 0.0) {
     const Vec3 push = kSinkRecovery * depth * nrm;
     profile.projected_j += lift_energy(m, 1.0 / ball.w, push);
     s.bx.col(ball.b) += push;
   }
-  if (vn < 0.0) {
-    const double target = -vn >= m.rest_speed_m_s ? -m.ball_restitution * vn : 0.0;
+  if (closing) {
+    const double target = bounces ? -m.ball_restitution * vn : (gap > 0.0 ? -gap / m.dt_s : 0.0);
     const double jn = (target - vn) / w_sum;
     Vec3 impulse = jn * nrm;
     Vec3 stop;
@@ -60,7 +152,7 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
     }
     apply_ball_impulse(s, ball, nrm, impulse);
     for (int k = 0; k < n; ++k) s.v.col(idx[k]) -= wk[k] * impulse;
-    support.add(idx, wk, n, jn, vp, nrm);
+    buf.support.add(idx, wk, n, jn, vp, start.point_moved, nrm);
     ++profile.contacts;
   }
 }
@@ -104,8 +196,7 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
     auto order = [reverse](std::size_t q, std::size_t n) { return reverse ? n - 1 - q : q; };
     const double one = 1.0;
     const std::size_t nk = buf.near.size(), ns = strings.size(), nc = m.cells.size();
-    for (std::size_t q = 0; q < nk; ++q)
-      ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, buf.support, profile);
+    for (std::size_t q = 0; q < nk; ++q) ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, buf, profile);
     for (std::size_t q = 0; q < ns; ++q) {
       const std::size_t k = order(q, ns);
       const std::int32_t ij[2] = {strings.i[k], strings.j[k]};
@@ -113,7 +204,7 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
       ++tests;
       const double t = closest_on_segment(s.x.col(ij[0]), s.x.col(ij[1]), c);
       const double w[2] = {1.0 - t, t};
-      if (t > 0.0 && t < 1.0) ball_net_contact(m, s, ball, ij, w, 2, buf.support, profile);
+      if (t > 0.0 && t < 1.0) ball_net_contact(m, s, ball, ij, w, 2, buf, profile);
     }
     for (std::size_t q = 0; q < nc; ++q) {
       const auto& tri = m.cells[order(q, nc)];
@@ -124,16 +215,18 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
           clearance2, (w[0] * s.x.col(tri[0]) + w[1] * s.x.col(tri[1]) + w[2] * s.x.col(tri[2]) - c).squaredNorm());
       // A corner is a knot, answered above; edges and the diagonal are not
       // all strings, so they count here (a string hit there already separated).
-      if (w.maxCoeff() < 1.0) ball_net_contact(m, s, ball, tri.data(), w.data(), 3, buf.support, profile);
+      if (w.maxCoeff() < 1.0) ball_net_contact(m, s, ball, tri.data(), w.data(), 3, buf, profile);
     }
-    // Held where it lies: the step moved it before the contacts answered, by
-    // dt times the slide they have now taken out (on a sloping net, gravity's
-    // share along the slope), and a ball held by friction must not creep by
-    // that every step.
-    const Vec3 held = stop_on_net(m, s, ball, buf.support);
-    if (held.squaredNorm() > 0.0) {
-      profile.projected_j += lift_energy(m, 1.0 / ball.w, m.dt_s * held);
-      s.bx.col(b) += m.dt_s * held;
+    // Held where it lies: the step moved it along the net before the
+    // contacts answered (on a sloping net, gravity's share along the slope),
+    // and a ball held by friction must not creep by that every step, so its
+    // slide over the step relative to its support is undone.
+    if (stop_on_net(m, s, ball, buf.support).squaredNorm() > 0.0 && buf.have_start) {
+      const Vec3 n = buf.support.n_sum.normalized();
+      const Vec3 slid = (s.bx.col(b) - buf.bx0.col(b)) - buf.support.moved_sum / buf.support.total;
+      const Vec3 back = -(slid - slid.dot(n) * n);
+      profile.projected_j += lift_energy(m, 1.0 / ball.w, back);
+      s.bx.col(b) += back;
     }
     buf.clearance[static_cast<std::size_t>(b)] = std::sqrt(clearance2);
     for (std::int32_t p : buf.near) buf.is_near[static_cast<std::size_t>(p)] = 0;

@@ -11,6 +11,8 @@ void CollisionBuffers::remember(const Model& m, const State& s) {
   if (!have_start) return;
   x0 = s.x;
   bx0 = s.bx;
+  v0 = s.v;
+  bv0 = s.bv;
 }
 
 void respond_to_collisions(const Model& m, State& s, CollisionBuffers& buf, Profile& profile) {

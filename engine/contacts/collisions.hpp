@@ -18,9 +18,10 @@ struct CollisionBuffers {
   std::vector<std::int32_t> near;     // particles near the current ball
   std::vector<std::uint8_t> is_near;  // (n_particles)
   double max_string_m = -1.0;         // longest structural spring, for the broad phase
-  // Where the knots and balls were when the step began (remember()), for the
-  // swept tests of fast balls.
-  Eigen::Matrix3Xd x0, bx0;
+  // Where the knots and balls were and how fast they moved when the step
+  // began (remember()), for the swept tests of fast balls and the resting
+  // contacts' test of whether the pair was approaching before the step.
+  Eigen::Matrix3Xd x0, bx0, v0, bv0;
   bool have_start = false;
   NetSupport support;             // the current ball's net contacts this step
   std::vector<double> clearance;  // per ball, its distance from the nearest cell after ball_net (-1: unknown)

@@ -76,10 +76,11 @@ void NetSupport::clear() {
   entries.clear();
   total = 0.0;
   v_sum.setZero();
+  moved_sum.setZero();
   n_sum.setZero();
 }
 
-void NetSupport::add(const std::int32_t* knot, const double* share, int n, double jn, const Vec3& vp,
+void NetSupport::add(const std::int32_t* knot, const double* share, int n, double jn, const Vec3& vp, const Vec3& moved,
                      const Vec3& normal) {
   if (!(jn > 0.0)) return;
   Entry e{{0, 0, 0}, {0.0, 0.0, 0.0}, n, jn};
@@ -90,6 +91,7 @@ void NetSupport::add(const std::int32_t* knot, const double* share, int n, doubl
   entries.push_back(e);
   total += jn;
   v_sum += jn * vp;
+  moved_sum += jn * moved;
   n_sum += jn * normal;
 }
 

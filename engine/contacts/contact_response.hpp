@@ -64,10 +64,12 @@ struct NetSupport {
   };
   std::vector<Entry> entries;
   double total = 0.0;
-  Eigen::Vector3d v_sum = Eigen::Vector3d::Zero(), n_sum = Eigen::Vector3d::Zero();
+  // Sums weighted by jn: the contact points' velocities, their moves over
+  // the step, their normals.
+  Eigen::Vector3d v_sum = Eigen::Vector3d::Zero(), moved_sum = Eigen::Vector3d::Zero(), n_sum = Eigen::Vector3d::Zero();
   void clear();
   void add(const std::int32_t* knot, const double* share, int n, double jn, const Eigen::Vector3d& vp,
-           const Eigen::Vector3d& normal);
+           const Eigen::Vector3d& moved, const Eigen::Vector3d& normal);
 };
 
 // stop_if_it_can against the net, with all the step's contacts of the ball

@@ -139,7 +139,7 @@ void contact_friction(const Model& m, State& s, const ImplicitSystem& b, NetSupp
         apply_ball_impulse(s, ball, ct.normal, j);
       }
       for (int k = 0; k < ct.n; ++k) s.v.col(ct.knot[static_cast<std::size_t>(k)]) -= wk[k] * j;
-      support.add(ct.knot.data(), wk, ct.n, impulse[c], vp, ct.normal);
+      support.add(ct.knot.data(), wk, ct.n, impulse[c], vp, Eigen::Vector3d::Zero(), ct.normal);
     }
     stop_on_net(m, s, ball, support);
   }

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "engine/simulation.hpp"
 #include "engine/stable_step.hpp"
@@ -116,6 +118,47 @@ TEST(Rest, ABallInTheNetStaysPut) {
         moved = std::max(moved, (s.bx.col(0) - settled).norm());
       }
       EXPECT_LT(moved, 1e-3) << integrator_name(integ) << " dt " << dt;
+    }
+}
+
+// A ball lying in the net is still (issue 33: speed 0 to 1 mm/s), under
+// every integrator: on a knot, in a cell, off the centre, and a ball 15
+// times a knot's mass on a string. Contacts answer after the integrator has
+// moved everything; a resting contact must not leave the ball sinking into
+// the knots by a step's fall and pushed back out, nor bounce a heavy ball
+// on the approach one step of its weight makes.
+struct Laid {
+  const char* where;
+  double x_m, z_m, mass_kg;
+};
+
+TEST(Rest, ABallInTheNetIsStill) {
+  const Laid cases[] = {{"on a knot", 0.0, 0.0, 1.0},
+                        {"in a cell", 0.1, 0.1, 1.0},
+                        {"off the centre", 0.5, -0.3, 1.0},
+                        {"heavy, on a string", 0.1, 0.0, 3.0}};
+  for (Integrator integ : test::all_integrators())
+    for (const Laid& c : cases) {
+      const Scene sc =
+          load_scene(std::string(SWISH_SOURCE_DIR) + "/tests/engine/data/flatnet.toml",
+                     {std::string("simulation.integrator=") + integrator_name(integ),
+                      "throws=[{time_s=0.0,position_m=[" + std::to_string(c.x_m) + ",1.11," + std::to_string(c.z_m) +
+                          "],velocity_m_s=[0.0,0.0,0.0],radius_m=0.1,mass_kg=" + std::to_string(c.mass_kg) + "}]"});
+      State s = initial_state(sc.model);
+      Simulation sim(sc.model, s);
+      sim.run_until(s, 8.0);
+      double sum2 = 0.0, fastest = 0.0;
+      int n = 0;
+      while (s.t_s < 10.0 - 0.5 * sc.model.dt_s) {
+        sim.step(s);
+        const double v = s.bv.col(0).norm();
+        sum2 += v * v;
+        fastest = std::max(fastest, v);
+        ++n;
+      }
+      const double rms = std::sqrt(sum2 / n);
+      EXPECT_LT(rms, 1e-3) << integrator_name(integ) << ", " << c.where << ": RMS speed " << rms << " m/s";
+      EXPECT_LT(fastest, 2e-3) << integrator_name(integ) << ", " << c.where << ": up to " << fastest << " m/s";
     }
 }
 
