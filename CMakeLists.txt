@@ -29,8 +29,10 @@ target_compile_options(swish_flags INTERFACE
 
 if(SWISH_SANITIZE)
   # Every finding stops the program (no recovery), so a test that trips one fails.
+  # Line tables at least, for the stack traces (a build type with debug
+  # information keeps its own).
   target_compile_options(swish_flags INTERFACE -fsanitize=${SWISH_SANITIZE} -fno-sanitize-recover=all
-                         -fno-omit-frame-pointer -g)
+                         -fno-omit-frame-pointer $<$<NOT:$<CONFIG:Debug,RelWithDebInfo>>:-g1>)
   target_link_options(swish_flags INTERFACE -fsanitize=${SWISH_SANITIZE})
 endif()
 if(SWISH_FUZZ)

@@ -183,6 +183,10 @@ foreach(class sizes work numbers gl_limits assets signals kills outputs faults l
 endforeach()
 # The signal timings need the cores to themselves.
 set_tests_properties(bad_input.signals PROPERTIES RUN_SERIAL TRUE)
+# The longest of these start first (a fresh clone has no timings of earlier
+# runs): under ASan cli.snapshot takes two minutes and bad_input.kills one,
+# and either left to the end ran alone on one core.
+set_tests_properties(cli.snapshot bad_input.kills bad_input.outputs through_net.sample PROPERTIES COST 500)
 
 # The state-hash table: every shipped scene under every integrator. A
 # refactor leaves it as it is (tests/engine/state_hashes.sh --update after a

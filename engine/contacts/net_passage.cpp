@@ -112,18 +112,32 @@ bool centre_crossing(const Vec3& a0, const Vec3& b0, const Vec3& e0, const Vec3&
 
 const std::vector<Passage>& PassageWatch::look(const State& s) {
   found_.clear();
-  const Eigen::Index nb_old = have_ ? bx0_.cols() : 0;
+  const Eigen::Index nb = have_ ? std::min(bx0_.cols(), s.bx.cols()) : 0;
   const auto& cells = model_.surface;
-  for (Eigen::Index b = 0; b < std::min(nb_old, s.bx.cols()); ++b) {
-    const Vec3 c0 = bx0_.col(b), c1 = s.bx.col(b);
+  if (nb > 0 && !cells.empty()) {
+    // Each knot's box over the step once, each cell's from its knots', and
+    // only a cell whose box meets a centre's path is tested (centre_crossing
+    // needs the centre inside the cell, so within its box): the tests' watch
+    // over every step of the hard cases had cost four times the step.
+    knot_lo_ = x0_.cwiseMin(s.x);
+    knot_hi_ = x0_.cwiseMax(s.x);
     for (std::size_t q = 0; q < cells.size(); ++q) {
       const auto& t = cells[q];
-      double u, side;
-      Vec3 w;
-      if (centre_crossing(x0_.col(t[0]), x0_.col(t[1]), x0_.col(t[2]), s.x.col(t[0]), s.x.col(t[1]), s.x.col(t[2]), c0,
-                          c1, &u, &side, &w))
-        found_.push_back({b, s.t_s, static_cast<std::int32_t>(q)});
+      const Vec3 lo = knot_lo_.col(t[0]).cwiseMin(knot_lo_.col(t[1])).cwiseMin(knot_lo_.col(t[2]));
+      const Vec3 hi = knot_hi_.col(t[0]).cwiseMax(knot_hi_.col(t[1])).cwiseMax(knot_hi_.col(t[2]));
+      for (Eigen::Index b = 0; b < nb; ++b) {
+        const Vec3 c0 = bx0_.col(b), c1 = s.bx.col(b);
+        if ((c0.cwiseMax(c1).array() < lo.array()).any() || (c0.cwiseMin(c1).array() > hi.array()).any()) continue;
+        double u, side;
+        Vec3 w;
+        if (centre_crossing(x0_.col(t[0]), x0_.col(t[1]), x0_.col(t[2]), s.x.col(t[0]), s.x.col(t[1]), s.x.col(t[2]),
+                            c0, c1, &u, &side, &w))
+          found_.push_back({b, s.t_s, static_cast<std::int32_t>(q)});
+      }
     }
+    // Ball by ball, each ball's cells in order, as they are reported.
+    std::sort(found_.begin(), found_.end(),
+              [](const Passage& a, const Passage& b) { return a.ball != b.ball ? a.ball < b.ball : a.cell < b.cell; });
   }
   all_.insert(all_.end(), found_.begin(), found_.end());
   x0_ = s.x;

@@ -41,7 +41,7 @@ class PassageWatch {
 
  private:
   const Model& model_;
-  Eigen::Matrix3Xd x0_, bx0_;
+  Eigen::Matrix3Xd x0_, bx0_, knot_lo_, knot_hi_;
   bool have_ = false;
   std::vector<Passage> found_, all_;
 };

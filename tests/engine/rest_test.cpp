@@ -126,7 +126,9 @@ TEST(Rest, ABallInTheNetStaysPut) {
 // times a knot's mass on a string. Contacts answer after the integrator has
 // moved everything; a resting contact must not leave the ball sinking into
 // the knots by a step's fall and pushed back out, nor bounce a heavy ball
-// on the approach one step of its weight makes.
+// on the approach one step of its weight makes. Laid 1 cm above the net,
+// each has rolled to its rest and stopped ringing by 6.5 s; measured over
+// the next second (the worst: 0.66 mm/s RMS, 1.05 at most).
 struct Laid {
   const char* where;
   double x_m, z_m, mass_kg;
@@ -146,10 +148,10 @@ TEST(Rest, ABallInTheNetIsStill) {
                           "],velocity_m_s=[0.0,0.0,0.0],radius_m=0.1,mass_kg=" + std::to_string(c.mass_kg) + "}]"});
       State s = initial_state(sc.model);
       Simulation sim(sc.model, s);
-      sim.run_until(s, 8.0);
+      sim.run_until(s, 6.5);
       double sum2 = 0.0, fastest = 0.0;
       int n = 0;
-      while (s.t_s < 10.0 - 0.5 * sc.model.dt_s) {
+      while (s.t_s < 7.5 - 0.5 * sc.model.dt_s) {
         sim.step(s);
         const double v = s.bv.col(0).norm();
         sum2 += v * v;
