@@ -64,9 +64,8 @@ double approach_over_step(const PairStart& start, const Vec3& nrm) {
 // velocity stayed at the approach's: 15 mm/s on the basket, the ball still.
 // Returns how far the pair came apart.
 double undo_approach(const Model& m, State& s, const BallBody& ball, const std::int32_t* idx, const double* wk, int n,
-                     const Vec3& nrm, double w_sum, const PairStart& start, Profile& profile) {
-  const double approach = approach_over_step(start, nrm);
-  if (!start.known || !(approach > 0.0)) return 0.0;
+                     const Vec3& nrm, double w_sum, double approach, Profile& profile) {
+  if (!(approach > 0.0)) return 0.0;
   const Vec3 lift = (ball.w / w_sum * approach) * nrm;
   profile.projected_j += lift_energy(m, 1.0 / ball.w, lift);
   s.bx.col(ball.b) += lift;
@@ -126,8 +125,9 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
   // limit) or by local-global's holds, which keep the ball on the net in
   // positions within its solve.
   const bool placed = m.has(Effect::kStrainLimit) || integrator_info(m.integrator).kind == IntegratorKind::kLocalGlobal;
-  if (closing && !bounces && gap < 0.0 && !placed && approach_over_step(start, nrm) < kUndoLimit * m.epsilon_m)
-    depth -= undo_approach(m, s, ball, idx, wk, n, nrm, w_sum, start, profile);
+  const double approach = approach_over_step(start, nrm);
+  if (closing && !bounces && gap < 0.0 && !placed && approach < kUndoLimit * m.epsilon_m)
+    depth -= undo_approach(m, s, ball, idx, wk, n, nrm, w_sum, approach, profile);
   // What has sunk in is undone by moving the ball out by a fraction of the
   // depth per step (a split impulse): moving the knots out would stretch the
   // net for nothing, and a separating velocity made a resting ball jitter and,
