@@ -14,6 +14,9 @@ option(SWISH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(SWISH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 # libFuzzer harnesses (tests/fuzz/); needs clang.
 option(SWISH_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+# The command-line sources in two unity groups (tools/CMakeLists.txt); OFF
+# gives a compile command per file (the lint stage's clang-tidy and IWYU).
+option(SWISH_UNITY_CLI "Build the command-line sources in two unity groups" ON)
 
 # Warnings and flags for every swish target, in one place.
 # -ffp-contract=off keeps floating-point results identical whatever the

@@ -1,9 +1,7 @@
 #include "engine/parallel.hpp"
 
 #include <atomic>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -17,20 +15,36 @@ inline void cpu_relax() {
 #endif
 }
 
-// Workers spin a little after each job (a CG step runs many short loops back
-// to back), then sleep on a condition variable.
+// Waits until `word` no longer holds `old`: spins `spins` pauses first (the
+// other threads are usually microseconds away), then sleeps in the kernel
+// (std::atomic::wait, a futex). A thread that waits for one with no core
+// (the machine busy with other work: CTest's other tests, other swish
+// processes) so gives its own core up at once, instead of spinning or
+// yielding through the other's time slice: with one busy process beside
+// it, spinning made the 48 x 48 thread-count test ten times as slow.
+template <class T>
+void await_change(const std::atomic<T>& word, T old, int spins) {
+  for (int k = 0; k < spins; ++k) {
+    if (word.load(std::memory_order_acquire) != old) return;
+    cpu_relax();
+  }
+  while (word.load(std::memory_order_acquire) == old) word.wait(old, std::memory_order_acquire);
+}
+
+// Spins before sleeping: about 40 us on this machine (a pause is ~30 ns),
+// longer than a hand-off or a barrier takes when every thread has a core.
+constexpr int kSpins = 1 << 11;
+
+// Workers wait for a job (a generation), run their chunk and count down.
 class Pool {
  public:
   explicit Pool(int threads) : parts_(threads) {
     for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
   }
   ~Pool() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-      generation_.fetch_add(1);
-    }
-    wake_.notify_all();
+    stop_ = true;
+    generation_.fetch_add(1);
+    generation_.notify_all();
     for (auto& t : workers_) t.join();
   }
   int threads() const { return parts_; }
@@ -39,18 +53,10 @@ class Pool {
     body_ = &body;
     n_ = n;
     remaining_.store(parts_ - 1);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      generation_.fetch_add(1);
-    }
-    wake_.notify_all();
+    generation_.fetch_add(1);
+    generation_.notify_all();
     chunk(0);
-    for (int spins = 0; remaining_.load() > 0; ++spins) {
-      if (spins < 64)
-        cpu_relax();
-      else
-        std::this_thread::yield();  // a worker may be waiting for a core
-    }
+    for (int left = remaining_.load(); left > 0; left = remaining_.load()) await_change(remaining_, left, kSpins);
   }
 
  private:
@@ -62,21 +68,11 @@ class Pool {
   void work(int k) {
     std::uint64_t seen = 0;
     while (true) {
-      // Spin a few microseconds, then yield the core for a while, then sleep.
-      for (int spins = 0; generation_.load() == seen && spins < 8000; ++spins) {
-        if (spins < 2048)
-          cpu_relax();
-        else
-          std::this_thread::yield();
-      }
-      if (generation_.load() == seen) {
-        std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return generation_.load() != seen; });
-      }
+      await_change(generation_, seen, kSpins);
       seen = generation_.load();
       if (stop_) return;
       chunk(k);
-      remaining_.fetch_sub(1);
+      if (remaining_.fetch_sub(1) == 1) remaining_.notify_one();
     }
   }
   const int parts_;
@@ -86,33 +82,25 @@ class Pool {
   const std::function<void(std::size_t, std::size_t)>* body_ = nullptr;
   std::size_t n_ = 0;
   bool stop_ = false;
-  std::mutex mutex_;
-  std::condition_variable wake_;
 };
 
-// A sense-reversing barrier: spins briefly, then yields (the team may have
-// more threads than the machine has free cores).
+// A sense-reversing barrier: spins briefly, then sleeps (await_change).
 class SpinBarrier {
  public:
-  // Spins long when every thread has a core of its own, briefly otherwise.
-  SpinBarrier(int n, int spins) : n_(n), spins_(spins) {}
+  explicit SpinBarrier(int n) : n_(n) {}
   void wait() {
     const unsigned gen = generation_.load(std::memory_order_acquire);
     if (arrived_.fetch_add(1, std::memory_order_acq_rel) == n_ - 1) {
       arrived_.store(0, std::memory_order_relaxed);
       generation_.fetch_add(1, std::memory_order_release);
+      generation_.notify_all();
       return;
     }
-    for (int spins = 0; generation_.load(std::memory_order_acquire) == gen; ++spins) {
-      if (spins < spins_)
-        cpu_relax();
-      else
-        std::this_thread::yield();
-    }
+    await_change(generation_, gen, kSpins);
   }
 
  private:
-  const int n_, spins_;
+  const int n_;
   std::atomic<int> arrived_{0};
   std::atomic<unsigned> generation_{0};
 };
@@ -177,7 +165,7 @@ void parallel_team(bool parallel, const std::function<void(Team&)>& body) {
     return;
   }
   if (!pool() || pool()->threads() != threads) pool() = std::make_unique<Pool>(threads);
-  SpinBarrier barrier(threads, threads <= default_threads() ? 1 << 16 : 256);
+  SpinBarrier barrier(threads);
   pool()->run(static_cast<std::size_t>(threads), [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       PoolTeam team(static_cast<int>(k), threads, &barrier);

@@ -1,8 +1,11 @@
 include(GoogleTest)
 
+# The small models and helpers the engine's tests share, compiled once.
+add_library(swish_test_models STATIC engine/test_models.cpp)
+target_link_libraries(swish_test_models PUBLIC swish_engine PRIVATE swish_flags)
+
 # Tests mirror the sources: tests/engine/X_test.cpp tests engine/X.cpp.
 add_executable(swish_engine_tests
-  engine/test_models.cpp
   engine/integrators/integrators_test.cpp
   engine/integrators/explicit_rk_test.cpp
   engine/contacts/ball_ball_test.cpp
@@ -14,7 +17,6 @@ add_executable(swish_engine_tests
   engine/monitor_test.cpp
   engine/simulation_test.cpp
   engine/strain_limit_test.cpp
-  engine/parallel_test.cpp
   engine/rest_test.cpp
   engine/derivative_test.cpp
   engine/energy_test.cpp
@@ -31,9 +33,16 @@ add_executable(swish_engine_tests
   scene/scene_keys_test.cpp
   scene/starter_test.cpp
   scene/toml_guard_test.cpp)
-target_link_libraries(swish_engine_tests PRIVATE swish_engine swish_scene GTest::gtest GTest::gtest_main swish_flags)
+target_link_libraries(swish_engine_tests PRIVATE swish_test_models swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_engine_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_engine_tests DISCOVERY_TIMEOUT 60)
+
+# The thread pool and the step's bits whatever the thread count: its own
+# program, the one CI's TSan stage builds and runs.
+add_executable(swish_parallel_tests engine/parallel_test.cpp)
+target_link_libraries(swish_parallel_tests PRIVATE swish_test_models swish_scene GTest::gtest GTest::gtest_main swish_flags)
+target_compile_definitions(swish_parallel_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(swish_parallel_tests DISCOVERY_TIMEOUT 60)
 
 # The stability suite (scenes/hard/ x every integrator); each pair writes its
 # cell of the README's table, which hard_cases.readme_table then checks. Its
@@ -70,9 +79,8 @@ target_link_libraries(swish_render_tests PRIVATE swish_render swish_scene swish_
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp tools/snapshot_test.cpp
-                                 engine/test_models.cpp)
-target_link_libraries(swish_tools_tests PRIVATE swish_accuracy swish_compare swish_snapshot GTest::gtest GTest::gtest_main
+add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp tools/snapshot_test.cpp)
+target_link_libraries(swish_tools_tests PRIVATE swish_test_models swish_accuracy swish_compare swish_snapshot GTest::gtest GTest::gtest_main
                       swish_flags)
 gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60)
 
@@ -176,13 +184,26 @@ add_test(NAME fuzz.snapshot_regressions COMMAND swish_fuzz_snapshot_regressions
 
 # The bad-input suite: one test per class of what a hostile or careless user
 # can type (tests/cli/bad_input_test.sh says what each asserts).
-foreach(class sizes work numbers gl_limits assets signals kills outputs faults loader files set_blame mistakes
-              asset_places starts cli)
+set(SWISH_BAD_INPUT_CLASSES sizes work numbers gl_limits assets signals kills outputs faults loader files set_blame
+                            mistakes asset_places starts cli)
+foreach(class ${SWISH_BAD_INPUT_CLASSES})
   add_test(NAME bad_input.${class} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
            $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR} ${class})
 endforeach()
 # The signal timings need the cores to themselves.
 set_tests_properties(bad_input.signals PROPERTIES RUN_SERIAL TRUE)
+# Under ASan: these run the real binary, whose GL (llvmpipe) keeps threads of
+# its own to the end, and LeakSanitizer's pass at exit once failed to stop
+# them ("LeakSanitizer has encountered a fatal error", exit 1 for a run that
+# exited 3): its known, unresolved flake of failing to suspend a process's
+# threads at exit (google/sanitizers#1353, #723), which ~100 runs of a binary
+# with live llvmpipe threads hit now and then. ASan and UBSan still check
+# every case; leaks are checked by the other tests.
+if(SWISH_SANITIZE MATCHES "address")
+  list(TRANSFORM SWISH_BAD_INPUT_CLASSES PREPEND bad_input. OUTPUT_VARIABLE bad_input_tests)
+  set_tests_properties(${bad_input_tests} cli.snapshot PROPERTIES ENVIRONMENT_MODIFICATION
+                       "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
 # The longest of these start first (a fresh clone has no timings of earlier
 # runs): under ASan cli.snapshot takes two minutes and bad_input.kills one,
 # and either left to the end ran alone on one core.

@@ -35,6 +35,15 @@ add_executable(swish
   swish/man_page.cpp
   swish/cmd_compare.cpp)
 target_compile_definitions(swish PRIVATE SWISH_VERSION="${PROJECT_VERSION}")
+# CLI11 is header-only: each file that includes it compiles the whole
+# library again (6 s at -O2, 12 under ASan), so the command files are built
+# in two unity groups (one per core) instead of one file each. A group's
+# files share one translation unit: their file-local names must differ.
+set_target_properties(swish PROPERTIES UNITY_BUILD ${SWISH_UNITY_CLI} UNITY_BUILD_MODE GROUP)
+set_source_files_properties(swish/main.cpp swish/cmd_check.cpp swish/cmd_keys.cpp swish/cmd_new.cpp swish/man_page.cpp
+                            swish/cmd_compare.cpp PROPERTIES UNITY_GROUP cli_a)
+set_source_files_properties(swish/cmd_simulate.cpp swish/cmd_render.cpp swish/cmd_snapshot.cpp swish/cmd_accuracy.cpp
+                            PROPERTIES UNITY_GROUP cli_b)
 target_link_libraries(swish PRIVATE swish_engine swish_scene swish_render swish_io swish_frame_loop swish_accuracy swish_compare swish_snapshot CLI11::CLI11
                       nlohmann_json::nlohmann_json swish_flags)
 # The binary lands at the top of the build tree: build/swish.

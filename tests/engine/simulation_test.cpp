@@ -1,14 +1,11 @@
-// The whole step on real scenes: determinism, work per effect, the basket
-// catching a ball under every integrator, the thrower.
+// The whole step on real scenes: work per effect, the basket catching a ball
+// under every integrator, the thrower (determinism whatever the thread
+// count: parallel_test.cpp).
 
 #include "engine/simulation.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
-#include "engine/derivative.hpp"
-#include "engine/parallel.hpp"
 #include "engine/thrower.hpp"
 #include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
@@ -17,79 +14,6 @@ namespace swish {
 namespace {
 
 const std::string kScenes = std::string(SWISH_SOURCE_DIR) + "/scenes/";
-
-std::uint64_t run_hash(const Scene& sc, double seconds) { return test::hash_after(sc.model, seconds); }
-
-TEST(Simulation, SameSceneSameHash) {
-  const Scene a = load_scene(kScenes + "basket.toml");
-  const Scene b = load_scene(kScenes + "basket.toml");
-  const std::uint64_t h = run_hash(a, 2.5);
-  EXPECT_EQ(h, run_hash(b, 2.5));
-  EXPECT_EQ(h, run_hash(a, 2.5));
-  // And it is not a constant: another seed gives another state.
-  EXPECT_NE(h, run_hash(load_scene(kScenes + "basket.toml", {"thrower.seed=2"}), 2.5));
-}
-
-// Whatever the thread count: the parallel loops write each value from one
-// place in a fixed order. The nets are big enough to be split across threads.
-TEST(Simulation, SameHashWhateverTheThreadCount) {
-  for (const char* integ : {"symplectic_euler", "rk4", "implicit_euler"}) {
-    const Scene sc =
-        load_scene(kScenes + "cloth.toml",
-                   {std::string("simulation.integrator=") + integ, "net.points=[48,48]", "effects.ball_net=true",
-                    "effects.ball_spin=true", "throws=[{position_m=[0.1, 2.0, 0.0], velocity_m_s=[1.0, -5.0, 0.0]}]"});
-    std::vector<std::uint64_t> hashes;
-    for (int threads : {1, 2, 3}) {
-      set_thread_count(threads);
-      hashes.push_back(run_hash(sc, 0.4));
-    }
-    set_thread_count(2);
-    EXPECT_EQ(hashes[0], hashes[1]) << integ;
-    EXPECT_EQ(hashes[0], hashes[2]) << integ;
-  }
-}
-
-// The knots' forces summed by each thread over its range of knots (nets of
-// kParallelSprings springs and more) are bit for bit those of one pass over
-// all knots, for every effect that acts on knots: a 64 x 64 cloth, moving at
-// random, a third of it below the ground, with wind, dampers alone or
-// springs alone, and the cell wind (summed all at once instead).
-TEST(Simulation, KnotForcesByThreadRangeAreThoseOfOnePass) {
-  const std::vector<std::vector<std::string>> variants = {
-      {"effects.wind=true", "effects.net_ground=true"},
-      {"effects.springs=false"},
-      {"effects.dampers=false", "effects.air_drag=false"},
-      {"effects.cell_wind=true"},
-  };
-  for (const auto& extra : variants) {
-    std::vector<std::string> sets = {"net.points=[64,64]", "world.ground_y_m=0.5"};
-    sets.insert(sets.end(), extra.begin(), extra.end());
-    const Scene sc = load_scene(kScenes + "cloth.toml", sets);
-    ASSERT_GE(sc.model.n_springs(), 8192u);
-    State s = initial_state(sc.model);
-    std::srand(7);
-    s.x += 0.02 * Eigen::Matrix3Xd::Random(3, s.x.cols());
-    s.v = Eigen::Matrix3Xd::Random(3, s.v.cols());
-    std::vector<Eigen::Matrix3Xd> forces;
-    std::vector<std::int64_t> springs_work;
-    for (int threads : {1, 2, 3}) {
-      set_thread_count(threads);
-      ForceBuffers buf;
-      Profile prof;
-      accumulate_forces(sc.model, s, buf, prof);
-      accumulate_forces(sc.model, s, buf, prof);  // again, with the buffers as a step leaves them
-      forces.push_back(buf.f);
-      springs_work.push_back(prof.of(Effect::kSprings) + prof.of(Effect::kDampers) + prof.of(Effect::kWind));
-    }
-    set_thread_count(2);
-    const std::string what = extra[0];
-    EXPECT_GT(forces[0].cwiseAbs().maxCoeff(), 0.0) << what;
-    for (std::size_t k = 1; k < forces.size(); ++k) {
-      EXPECT_EQ((forces[k] - forces[0]).cwiseAbs().maxCoeff(), 0.0) << what << ", " << k + 1 << " threads";
-      EXPECT_EQ(springs_work[k], springs_work[0]) << what;
-    }
-  }
-}
 
 TEST(Simulation, AbsentEffectsDoNoWork) {
   // No balls: no collision work at all, though the effects are on.
