@@ -35,14 +35,14 @@ add_executable(swish_engine_tests
   scene/toml_guard_test.cpp)
 target_link_libraries(swish_engine_tests PRIVATE swish_test_models swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_engine_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(swish_engine_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(swish_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The thread pool and the step's bits whatever the thread count: its own
 # program, the one CI's TSan stage builds and runs.
 add_executable(swish_parallel_tests engine/parallel_test.cpp)
 target_link_libraries(swish_parallel_tests PRIVATE swish_test_models swish_scene GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_parallel_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(swish_parallel_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(swish_parallel_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The stability suite (scenes/hard/ x every integrator); each pair writes its
 # cell of the README's table, which hard_cases.readme_table then checks. Its
@@ -54,10 +54,11 @@ target_link_libraries(swish_hard_cases_tests PRIVATE swish_engine swish_scene GT
 target_compile_definitions(swish_hard_cases_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(HARD_CASES_DIR ${CMAKE_BINARY_DIR}/hard-cases)
 gtest_discover_tests(swish_hard_cases_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT SWISH_HARD_CASES_DIR=${HARD_CASES_DIR} FIXTURES_SETUP hard_cases COST 1000)
+                     PROPERTIES ENVIRONMENT SWISH_HARD_CASES_DIR=${HARD_CASES_DIR} FIXTURES_SETUP hard_cases COST 1000
+                                LABELS hard)
 add_test(NAME hard_cases.readme_table
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/hard_cases_table.sh ${HARD_CASES_DIR} ${PROJECT_SOURCE_DIR}/README.md)
-set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_cases)
+set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_cases LABELS hard)
 
 # The through-the-net sweep (tools/through): a sample of its grid, every
 # integrator and step; `swish_through` runs the whole grid and prints its table.
@@ -77,12 +78,12 @@ add_executable(swish_render_tests
   io/text_io_test.cpp io/png_io_test.cpp io/process_test.cpp)
 target_link_libraries(swish_render_tests PRIVATE swish_render swish_scene swish_io GTest::gtest GTest::gtest_main swish_flags)
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp tools/snapshot_test.cpp)
 target_link_libraries(swish_tools_tests PRIVATE swish_test_models swish_accuracy swish_compare swish_snapshot GTest::gtest GTest::gtest_main
                       swish_flags)
-gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The accuracy study of the reference basket at a reduced size, so that its
 # plots are always produced.
@@ -219,3 +220,17 @@ endif()
 # Videos by extension, alone or beside PNGs, and the default quality's PSNR.
 add_test(NAME cli.video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_test.sh $<TARGET_FILE:swish>
          ${PROJECT_SOURCE_DIR})
+
+# Labels, for choosing what to run: unit (the libraries' GoogleTest programs
+# and the fuzz regressions: ctest -L unit, about a minute, is the inner
+# loop), hard (the stability suite), snapshot (frames against baselines,
+# cmake/SwishSnapshot.cmake) and end_to_end (every other test: the binary,
+# the tools, the install and the package). CI runs them all.
+set_tests_properties(fuzz.scene_regressions fuzz.set_regressions fuzz.snapshot_regressions PROPERTIES LABELS unit)
+get_property(swish_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${swish_tests})
+  get_test_property(${t} LABELS labels)
+  if(NOT labels)
+    set_tests_properties(${t} PROPERTIES LABELS end_to_end)
+  endif()
+endforeach()
