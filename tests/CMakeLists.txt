@@ -61,8 +61,10 @@ add_test(NAME hard_cases.readme_table
 set_tests_properties(hard_cases.readme_table PROPERTIES FIXTURES_REQUIRED hard_cases LABELS hard)
 
 # The through-the-net sweep (tools/through): a sample of its grid, every
-# integrator and step; `swish_through` runs the whole grid and prints its table.
-add_test(NAME through_net.sample COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DIR}/engine/data/flatnet.toml --every 24 --list)
+# integrator and step (but the cases through_net.moving_net runs);
+# `swish_through` runs the whole grid and prints its table.
+add_test(NAME through_net.sample COMMAND swish_through ${CMAKE_CURRENT_SOURCE_DIR}/engine/data/flatnet.toml --every 24
+                                         --except "r 0.05 m resting" --list)
 # A ball must stay on its side of the net at every step's end, not only at
 # the end: small fast balls slanting at knots, strings and diagonals (where
 # the crossing test was blind), and the net blown up past a resting ball.

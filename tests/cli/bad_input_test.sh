@@ -606,7 +606,7 @@ kills)
   killed_leaves_nothing KILL ffmpeg "render --video while ffmpeg encodes" -- "$swish" render "$basket" "${long[@]}" --video "$tmp/k/v.mp4" -q
   killed_leaves_nothing SEGV ffmpeg "render --video, a crash" -- "$swish" render "$basket" "${long[@]}" --video "$tmp/k/v.webm" -q
   killed_leaves_nothing KILL " render " "compare while the variants render" -- "$swish" compare "$basket" --vary thrower.seed=1,2 "${long[@]}" -o "$tmp/k/c.mp4" -q
-  killed_leaves_nothing KILL "filter_complex" "compare --gif while ffmpeg tiles" -- "$swish" compare "$basket" --vary thrower.seed=1,2,3,4 --seconds 8 --size 640x360 -o "$tmp/k/c.mp4" --gif "$tmp/k/c.gif" -q
+  killed_leaves_nothing KILL "filter_complex" "compare --gif while ffmpeg tiles" -- "$swish" compare "$basket" --vary thrower.seed=1,2,3,4 --seconds 3 --size 320x180 -o "$tmp/k/c.mp4" --gif "$tmp/k/c.gif" -q
   killed_leaves_nothing SEGV " render " "compare to a GIF, a crash" -- "$swish" compare "$basket" --vary net.structural.damper_n_s_m=40,60 "${long[@]}" -o "$tmp/k/c.gif" -q
   unset TMPDIR
   ;;

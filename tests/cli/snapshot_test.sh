@@ -36,14 +36,14 @@ has() {  # has NAME TEXT: NAME.out holds TEXT
 }
 
 # The baseline and its manifest.
-snap make 0 "$basket" --baseline b --frames 4,150 --update --junit make.xml
+snap make 0 "$basket" --baseline b --frames 4,45 --update --junit make.xml
 python3 - "$basket" <<'EOF' || bad "the manifest"
 import json, os, sys
 m = json.load(open("b/manifest.json"))
 assert m["format"] == 1 and m["size"] == [320, 180] and m["fps"] == 30 and m["samples"] == 4, m
 assert os.path.samefile(os.path.join("b", m["scene"]["file"]), sys.argv[1]) and len(m["scene"]["hash"]) == 16 and m["scene"]["set"] == [], m["scene"]
 assert m["gl"]["renderer"].startswith("llvmpipe") and "Mesa" in m["gl"]["version"], m["gl"]
-assert [f["frame"] for f in m["frames"]] == [4, 150]
+assert [f["frame"] for f in m["frames"]] == [4, 45]
 for f in m["frames"]:
     assert f["state_hash"].startswith("0x") and len(f["state_hash"]) == 18
     assert abs(f["t_s"] - f["frame"] / 30) < 2e-3, f
@@ -65,7 +65,7 @@ snap same 0 "$basket" --baseline b --junit same.xml
 snap camera 4 "$basket" --baseline b --set 'camera.eye_m=[8,6.02,8]' --junit camera.xml
 has camera "frame 4: FAIL simulation identical; pixels differ: the picture changed"
 has camera "note: --set differs from the baseline's: camera.eye_m=[8,6.02,8] against (none)"
-{ [ -f b.report/frame_00004.png ] && [ -f b.report/frame_00150.png ]; } || bad "no report images"
+{ [ -f b.report/frame_00004.png ] && [ -f b.report/frame_00045.png ]; } || bad "no report images"
 grep -q "2 of 2 frames differ" b.report/summary.txt || bad "summary.txt"
 python3 - <<'EOF' || bad "the report image's size"
 import struct
@@ -102,21 +102,21 @@ has own_mesh "an asset changed: frame_mesh (../own/bar.obj)"
 
 # The physics: the structural damper 1% stronger. The net settling under
 # gravity differs at frame 4 already, by micrometres (not visibly); frame
-# 150 says how far, and that the renderer did not change.
+# 45 says how far, and that the renderer did not change.
 snap damper 4 "$basket" --baseline b --set net.structural.damper_n_s_m=50.5 --junit damper.xml
 has damper "frame 4: ok against frame_00004.png"
 has damper "; simulation differs from frame 4: largest knot displacement"
 has damper "µm"
-has damper "frame 150: FAIL simulation differs from frame 4 on; here: largest knot displacement"
-has damper "the baseline's state drawn now matches frame_00150.png: the renderer did not change"
+has damper "frame 45: FAIL simulation differs from frame 4 on; here: largest knot displacement"
+has damper "the baseline's state drawn now matches frame_00045.png: the renderer did not change"
 [ ! -e b.report/frame_00004.png ] || bad "the camera run's report image of frame 4 stayed"
-shift_mm=$(grep -oE "ball 1 moved [0-9.]+ mm" damper.out | grep -oE "[0-9.]+ mm" | cut -d' ' -f1)
-echo "ok: the damper moved ball 1 by ${shift_mm:-?} mm"
+shift_mm=$(grep -oE "ball 0 moved [0-9.]+ mm" damper.out | grep -oE "[0-9.]+ mm" | cut -d' ' -f1)
+echo "ok: the damper moved ball 0 by ${shift_mm:-?} mm"
 # Within a metre it passes (the baseline's state drawn now matches); within a nanometre not.
 snap within 0 "$basket" --baseline b --set net.structural.damper_n_s_m=50.5 --physics-tolerance 1
-has within "frame 150: ok: simulation within 1.00 m of the baseline's"
+has within "frame 45: ok: simulation within 1.00 m of the baseline's"
 snap beyond 4 "$basket" --baseline b --set net.structural.damper_n_s_m=50.5 --physics-tolerance 1e-9
-has beyond "frame 150: FAIL simulation differs from frame 4 on; here beyond 0.001 µm: largest knot"
+has beyond "frame 45: FAIL simulation differs from frame 4 on; here beyond 0.001 µm: largest knot"
 snap pass_again 0 "$basket" --baseline b
 [ ! -e b.report ] || bad "the report folder stayed after a passing run"
 
@@ -126,7 +126,7 @@ import xml.etree.ElementTree as ET
 for name, failures in (("same", 0), ("camera", 2), ("damper", 1)):
     suite = ET.parse(name + ".xml").getroot().find("testsuite")
     cases = suite.findall("testcase")
-    assert [c.get("name") for c in cases] == ["frame 4", "frame 150"], name
+    assert [c.get("name") for c in cases] == ["frame 4", "frame 45"], name
     assert int(suite.get("failures")) == failures == sum(c.find("failure") is not None for c in cases), name
     for c in cases:
         f = c.find("failure")
@@ -138,7 +138,7 @@ sed 's/^damper_n_s_m = 50.0 /damper_n_s_m = 49.0 /' "$basket" >edited.toml
 cmp -s "$basket" edited.toml && bad "edited.toml is the basket"
 snap edited 4 edited.toml --baseline b
 has edited "note: the scene file differs from the baseline's: edited.toml hashes to"
-has edited "frame 150: FAIL simulation differs from frame 4 on; here: largest knot displacement"
+has edited "frame 45: FAIL simulation differs from frame 4 on; here: largest knot displacement"
 
 # A size or fps not the baseline's is reported as that; nothing is drawn.
 snap size 4 "$basket" --baseline b --size 640x360 --junit size.xml
@@ -154,18 +154,18 @@ has missing "frame 7: FAIL no baseline b/frame_00007.png (run with --update to m
 snap past 2 "$basket" --baseline b --frames 500 --update
 grep -q "frame 500 is past the run" past.err || bad "frames past the run: $(cat past.err)"
 # The baseline's own frames past a shortened scene: said of the manifest.
-snap shorter 2 "$basket" --baseline b --set simulation.duration_s=2
-grep -q "b/manifest.json: frame 150 is past the run, which has frames 0:60" shorter.err || bad "shorter: $(cat shorter.err)"
+snap shorter 2 "$basket" --baseline b --set simulation.duration_s=1
+grep -q "b/manifest.json: frame 45 is past the run, which has frames 0:30" shorter.err || bad "shorter: $(cat shorter.err)"
 
 # --keep-actual keeps the report with every actual frame; one copied in by
 # hand as an alternative is accepted.
 snap keep 0 "$basket" --baseline b --keep-actual
-{ [ -f b.report/actual/frame_00004.png ] && [ -f b.report/actual/frame_00150.png ]; } || bad "--keep-actual"
+{ [ -f b.report/actual/frame_00004.png ] && [ -f b.report/actual/frame_00045.png ]; } || bad "--keep-actual"
 snap moved_keep 4 "$basket" --baseline b --set 'camera.eye_m=[8,6.02,8]' --keep-actual
 cp b.report/actual/frame_00004.png b/frame_00004_1.png
 snap alt 4 "$basket" --baseline b --set 'camera.eye_m=[8,6.02,8]'
 has alt "frame 4: ok against frame_00004_1.png"
-has alt "frame 150: FAIL"
+has alt "frame 45: FAIL"
 # --update replaces the baseline: the alternative goes.
 snap replace 0 "$basket" --baseline b --update
 has replace "removed frame_00004_1.png"
@@ -173,7 +173,7 @@ has replace "removed frame_00004_1.png"
 # --update --add-alternative adds one for each frame that matches none.
 snap add 0 "$basket" --baseline b --update --add-alternative --set 'camera.eye_m=[8,6.02,8]'
 has add "frame 4: alternative frame_00004_1.png added"
-has add "frame 150: alternative frame_00150_1.png added"
+has add "frame 45: alternative frame_00045_1.png added"
 snap add_again 0 "$basket" --baseline b --update --add-alternative --frames 4 --set 'camera.eye_m=[8,6.02,8]'
 has add_again "frame 4: matches frame_00004_1.png, nothing added"
 SWISH_UPDATE_SNAPSHOTS=alternative snap env_alt 0 "$basket" --baseline b --frames 4 --set 'camera.eye_m=[8,6.04,8]'

@@ -2,12 +2,12 @@
 // printed as a table of balls through per integrator and step. Exit status 1
 // when any ball went through.
 //
-//   swish_through [FLATNET.toml] [--every N] [--only TEXT] [--list]
+//   swish_through [FLATNET.toml] [--every N] [--only TEXT] [--except TEXT] [--list]
 //
 // --scene runs one scene (its first ball of radius --radius) by the same
 // measures. --every N runs one throw in N (the moving-net cases always); --only runs
-// the cases whose description contains TEXT; --list also prints every case
-// that let a ball through.
+// the cases whose description contains TEXT, --except the others; --list also
+// prints every case that let a ball through.
 
 #include <algorithm>
 #include <chrono>
@@ -27,7 +27,7 @@ struct Args {
   std::string path = SWISH_SOURCE_DIR "/tests/engine/data/flatnet.toml";
   int every = 1;
   bool list = false, help = false;
-  std::string only, scene;
+  std::string only, except, scene;
   std::vector<std::string> sets;
   double radius = 0.1;
 };
@@ -48,6 +48,8 @@ Args parse(int argc, char** argv) {
       a.list = true;
     else if (s == "--only" && i + 1 < argc)
       a.only = argv[++i];
+    else if (s == "--except" && i + 1 < argc)
+      a.except = argv[++i];
     else if (s == "--help" || s == "-h")
       a.help = true;
     else
@@ -105,7 +107,7 @@ int main(int argc, char** argv) {
   const Args a = parse(argc, argv);
   if (a.help) {
     std::puts(
-        "usage: swish_through [FLATNET.toml] [--every N] [--only TEXT] [--list]\n"
+        "usage: swish_through [FLATNET.toml] [--every N] [--only TEXT] [--except TEXT] [--list]\n"
         "       swish_through --scene SCENE [--set KEY=VALUE]... [--radius R]");
     return 0;
   }
@@ -121,7 +123,9 @@ int main(int argc, char** argv) {
   const auto cases = through::grid(a.every);
   int done = 0;
   for (const through::Case& c : cases) {
-    if (!a.only.empty() && through::describe(c).find(a.only) == std::string::npos) continue;
+    const std::string what = through::describe(c);
+    if (!a.only.empty() && what.find(a.only) == std::string::npos) continue;
+    if (!a.except.empty() && what.find(a.except) != std::string::npos) continue;
     const auto t0 = std::chrono::steady_clock::now();
     const through::Result r = through::run(a.path, c);
     count(a, c, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
