@@ -208,8 +208,8 @@ if(SWISH_SANITIZE MATCHES "address")
                        "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
 # The longest of these start first (a fresh clone has no timings of earlier
-# runs): under ASan cli.snapshot takes two minutes and bad_input.kills one,
-# and either left to the end ran alone on one core.
+# runs): under ASan cli.snapshot takes about a minute and bad_input.kills
+# half of one, and either left to the end ran alone on one core.
 set_tests_properties(cli.snapshot bad_input.kills bad_input.outputs through_net.sample PROPERTIES COST 500)
 
 # The state-hash table: every shipped scene under every integrator. A
