@@ -7,6 +7,8 @@ add_library(swish_engine STATIC
   model.cpp
   state.cpp
   net_builder.cpp
+  net_mesh.cpp
+  net_shapes.cpp
   derivative.cpp
   contacts/collisions.cpp
   contacts/ground_contacts.cpp

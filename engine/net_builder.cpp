@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "engine/net_shapes.hpp"
+
 namespace swish {
 
 namespace {
@@ -73,22 +75,45 @@ void weave(SpringCollector& c, int nu, int nv, Id id) {
     }
 }
 
-void check_spec(const NetSpec& s) {
+void check_grid(const NetSpec& s) {
   for (int a = 0; a < 3; ++a) {
     if (s.shape == NetShape::kFlat && a == 1) continue;
     if (s.points[a] < 2) throw std::invalid_argument("points: need at least 2 grid points per axis");
     if (!(s.size_m[a] > 0.0)) throw std::invalid_argument("size_m: must be positive");
   }
+}
+
+void check_round(const NetSpec& s) {
+  if (!(s.radius_m > 0.0)) throw std::invalid_argument("radius_m: must be positive");
+  if (s.shape == NetShape::kCylinder) {
+    if (s.points[0] < 3) throw std::invalid_argument("points: a cylinder needs at least 3 knots around");
+    if (s.points[1] < 2) throw std::invalid_argument("points: a cylinder needs at least 2 rings");
+    if (!(s.length_m > 0.0)) throw std::invalid_argument("length_m: must be positive");
+    if (!(s.bottom_radius_m >= 0.0)) throw std::invalid_argument("bottom_radius_m: must not be negative");
+    if (s.closed_bottom && s.bottom_radius_m <= 0.0)
+      throw std::invalid_argument("closed_bottom: a cone (bottom_radius_m = 0) is closed already");
+  } else if (s.disc_layout == DiscLayout::kRings) {
+    if (s.points[0] < 1) throw std::invalid_argument("points: a disc needs at least 1 ring");
+    if (s.points[1] < 3) throw std::invalid_argument("points: a disc needs at least 3 spokes");
+  } else if (s.points[0] < 3) {
+    throw std::invalid_argument("points: a disc on a grid needs at least 3 knots across");
+  }
+}
+
+void check_spec(const NetSpec& s) {
+  if (s.shape == NetShape::kBox || s.shape == NetShape::kFlat) check_grid(s);
+  if (s.shape == NetShape::kCylinder || s.shape == NetShape::kDisc) check_round(s);
   if (s.total_mass_kg <= 0.0 && !(s.particle_mass_kg > 0.0))
     throw std::invalid_argument("particle_mass_kg: must be positive");
-  for (const auto& p : s.pins) {
-    const auto& names = pin_names(s.shape);
+  if (s.shape == NetShape::kMesh) return;  // its loops' names: the build checks them
+  const std::vector<std::string>& names = pin_names(s.shape);
+  for (const auto& p : s.pins)
     if (std::find(names.begin(), names.end(), p) == names.end())
       throw std::invalid_argument("pins: unknown pin set \"" + p + "\"");
-  }
+  if (s.shape != NetShape::kBox) return;
   for (const auto& f : s.faces) {
-    const auto& names = face_names();
-    if (std::find(names.begin(), names.end(), f) == names.end())
+    const auto& faces = face_names();
+    if (std::find(faces.begin(), faces.end(), f) == faces.end())
       throw std::invalid_argument("faces: unknown face \"" + f + "\"");
   }
 }
@@ -100,6 +125,45 @@ void finish_masses(const NetSpec& spec, NetGeometry& g) {
   if (n == 0) throw std::invalid_argument("the net has no particles");
   const double m = spec.total_mass_kg > 0.0 ? spec.total_mass_kg / static_cast<double>(n) : spec.particle_mass_kg;
   g.mass_kg = Eigen::VectorXd::Constant(n, m);
+}
+
+// The knots a selector takes, in order.
+std::vector<std::int32_t> select(const PinSelector& s, const Eigen::Matrix3Xd& x) {
+  std::vector<std::int32_t> out;
+  const auto n = static_cast<std::int32_t>(x.cols());
+  switch (s.kind) {
+    case PinSelector::Kind::kKnots:
+      for (std::int32_t k : s.knots)
+        if (k >= 0 && k < n) out.push_back(k);
+      break;
+    case PinSelector::Kind::kBox:
+      for (std::int32_t k = 0; k < n; ++k)
+        if ((x.col(k).array() >= s.lo.array()).all() && (x.col(k).array() <= s.hi.array()).all()) out.push_back(k);
+      break;
+    case PinSelector::Kind::kNearest: {
+      std::vector<std::pair<double, std::int32_t>> d;
+      d.reserve(static_cast<std::size_t>(n));
+      for (std::int32_t k = 0; k < n; ++k) d.emplace_back((x.col(k) - s.point).squaredNorm(), k);
+      const auto take = std::min<std::size_t>(d.size(), static_cast<std::size_t>(std::max(s.count, 0)));
+      std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(take), d.end());
+      for (std::size_t i = 0; i < take; ++i) out.push_back(d[i].second);
+      break;
+    }
+  }
+  return out;
+}
+
+// Pins: the named sets the spec names, and what its selectors take.
+void pin(const NetSpec& spec, NetGeometry& g) {
+  g.pinned.assign(static_cast<std::size_t>(g.x.cols()), 0);
+  for (const auto& [name, knots] : g.sets)
+    if (contains(spec.pins, name.c_str()))
+      for (std::int32_t k : knots) g.pinned[static_cast<std::size_t>(k)] = 1;
+  for (const PinSelector& s : spec.selectors) {
+    const std::vector<std::int32_t> knots = select(s, g.x);
+    g.selected.push_back(knots.size());
+    for (std::int32_t k : knots) g.pinned[static_cast<std::size_t>(k)] = 1;
+  }
 }
 
 // Which faces a box has: x-, x+, y-, y+, z-, z+.
@@ -221,11 +285,8 @@ NetGeometry build_box(const NetSpec& spec) {
   for (std::size_t p = 0; p < pos.size(); ++p) g.x.col(static_cast<Eigen::Index>(p)) = pos[p];
   finish_masses(spec, g);
 
-  // Pins: planes a point lies on decide which sets it belongs to.
-  g.pinned.assign(pos.size(), 0);
-  const bool top_rim = contains(spec.pins, "top_rim");
-  const bool vertical = contains(spec.pins, "vertical_edges");
-  const bool edges = contains(spec.pins, "edges");
+  // Sets: the planes a point lies on decide which it belongs to.
+  g.sets = {{"top_rim", {}}, {"vertical_edges", {}}, {"edges", {}}};
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
       for (int k = 0; k < nz; k = at.next_k(i, j, k)) {
@@ -233,9 +294,11 @@ NetGeometry build_box(const NetSpec& spec) {
         if (p < 0) continue;
         const bool xe = i == 0 || i == nx - 1, ye = j == 0 || j == ny - 1, ze = k == 0 || k == nz - 1;
         const int planes = int(xe) + int(ye) + int(ze);
-        if ((top_rim && j == ny - 1) || (vertical && xe && ze) || (edges && planes >= 2))
-          g.pinned[static_cast<std::size_t>(p)] = 1;
+        if (j == ny - 1) g.sets[0].second.push_back(p);
+        if (xe && ze) g.sets[1].second.push_back(p);
+        if (planes >= 2) g.sets[2].second.push_back(p);
       }
+  pin(spec, g);
 
   // Springs, face by face; a face is a 2-D grid over its two free axes.
   SpringCollector c(g.x, spec);
@@ -268,19 +331,17 @@ NetGeometry build_flat(const NetSpec& spec) {
       g.x.col(id(u, v)) = spec.origin_m + Eigen::Vector3d((double(u) / (nx - 1) - 0.5) * spec.size_m.x(), 0.0,
                                                           (double(v) / (nz - 1) - 0.5) * spec.size_m.z());
   finish_masses(spec, g);
-  g.pinned.assign(static_cast<std::size_t>(nx * nz), 0);
-  const auto& P = spec.pins;
-  const bool border = contains(P, "border"), corners = contains(P, "corners");
+  // Sets: the edges and corners a knot lies on.
+  for (const std::string& name : pin_names(NetShape::kFlat)) g.sets.emplace_back(name, std::vector<std::int32_t>{});
   for (int u = 0; u < nx; ++u)
     for (int v = 0; v < nz; ++v) {
       const bool u0 = u == 0, u1 = u == nx - 1, v0 = v == 0, v1 = v == nz - 1;
-      const bool pin = (border && (u0 || u1 || v0 || v1)) || (corners && (u0 || u1) && (v0 || v1)) ||
-                       (contains(P, "edge_x-") && u0) || (contains(P, "edge_x+") && u1) ||
-                       (contains(P, "edge_z-") && v0) || (contains(P, "edge_z+") && v1) ||
-                       (contains(P, "corner_x-z-") && u0 && v0) || (contains(P, "corner_x-z+") && u0 && v1) ||
-                       (contains(P, "corner_x+z-") && u1 && v0) || (contains(P, "corner_x+z+") && u1 && v1);
-      g.pinned[static_cast<std::size_t>(id(u, v))] = pin ? 1 : 0;
+      const bool in[10] = {
+          (u0 || u1) && (v0 || v1), u0 || u1 || v0 || v1, u0, u1, v0, v1, u0 && v0, u0 && v1, u1 && v0, u1 && v1};
+      for (int k = 0; k < 10; ++k)
+        if (in[k]) g.sets[static_cast<std::size_t>(k)].second.push_back(id(u, v));
     }
+  pin(spec, g);
   SpringCollector c(g.x, spec);
   weave(c, nx, nz, id);
   g.springs = c.take();
@@ -303,6 +364,40 @@ NetGeometry build_flat(const NetSpec& spec) {
   return g;
 }
 
+// A net woven from faces (cylinder, disc, mesh): springs by weave_mesh's
+// rule, pins from the shape's sets and the selectors, and the frame a
+// capsule along each open edge whose two knots are pinned (a hoop's rim).
+NetGeometry build_woven(const NetSpec& spec) {
+  NetGeometry g;
+  NetMesh built;
+  if (spec.shape == NetShape::kCylinder) built = cylinder_mesh(spec, g.sets);
+  if (spec.shape == NetShape::kDisc) built = disc_mesh(spec, g.sets);
+  const NetMesh& mesh = spec.shape == NetShape::kMesh ? spec.mesh : built;
+  std::array<bool, kSpringKinds> enabled{};
+  for (int k = 0; k < kSpringKinds; ++k) enabled[k] = spec.springs[k].enabled;
+  WovenMesh w = weave_mesh(mesh, spec.flaps, enabled);
+  g.x = mesh.x;
+  finish_masses(spec, g);
+  add_loop_sets(g.x, w.loops, spec.shape == NetShape::kMesh, g.sets);
+  pin(spec, g);
+  g.springs = std::move(w.springs);
+  for (int k = 0; k < kSpringKinds; ++k) {
+    g.springs[k].stiffness_n_m = spec.springs[k].stiffness_n_m;
+    g.springs[k].damper_n_s_m = spec.springs[k].damper_n_s_m;
+  }
+  g.cells = std::move(w.cells);
+  g.flaps = w.flaps;
+  g.grid_bends = w.grid_bends;
+  if (spec.frame_radius_m > 0.0)
+    for (const auto& loop : w.loops)
+      for (std::size_t k = 0; k < loop.size(); ++k) {
+        const std::int32_t a = loop[k], b = loop[(k + 1) % loop.size()];
+        if (loop.size() > 1 && g.pinned[static_cast<std::size_t>(a)] && g.pinned[static_cast<std::size_t>(b)])
+          g.capsules.push_back({g.x.col(a), g.x.col(b), spec.frame_radius_m});
+      }
+  return g;
+}
+
 }  // namespace
 
 const std::vector<std::string>& face_names() {
@@ -310,11 +405,42 @@ const std::vector<std::string>& face_names() {
   return names;
 }
 
+const char* net_shape_name(NetShape shape) {
+  switch (shape) {
+    case NetShape::kBox:
+      return "box";
+    case NetShape::kFlat:
+      return "flat";
+    case NetShape::kCylinder:
+      return "cylinder";
+    case NetShape::kDisc:
+      return "disc";
+    case NetShape::kMesh:
+      return "mesh";
+  }
+  return "?";
+}
+
 const std::vector<std::string>& pin_names(NetShape shape) {
   static const std::vector<std::string> box{"top_rim", "vertical_edges", "edges"};
   static const std::vector<std::string> flat{"corners", "border",      "edge_x-",     "edge_x+",     "edge_z-",
                                              "edge_z+", "corner_x-z-", "corner_x-z+", "corner_x+z-", "corner_x+z+"};
-  return shape == NetShape::kBox ? box : flat;
+  static const std::vector<std::string> cylinder{"top", "bottom", "border"};
+  static const std::vector<std::string> disc{"centre", "border"};
+  static const std::vector<std::string> mesh{"border", "top_loop", "bottom_loop"};
+  switch (shape) {
+    case NetShape::kBox:
+      return box;
+    case NetShape::kFlat:
+      return flat;
+    case NetShape::kCylinder:
+      return cylinder;
+    case NetShape::kDisc:
+      return disc;
+    case NetShape::kMesh:
+      break;
+  }
+  return mesh;
 }
 
 NetCounts count_net(const NetSpec& spec) {
@@ -333,6 +459,30 @@ NetCounts count_net(const NetSpec& spec) {
   if (spec.shape == NetShape::kFlat) {
     c.knots = nx * nz;
     face(nx, nz);
+    return c;
+  }
+  if (spec.shape == NetShape::kMesh) {
+    // A mesh's edges, diagonals, flaps and bends: at most 3 of each per
+    // face corner; two cells per quad.
+    c.knots = spec.mesh.x.cols();
+    const auto faces = static_cast<std::int64_t>(spec.mesh.faces.size());
+    c.springs = 12 * faces;
+    c.cells = 2 * faces;
+    return c;
+  }
+  if (spec.shape == NetShape::kCylinder || spec.shape == NetShape::kDisc) {
+    // As a grid wrapped round, knots at most its points (a cylinder's
+    // closing rings as many as its bottom radius holds at its rings'
+    // spacing, or fewer).
+    std::int64_t around = nx, rings = ny;
+    if (spec.shape == NetShape::kCylinder && spec.closed_bottom) {
+      const double spacing = spec.length_m / static_cast<double>(std::max<std::int64_t>(1, ny - 1));
+      rings += static_cast<std::int64_t>(std::min(1e9, spec.bottom_radius_m / std::max(spacing, 1e-9))) + 1;
+    }
+    if (spec.shape == NetShape::kDisc && spec.disc_layout == DiscLayout::kRings) std::swap(around, rings);
+    if (spec.shape == NetShape::kDisc && spec.disc_layout == DiscLayout::kGrid) around = rings = nx;
+    c.knots = around * rings + 1;
+    face(around + 1, rings + 1);
     return c;
   }
   const std::array<bool, 6> f = present_faces(spec);
@@ -355,7 +505,17 @@ NetCounts count_net(const NetSpec& spec) {
 
 NetGeometry build_net(const NetSpec& spec) {
   check_spec(spec);
-  return spec.shape == NetShape::kBox ? build_box(spec) : build_flat(spec);
+  if (spec.shape == NetShape::kBox) return build_box(spec);
+  if (spec.shape == NetShape::kFlat) return build_flat(spec);
+  NetGeometry g = build_woven(spec);
+  for (const std::string& p : spec.pins)
+    if (std::none_of(g.sets.begin(), g.sets.end(), [&](const auto& s) { return s.first == p; }))
+      throw std::invalid_argument(
+          "pins: this mesh has no \"" + p + "\" (its open edges make " +
+          std::to_string(
+              std::count_if(g.sets.begin(), g.sets.end(), [](const auto& s) { return s.first.starts_with("loop_"); })) +
+          " loops, loop_0 up)");
+  return g;
 }
 
 }  // namespace swish

@@ -1,7 +1,10 @@
 #pragma once
-// Nets built from scene parameters: a box of faces (the reference basket, the
-// goal net) or a flat rectangular net (hammock, cloth), with structural, shear
-// and bending springs and the frame capsules along their pinned edges.
+// Nets built from scene parameters, one builder per shape: a box of faces
+// (the reference basket, the goal net), a flat rectangular net (hammock,
+// cloth), a cylinder or cone (a hoop's net), a disc (a round trampoline) or
+// a mesh (any net a user models), with structural, shear and bending
+// springs, named knot sets to pin, pins by selector, and the frame's
+// capsules along the pinned edges.
 
 #include <Eigen/Core>
 #include <array>
@@ -9,6 +12,7 @@
 #include <vector>
 
 #include "engine/model.hpp"
+#include "engine/net_mesh.hpp"
 
 namespace swish {
 
@@ -19,7 +23,24 @@ struct SpringParams {
   double damper_n_s_m = 50.0;
 };
 
-enum class NetShape { kBox, kFlat };
+enum class NetShape { kBox, kFlat, kCylinder, kDisc, kMesh };
+// Scene-file name of a shape ("cylinder").
+const char* net_shape_name(NetShape shape);
+
+// How a disc's knots lie: in rings around its centre and spokes out from
+// it, or a square grid clipped to the circle.
+enum class DiscLayout { kRings, kGrid };
+
+// Knots pinned besides the named sets: by index, inside an axis-aligned box,
+// or the `count` knots nearest to a point (ties: the lower index).
+struct PinSelector {
+  enum class Kind { kKnots, kBox, kNearest };
+  Kind kind = Kind::kKnots;
+  std::vector<std::int32_t> knots;
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();  // the box's corners
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  int count = 1;
+};
 
 struct NetSpec {
   NetShape shape = NetShape::kBox;
@@ -31,10 +52,19 @@ struct NetSpec {
   std::array<int, 3> points{10, 15, 10};  // grid points per axis; flat: x and z used
   // Box faces present: "x-", "x+", "y-", "y+", "z-", "z+".
   std::vector<std::string> faces{"x-", "x+", "z-", "z+", "y-"};
-  // Pinned sets. Box: "top_rim", "vertical_edges", "edges". Flat: "corners",
-  // "border", "edge_x-", "edge_x+", "edge_z-", "edge_z+", "corner_x-z-",
-  // "corner_x-z+", "corner_x+z-", "corner_x+z+".
+  // Cylinder: the top ring's centre; disc: its centre (in the x-z plane).
+  // Cylinder: points[0] knots around, points[1] rings along; disc in rings:
+  // points[0] rings, points[1] spokes; disc on a grid: points[0] across.
+  double radius_m = 0.25;         // cylinder: the top ring's; disc: its radius
+  double bottom_radius_m = 0.25;  // cylinder: the bottom ring's (0: a cone's tip)
+  double length_m = 0.4;          // cylinder: from the top ring down to the bottom one
+  bool closed_bottom = false;     // cylinder: rings inwards from the bottom close it
+  DiscLayout disc_layout = DiscLayout::kRings;
+  NetMesh mesh;                       // mesh: knots and faces, welded and placed (weld_mesh)
+  FlapKind flaps = FlapKind::kShear;  // a triangle pair's spring takes these constants
+  // Pinned sets (pin_names: each shape's own).
   std::vector<std::string> pins{"top_rim", "vertical_edges"};
+  std::vector<PinSelector> selectors;
   double particle_mass_kg = 0.2;  // used when total_mass_kg <= 0
   double total_mass_kg = 0.0;     // if > 0, shared equally by all particles
   std::array<SpringParams, kSpringKinds> springs;
@@ -51,6 +81,11 @@ struct NetGeometry {
   std::array<SpringSet, kSpringKinds> springs;
   std::vector<Capsule> capsules;
   std::vector<std::array<std::int32_t, 3>> cells;  // two triangles per grid cell
+  // The shape's named knot sets (those pins may name) and how many knots
+  // each of spec.selectors took, in order; the rule each spring came by.
+  KnotSets sets;
+  std::vector<std::size_t> selected;
+  std::size_t flaps = 0, grid_bends = 0;
 };
 
 // How big a net a spec makes, computed without building it (64-bit, so that
@@ -64,7 +99,8 @@ NetCounts count_net(const NetSpec& spec);
 // Throws std::invalid_argument naming the offending field on bad specs.
 NetGeometry build_net(const NetSpec& spec);
 
-// The names build_net accepts for spec.pins, by shape.
+// The names build_net accepts for spec.pins, by shape (a mesh's loops are
+// loop_0, loop_1, ... beyond these: how many, its build says).
 const std::vector<std::string>& pin_names(NetShape shape);
 const std::vector<std::string>& face_names();
 

@@ -12,7 +12,7 @@ add_executable(swish_engine_tests
   engine/contacts/ground_contacts_test.cpp
   engine/contacts/ball_net_test.cpp
   engine/contacts/sweep_test.cpp engine/contacts/net_passage_test.cpp
-  engine/net_builder_test.cpp
+  engine/net_builder_test.cpp engine/net_mesh_test.cpp engine/net_shapes_test.cpp
   engine/stable_step_test.cpp
   engine/monitor_test.cpp
   engine/simulation_test.cpp
