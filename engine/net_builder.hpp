@@ -61,6 +61,7 @@ struct NetSpec {
   bool closed_bottom = false;     // cylinder: rings inwards from the bottom close it
   DiscLayout disc_layout = DiscLayout::kRings;
   NetMesh mesh;                       // mesh: knots and faces, welded and placed (weld_mesh)
+  std::string mesh_file;              // where they came from, for messages
   FlapKind flaps = FlapKind::kShear;  // a triangle pair's spring takes these constants
   // Pinned sets (pin_names: each shape's own).
   std::vector<std::string> pins{"top_rim", "vertical_edges"};

@@ -61,6 +61,9 @@ SceneKey for_nets(SceneKey k, NetUse nets) {
   k.nets = nets;
   return k;
 }
+constexpr NetUse kBox = net_use(NetShape::kBox), kFlat = net_use(NetShape::kFlat),
+                 kCylinder = net_use(NetShape::kCylinder), kDisc = net_use(NetShape::kDisc),
+                 kMesh = net_use(NetShape::kMesh);
 
 std::vector<std::string> integrator_names() {
   std::vector<std::string> out;
@@ -159,35 +162,106 @@ void add_world(std::vector<SceneKey>& k) {
                      "effects.cell_wind: pressure per m^2 of cell per m/s of wind across it"));
 }
 
+// "box [\"top_rim\", ...]; flat [...]; ...": each shape's named sets.
+std::string pin_sets_text() {
+  std::string out;
+  for (NetShape s : {NetShape::kBox, NetShape::kFlat, NetShape::kCylinder, NetShape::kDisc, NetShape::kMesh})
+    out += (out.empty() ? "" : "; ") + std::string(net_shape_name(s)) + " " + toml_list(pin_names(s));
+  return out + " and \"loop_0\", \"loop_1\", ... (its open edges' loops)";
+}
+
 void add_net_shape(std::vector<SceneKey>& k) {
   const NetSpec n;
   const Model m;
-  k.push_back(choice("net.shape", "box", {"box", "flat"},
-                     "box: a grid on the faces of a box (basket, goal); flat: a grid in the x-z plane"));
-  k.push_back(vec3("net.origin_m", "m", n.origin_m, Range::any(),
-                   "box: the grid point (nx/2, ny/2, nz/2), integer halves (the reference's \"init position\"; "
-                   "the box's centre for odd counts); flat: the net's centre"));
-  k.push_back(with_note(
-      key("net.size_m", KeyType::kNumbers, "m", std::vector<double>{n.size_m.x(), n.size_m.y(), n.size_m.z()},
-          "the extent: box [x, y, z]; flat [x, z]"),
-      "box [" + number_text(n.size_m.x()) + ", " + number_text(n.size_m.y()) + ", " + number_text(n.size_m.z()) +
-          "]; flat [" + number_text(n.size_m.x()) + ", " + number_text(n.size_m.z()) + "]"));
+  k.push_back(choice("net.shape", "box", {"box", "flat", "cylinder", "disc", "mesh"},
+                     "box: a grid on the faces of a box (basket, goal); flat: a grid in the x-z plane; cylinder: "
+                     "rings about a vertical axis, a tube, frustum or cone (a hoop's net); disc: a round flat net "
+                     "(a round trampoline); mesh: net.mesh's vertices and edges"));
+  k.push_back(for_nets(vec3("net.origin_m", "m", n.origin_m, Range::any(),
+                            "box: the grid point (nx/2, ny/2, nz/2), integer halves (the reference's \"init "
+                            "position\"; the box's centre for odd counts); flat and disc: the net's centre; "
+                            "cylinder: the top ring's centre"),
+                       kBox | kFlat | kCylinder | kDisc));
+  k.push_back(for_nets(
+      with_note(key("net.size_m", KeyType::kNumbers, "m", std::vector<double>{n.size_m.x(), n.size_m.y(), n.size_m.z()},
+                    "the extent: box [x, y, z]; flat [x, z]"),
+                "box [" + number_text(n.size_m.x()) + ", " + number_text(n.size_m.y()) + ", " +
+                    number_text(n.size_m.z()) + "]; flat [" + number_text(n.size_m.x()) + ", " +
+                    number_text(n.size_m.z()) + "]"),
+      kBox | kFlat));
   k.back().range = Range::positive();
   k.back().min_n = 2;
-  k.push_back(with_note(key("net.points", KeyType::kNumbers, "", std::monostate{},
-                            "grid points (knots) along each axis, integers 2 to 4096: box [nx, ny, nz]; flat [nx, nz]"),
-                        "box [" + std::to_string(n.points[0]) + ", " + std::to_string(n.points[1]) + ", " +
-                            std::to_string(n.points[2]) + "]; flat: required"));
+  k.push_back(for_nets(with_note(key("net.points", KeyType::kNumbers, "", std::monostate{},
+                                     "knots, integers 2 to 4096: box [nx, ny, nz] and flat [nx, nz] along each "
+                                     "axis; cylinder [around, rings]; disc in rings [rings, spokes], on a grid [n] "
+                                     "across"),
+                                 "box [" + std::to_string(n.points[0]) + ", " + std::to_string(n.points[1]) + ", " +
+                                     std::to_string(n.points[2]) +
+                                     "]; cylinder [12, 5]; disc [6, 24] in rings, "
+                                     "[15] on a grid; flat: required"),
+                       kBox | kFlat | kCylinder | kDisc));
   k.back().range = Range{2.0, 4096.0};
-  k.back().min_n = 2;
+  k.back().min_n = 1;
   SceneKey faces = key("net.faces", KeyType::kStrings, "", n.faces, "the box's faces that have a net");
   faces.choices = face_names();
-  k.push_back(for_nets(faces, NetUse::kBox));
-  SceneKey pins = with_note(key("net.pins", KeyType::kStrings, "", std::monostate{},
-                                "pinned knots: box " + toml_list(pin_names(NetShape::kBox)) + "; flat " +
-                                    toml_list(pin_names(NetShape::kFlat))),
-                            "box " + toml_list(n.pins) + "; flat [\"corners\"]");
+  k.push_back(for_nets(faces, kBox));
+  k.push_back(for_nets(
+      number("net.radius_m", "m", n.radius_m, Range::positive(), "cylinder: the top ring's radius; disc: its radius"),
+      kCylinder | kDisc));
+  k.push_back(for_nets(with_note(number("net.bottom_radius_m", "m", std::monostate{}, Range::non_negative(),
+                                        "the bottom ring's radius (0: a cone, ending in one knot)"),
+                                 "net.radius_m"),
+                       kCylinder));
+  k.push_back(
+      for_nets(number("net.length_m", "m", n.length_m, Range::positive(), "from the top ring down to the bottom one"),
+               kCylinder));
+  k.push_back(for_nets(flag("net.closed_bottom", n.closed_bottom,
+                            "rings inwards close the bottom (a bag); false: open at both ends (a hoop's net)"),
+                       kCylinder));
+  k.push_back(for_nets(choice("net.layout", "rings", {"rings", "grid"},
+                              "rings: a centre knot, rings around it and spokes out; grid: a square grid "
+                              "clipped to the circle"),
+                       kDisc));
+  k.push_back(for_nets(with_note(key("net.mesh", KeyType::kText, "", std::monostate{},
+                                     "the net's mesh (OBJ, PLY, STL, glTF/GLB, Collada, ...; relative to the "
+                                     "scene file): a knot at each vertex, triangles and quads as faces"),
+                                 "required"),
+                       kMesh));
+  k.push_back(for_nets(number("net.mesh_scale", "", 1.0, Range::positive(),
+                              "the mesh's vertices are multiplied by this first (0.01: a mesh in cm)"),
+                       kMesh));
+  k.push_back(for_nets(vec3("net.mesh_rotation_deg", "deg", Eigen::Vector3d::Zero(), Range::any(),
+                            "then turned about x, then y, then z (degrees; Blender's +z up is [-90, 0, 0])"),
+                       kMesh));
+  k.push_back(
+      for_nets(vec3("net.mesh_translation_m", "m", Eigen::Vector3d::Zero(), Range::any(), "then moved"), kMesh));
+  k.push_back(for_nets(
+      number("net.weld_m", "m", 1e-5, Range::non_negative(), "vertices closer than this (after scaling) are one knot"),
+      kMesh));
+  k.push_back(for_nets(choice("net.triangle_springs", "shear", {"shear", "bending"},
+                              "the spring across each edge two triangles share (between their far corners) "
+                              "takes these constants"),
+                       kMesh));
+  SceneKey pins = with_note(
+      key("net.pins", KeyType::kStrings, "", std::monostate{}, "pinned knots, by named set: " + pin_sets_text()),
+      "box " + toml_list(n.pins) +
+          "; flat [\"corners\"]; cylinder [\"top\"]; disc "
+          "[\"border\"]; mesh [\"top_loop\"]");
   k.push_back(pins);  // its choices depend on the shape: the meaning lists them
+  SceneKey pin_knots = with_note(key("net.pin_knots", KeyType::kNumbers, "", std::monostate{},
+                                     "more pinned knots, by index (`swish check --knots` lists them)"),
+                                 "none");
+  pin_knots.range = Range{0.0, 2147483647.0};
+  pin_knots.min_n = 1;
+  pin_knots.max_n = 1u << 20;
+  k.push_back(pin_knots);
+  k.push_back(with_note(vec3("net.pin_boxes[].min_m", "m", std::monostate{}, Range::any(), "the box's low corner"),
+                        "required"));
+  k.push_back(
+      with_note(vec3("net.pin_boxes[].max_m", "m", std::monostate{}, Range::any(), "its high corner"), "required"));
+  k.push_back(
+      with_note(vec3("net.pin_nearest[].point_m", "m", std::monostate{}, Range::any(), "the point"), "required"));
+  k.push_back(integer("net.pin_nearest[].count", 1, 1, 1 << 20, "how many of the knots nearest to it are pinned"));
   k.push_back(number("net.particle_mass_kg", "kg", n.particle_mass_kg, Range::positive(), "each knot's mass"));
   k.push_back(with_note(number("net.total_mass_kg", "kg", std::monostate{}, Range::positive(),
                                "the net's mass, shared equally by its knots (instead of particle_mass_kg)"),
@@ -225,11 +299,11 @@ void add_springs(std::vector<SceneKey>& k) {
                      "the frame's bars along the pinned knots (0: no frame)"));
   k.push_back(for_nets(number("frame.leg_extension_m", "m", n.frame_leg_extension_m, Range::non_negative(),
                               "the box's vertical frame edges reach this far below the net"),
-                       NetUse::kBox));
+                       net_use(NetShape::kBox)));
   k.push_back(for_nets(flag("frame.legs", n.frame_legs,
                             "a leg from each end of the frame's bars down to the ground (false: the bars "
                             "float, as if hung from above)"),
-                       NetUse::kFlat));
+                       net_use(NetShape::kFlat)));
 }
 
 void add_balls(std::vector<SceneKey>& k) {
@@ -451,6 +525,8 @@ const std::vector<SceneSection>& scene_sections() {
       {"net.shear", "springs across each cell's diagonals"},
       {"net.bending", "springs to the knot after next, resisting folds"},
       {"net.ties[]", "extra springs between two chosen knots ([[net.ties]], any number)"},
+      {"net.pin_boxes[]", "more pinned knots: those inside an axis-aligned box ([[net.pin_boxes]], any number)"},
+      {"net.pin_nearest[]", "more pinned knots: those nearest to a point ([[net.pin_nearest]], any number)"},
       {"frame", "the frame's bars, which balls meet"},
       {"balls", "what every ball is made of, unless its throw says"},
       {"thrower", "seeded throws, one ball every interval (a [thrower] table, even empty, throws count balls)"},
@@ -460,6 +536,16 @@ const std::vector<SceneSection>& scene_sections() {
       {"monitor", "the stability monitor, which stops a run that blows up"},
   };
   return sections;
+}
+
+std::string net_use_text(NetUse u) {
+  std::vector<std::string> names;
+  for (NetShape s : {NetShape::kBox, NetShape::kFlat, NetShape::kCylinder, NetShape::kDisc, NetShape::kMesh})
+    if (u & net_use(s)) names.emplace_back(net_shape_name(s));
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
 }
 
 std::string scene_section_list() {
@@ -530,7 +616,7 @@ std::string describe_keys(const std::string& section) {
       if (!k.unit.empty()) o << " (" << k.unit << ")";
       o << " = " << k.default_text();
       if (const std::string r = k.range_text(); !r.empty() && r != "a finite number") o << "; " << r;
-      if (k.nets != NetUse::kAny) o << "; " << (k.nets == NetUse::kBox ? "box" : "flat") << " nets only";
+      if (k.nets != kAnyNet) o << "; " << net_use_text(k.nets) << " nets only";
       o << "\n  " << std::string(width + 2, ' ') << k.meaning << "\n";
     }
   }
@@ -558,7 +644,7 @@ std::string keys_markdown() {
     for (const SceneKey& k : scene_keys()) {
       if (k.section() != sec.path) continue;
       std::string meaning = k.meaning;
-      if (k.nets != NetUse::kAny) meaning += (k.nets == NetUse::kBox ? " (box nets only)" : " (flat nets only)");
+      if (k.nets != kAnyNet) meaning += " (" + net_use_text(k.nets) + " nets only)";
       std::string range = k.range_text();
       if (range == "a finite number") range = "";
       o << "| `" << k.name() << "` | " << k.type_text() << " | " << k.unit << " | " << k.default_text() << " | "

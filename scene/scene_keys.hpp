@@ -11,14 +11,20 @@
 #include <vector>
 
 #include "engine/model.hpp"
+#include "engine/net_builder.hpp"
 #include "scene/table_reader.hpp"
 
 namespace swish {
 
 enum class KeyType : int { kNumber, kInteger, kBoolean, kChoice, kText, kVec3, kNumbers, kStrings };
 
-// Which nets a key does something for.
-enum class NetUse { kAny, kBox, kFlat };
+// Which nets a key does something for: any (0), or a bit per shape.
+using NetUse = unsigned;
+inline constexpr NetUse kAnyNet = 0;
+constexpr NetUse net_use(NetShape s) { return 1u << static_cast<unsigned>(s); }
+inline bool used_by(NetUse u, NetShape s) { return u == kAnyNet || (u & net_use(s)) != 0; }
+// "box", "cylinder and disc": the shapes, for messages.
+std::string net_use_text(NetUse u);
 
 // A default: none (monostate: the key is required, or its default depends on
 // the scene and `SceneKey::default_note` says how), or the value.
@@ -36,7 +42,7 @@ struct SceneKey {
   std::size_t min_n = 3, max_n = 3;  // kNumbers: how many
   std::vector<std::string> choices;  // kChoice, kStrings
   std::string meaning;               // one line
-  NetUse nets = NetUse::kAny;
+  NetUse nets = kAnyNet;
   std::string excludes;  // a key of the same section it cannot be given with ("particle_mass_kg")
   // The section's path ("net.structural", "throws[]") and last name.
   std::string section() const;

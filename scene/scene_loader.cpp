@@ -14,6 +14,7 @@
 #include "io/text_io.hpp"
 #include "scene/camera_fit.hpp"
 #include "scene/data_dir.hpp"
+#include "scene/net_reader.hpp"
 #include "scene/overrides.hpp"
 #include "scene/scene_keys.hpp"
 #include "scene/table_reader.hpp"
@@ -114,159 +115,6 @@ void read_cell_wind(TableReader& root, Model& m) {
   const double c = t->number("drag_n_s_m3");
   if (wind) wind->drag_n_s_m3 = c;
   t->finish();
-}
-
-void read_springs(TableReader& net, const char* kind, SpringParams& p) {
-  auto t = net.table(kind);
-  if (!t) return;
-  p.enabled = t->boolean("enabled");
-  p.stiffness_n_m = t->number("stiffness_n_m");
-  p.damper_n_s_m = t->number("damper_n_s_m");
-  t->finish();
-}
-
-// The net's shape: box or flat, where, how large, how many knots, which
-// faces and pins.
-void read_net_shape(TableReader& t, NetSpec& n) {
-  const std::string shape = t.choice("shape");
-  n.shape = shape == "box" ? NetShape::kBox : NetShape::kFlat;
-  const std::size_t dims = n.shape == NetShape::kBox ? 3 : 2;
-  const char* dims_note = n.shape == NetShape::kBox ? "(x, y, z)" : "(x, z)";
-  n.origin_m = t.vec3("origin_m");
-  if (n.shape == NetShape::kFlat) {
-    n.faces.clear();
-    n.pins = {"corners"};
-  }
-  const std::vector<double> size = dims == 3 ? t.numbers("size_m", {n.size_m.x(), n.size_m.y(), n.size_m.z()}, 3)
-                                             : t.numbers("size_m", {n.size_m.x(), n.size_m.z()}, 2);
-  if (dims == 3)
-    n.size_m = {size[0], size[1], size[2]};
-  else
-    n.size_m = {size[0], 0.0, size[1]};
-  if (t.has("points")) {
-    const std::vector<double> pts = t.numbers("points", {}, dims);
-    for (double p : pts)
-      if (p != static_cast<int>(p)) t.fail("points", std::string("grid points ") + dims_note + " must be integers");
-    if (dims == 3)
-      n.points = {int(pts[0]), int(pts[1]), int(pts[2])};
-    else
-      n.points = {int(pts[0]), 1, int(pts[1])};
-  } else if (dims == 2) {
-    t.fail("points", "a flat net needs points = [nx, nz]");
-  }
-  if (n.shape == NetShape::kBox) {
-    n.faces = t.strings("faces");
-    if (n.faces.empty()) t.error("faces", "a box net needs at least one face");
-  } else if (t.has("faces")) {
-    t.strings("faces", {}, face_names());  // checked, and then ignored with a warning
-  }
-  n.pins = t.strings("pins", n.pins, pin_names(n.shape));
-}
-
-// Extra springs between two knots: [[net.ties]] knots = [a, b], rest_m
-// (default: their distance at the start), kind (whose coefficients).
-struct Tie {
-  TableReader where;
-  std::int32_t a, b;
-  double rest_m;
-  int kind;
-};
-
-std::vector<Tie> read_ties(TableReader& t) {
-  std::vector<Tie> ties;
-  // Each tie on its own: a mistake in one leaves it out and the next is read.
-  for (TableReader& tie : t.tables("ties"))
-    tie.context().collect([&] {
-      const std::vector<double> knots = tie.numbers("knots", {}, 2);
-      for (double k : knots)
-        if (k != static_cast<std::int32_t>(k)) tie.fail("knots", "knot indices must be integers");
-      const double rest = tie.number("rest_m", -1.0);
-      const std::string kind = tie.choice("kind");
-      const int kind_index = kind == "structural" ? 0 : kind == "shear" ? 1 : 2;
-      tie.finish();
-      if (knots[0] == knots[1]) tie.fail("knots", "a tie joins two different knots");
-      ties.push_back({tie, static_cast<std::int32_t>(knots[0]), static_cast<std::int32_t>(knots[1]),
-                      tie.has("rest_m") ? rest : -1.0, kind_index});
-    });
-  return ties;
-}
-
-// The net built, once its size is known to fit the memory budget, with its
-// ties added.
-NetGeometry build_checked(TableReader& t, const NetSpec& n, std::vector<Tie>& ties) {
-  // The net's size, from its counts, before a byte of it is allocated.
-  const NetCounts counts = count_net(n);
-  const double need = net_memory_bytes(counts);
-  if (need > static_cast<double>(memory_budget_bytes()))
-    t.fail("points", "a net of " + std::to_string(counts.knots) + " knots and up to " + std::to_string(counts.springs) +
-                         " springs needs about " + bytes_text(need) + " of memory, beyond the memory budget of " +
-                         bytes_text(static_cast<double>(memory_budget_bytes())) +
-                         " (set with --memory-budget or SWISH_MEMORY_BUDGET)");
-  NetGeometry g;
-  try {
-    g = build_net(n);
-  } catch (const std::invalid_argument& e) {
-    throw SceneError(t.where_table() + "net: " + e.what());
-  }
-  for (Tie& tie : ties) {
-    const auto n_knots = static_cast<std::int32_t>(g.x.cols());
-    if (tie.a >= n_knots || tie.b >= n_knots) {
-      tie.where.error("knots", "the net has knots 0 to " + std::to_string(n_knots - 1));
-      continue;
-    }
-    SpringSet& set = g.springs[static_cast<std::size_t>(tie.kind)];
-    if (!n.springs[static_cast<std::size_t>(tie.kind)].enabled) {
-      tie.where.error("kind", "that kind of spring is not enabled in this net");
-      continue;
-    }
-    set.i.push_back(tie.a);
-    set.j.push_back(tie.b);
-    set.rest_m.push_back(tie.rest_m >= 0.0 ? tie.rest_m : (g.x.col(tie.a) - g.x.col(tie.b)).norm());
-  }
-  return g;
-}
-
-void read_net(TableReader& root, Scene& scene) {
-  NetSpec& n = scene.net;
-  const std::size_t mistakes_before = root.context().error_count();
-  auto t = root.table("net");
-  if (!t) root.fail("net", "a scene needs a [net] table");
-  read_net_shape(*t, n);
-  scene.located["net.origin_m"] = t->has("origin_m") ? t->location("origin_m") : t->where_table();
-  n.particle_mass_kg = t->number("particle_mass_kg");
-  n.total_mass_kg = t->number("total_mass_kg", 0.0);
-  if (t->has("particle_mass_kg") && t->has("total_mass_kg"))
-    t->error("total_mass_kg", "give particle_mass_kg or total_mass_kg, not both");
-  const bool cells = t->boolean("cells_collide");
-  scene.model.max_stretch = t->number("max_stretch");
-  scene.model.net_rolling_resistance = t->number("rolling_resistance");
-  read_springs(*t, "structural", n.springs[0]);
-  read_springs(*t, "shear", n.springs[1]);
-  read_springs(*t, "bending", n.springs[2]);
-  std::vector<Tie> ties = read_ties(*t);
-  t->finish();
-
-  if (auto f = root.table("frame")) {
-    n.frame_radius_m = f->number("radius_m");
-    n.frame_leg_extension_m = f->number("leg_extension_m");
-    n.frame_legs = f->boolean("legs");
-    f->finish();
-  }
-  n.legs_to_y_m = scene.model.ground_y_m;
-  // A net read with mistakes is not built: what its build would say
-  // follows from them.
-  if (root.context().error_count() != mistakes_before) return;
-
-  NetGeometry g = build_checked(*t, n, ties);
-  Model& m = scene.model;
-  m.rest_position_m = std::move(g.x);
-  m.mass_kg = std::move(g.mass_kg);
-  m.pinned = std::move(g.pinned);
-  m.springs = std::move(g.springs);
-  m.capsules = std::move(g.capsules);
-  m.surface = std::move(g.cells);
-  if (cells) m.cells = m.surface;
-  m.finalize();
 }
 
 struct BallDefaults {
@@ -484,9 +332,9 @@ void read_monitor(TableReader& root, Model& m) {
 
 // Warnings for keys the scene sets that do nothing for its net's shape.
 void warn_shape_keys(const toml::table& doc, const ReadContext& ctx, Scene& scene) {
-  const bool box = scene.net.shape == NetShape::kBox;
+  const NetShape shape = scene.net.shape;
   for (const SceneKey& k : scene_keys()) {
-    if (k.nets == NetUse::kAny || (k.nets == NetUse::kBox) == box) continue;
+    if (used_by(k.nets, shape)) continue;
     const toml::node* n = doc.at_path(k.path).node();
     if (!n) continue;
     std::string loc = ctx.file + ": ";
@@ -495,8 +343,8 @@ void warn_shape_keys(const toml::table& doc, const ReadContext& ctx, Scene& scen
     else if (n->source().begin.line > 0)
       loc = ctx.file + ":" + std::to_string(n->source().begin.line) + ":" + std::to_string(n->source().begin.column) +
             ": ";
-    scene.warnings.push_back(loc + k.path + " does nothing on a " + (box ? "box" : "flat") + " net (" +
-                             (box ? "flat" : "box") + " nets only); ignored");
+    scene.warnings.push_back(loc + k.path + " does nothing on a " + net_shape_name(shape) + " net (" +
+                             net_use_text(k.nets) + " nets only); ignored");
   }
 }
 
@@ -521,7 +369,7 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   set_effects(effects, scene, 0, false);
   bool allow_start_overlaps = false;
   ctx.collect([&] { read_world(root, scene.model, allow_start_overlaps); });
-  ctx.collect([&] { read_net(root, scene); });
+  ctx.collect([&] { read_net(root, scene, folder); });
   BallDefaults d;
   ctx.collect([&] { d = read_balls(root, scene.model); });
   std::vector<PlacedThrow> throws;

@@ -70,6 +70,11 @@ struct Scene {
   // Why each effect is on or off: "the scene", "--set", "default",
   // "default: no balls", ...
   std::array<std::string, kEffectCount> effect_why;
+  // How many knots each pin took: the named sets ("\"top\"") and the
+  // selectors ("pin_boxes[0]"), in the scene's order; for a mesh net, the
+  // rule its springs came by (quads, triangles), for check to say.
+  std::vector<std::pair<std::string, std::size_t>> pin_counts;
+  std::string weave_rule;
 };
 
 // Loads a scene, applying `overrides` ("key.path=value", as --set gives them)

@@ -83,7 +83,7 @@ std::string about(const SceneKey& k, bool set) {
   std::string s = k.unit.empty() ? "" : k.unit + "; ";
   if (set || !k.default_note.empty()) s += "default " + k.default_text() + "; ";
   s += k.meaning;
-  if (k.nets != NetUse::kAny) s += k.nets == NetUse::kBox ? " (box nets)" : " (flat nets)";
+  if (k.nets != kAnyNet) s += " (" + net_use_text(k.nets) + " nets)";
   return s;
 }
 

@@ -198,6 +198,37 @@ static T fallback_of(const SceneKey& k) {
   return T{};
 }
 
+void TableReader::check(const std::string& key) {
+  const SceneKey* k = find_scene_key(full(key));
+  if (!k || !has(key)) return;
+  switch (k->type) {
+    case KeyType::kNumber:
+      number(key, 0.0);
+      break;
+    case KeyType::kInteger:
+      integer(key);
+      break;
+    case KeyType::kBoolean:
+      boolean(key);
+      break;
+    case KeyType::kChoice:
+      choice(key);
+      break;
+    case KeyType::kText:
+      text(key, "");
+      break;
+    case KeyType::kVec3:
+      vec3(key, Eigen::Vector3d::Zero());
+      break;
+    case KeyType::kNumbers:
+      numbers(key, {}, 0);
+      break;
+    case KeyType::kStrings:
+      strings(key, {}, k->choices);
+      break;
+  }
+}
+
 double TableReader::number(const std::string& key) {
   const SceneKey& k = spec(key, KeyType::kNumber);
   const toml::node* n = get(key);
@@ -269,15 +300,18 @@ std::vector<double> TableReader::numbers(const std::string& key, const std::vect
   const SceneKey& k = spec(key, KeyType::kNumbers);
   // A required array that is wrong reads as zeros (the mistake noted).
   std::vector<double> fallback = def;
-  fallback.resize(n, 0.0);
-  return recover([&] { return read_numbers(key, def, n, n, k.range); }, fallback);
+  if (n > 0) fallback.resize(n, 0.0);
+  // n = 0: as many as the key's table entry allows.
+  const std::size_t lo = n > 0 ? n : k.min_n, hi = n > 0 ? n : k.max_n;
+  return recover([&] { return read_numbers(key, def, lo, hi, k.range); }, fallback);
 }
 
 std::vector<double> TableReader::read_numbers(const std::string& key, const std::vector<double>& def, std::size_t min_n,
                                               std::size_t max_n, Range range) {
   const toml::node* n = get(key);
-  const std::string count =
-      min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " or " + std::to_string(max_n);
+  const std::string count = min_n == max_n       ? std::to_string(min_n)
+                            : max_n == min_n + 1 ? std::to_string(min_n) + " or " + std::to_string(max_n)
+                                                 : std::to_string(min_n) + " to " + std::to_string(max_n);
   // A default of the wrong length means the key has none: it is required.
   if (!n && def.size() < min_n) fail(key, "is needed: an array of " + count + " numbers");
   if (!n) return def;
@@ -329,7 +363,7 @@ std::vector<std::string> TableReader::read_strings(const std::string& key, const
     const toml::node* e = a->get(i);
     if (!e->is_string()) throw SceneError(where(e, key) + full(key) + ": expected strings, found " + type_name(*e));
     const std::string v = e->value<std::string>().value_or("");
-    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end())
       throw SceneError(where(e, key) + full(key) + ": \"" + v + "\" is not one of " + one_of(allowed));
     out.push_back(v);
   }

@@ -84,11 +84,15 @@ class TableReader {
   double number(const std::string& key, double def);
   std::string text(const std::string& key, const std::string& def);
   Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& def);
-  // An array of n numbers (the shape decides n; empty `def`: required);
-  // strings from `allowed` (the shape's own choices).
+  // An array of n numbers (the shape decides n; 0: as many as the key
+  // allows; empty `def`: required); strings from `allowed` (the shape's own
+  // choices; empty: any).
   std::vector<double> numbers(const std::string& key, const std::vector<double>& def, std::size_t n);
   std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& def,
                                    const std::vector<std::string>& allowed);
+  // Reads the key if present, as its table entry's type, and drops the
+  // value: a key that does nothing here is still checked (and warned of).
+  void check(const std::string& key);
   // A sub-table; nullopt when absent. Marks the key read.
   std::optional<TableReader> table(const std::string& key);
   // An array of tables ([[key]]).

@@ -47,6 +47,33 @@ void print_camera(std::ostream& out, const ViewSpec& v) {
       << "\n";
 }
 
+// "box, 10 x 15 x 10 knots, origin_m (...) (...)": the net's shape in a line.
+std::string net_text(const NetSpec& n, auto vec) {
+  const std::string at = ", origin_m " + vec(n.origin_m);
+  switch (n.shape) {
+    case NetShape::kBox:
+      return "box, " + std::to_string(n.points[0]) + " x " + std::to_string(n.points[1]) + " x " +
+             std::to_string(n.points[2]) + " knots" + at + " (grid point nx/2, ny/2, nz/2)";
+    case NetShape::kFlat:
+      return "flat, " + std::to_string(n.points[0]) + " x " + std::to_string(n.points[2]) + " knots" + at +
+             " (its centre)";
+    case NetShape::kCylinder:
+      return "cylinder, " + std::to_string(n.points[0]) + " knots around in " + std::to_string(n.points[1]) +
+             " rings, radius " + num(n.radius_m) + " m at the top, " + num(n.bottom_radius_m) + " m at the bottom " +
+             num(n.length_m) + " m below" + (n.closed_bottom ? ", closed" : "") + at + " (the top ring's centre)";
+    case NetShape::kDisc:
+      return "disc, radius " + num(n.radius_m) + " m, " +
+             (n.disc_layout == DiscLayout::kRings
+                  ? std::to_string(n.points[0]) + " rings of " + std::to_string(n.points[1]) + " knots"
+                  : "a grid of " + std::to_string(n.points[0]) + " knots across") +
+             at + " (its centre)";
+    case NetShape::kMesh:
+      return "mesh " + n.mesh_file + ", " + std::to_string(n.mesh.x.cols()) + " knots, " +
+             std::to_string(n.mesh.faces.size()) + " faces, centred at " + vec(n.origin_m);
+  }
+  return "";
+}
+
 }  // namespace
 
 void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate& est) {
@@ -57,16 +84,19 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   double total_mass = 0.0;
   for (Eigen::Index p = 0; p < m.mass_kg.size(); ++p) total_mass += m.mass_kg[p];
   const NetSpec& n = scene.net;
-  const bool box = n.shape == NetShape::kBox;
   auto vec = [](const Eigen::Vector3d& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; };
-  row("net") << (box ? "box" : "flat") << ", " << n.points[0] << " x "
-             << (box ? std::to_string(n.points[1]) + " x " : "") << n.points[2] << " knots, origin_m "
-             << vec(n.origin_m) << (box ? " (grid point nx/2, ny/2, nz/2)" : " (its centre)") << ", "
-             << m.capsules.size() << " frame capsules\n";
+  row("net") << net_text(n, vec) << ", " << m.capsules.size() << " frame capsules\n";
+  if (!scene.weave_rule.empty()) row("") << "springs from " << scene.weave_rule << "\n";
   if (m.rest_position_m.cols() > 0) {
     const Eigen::Vector3d lo = m.rest_position_m.rowwise().minCoeff(), hi = m.rest_position_m.rowwise().maxCoeff();
     row("") << "bounds x " << num(lo.x()) << " to " << num(hi.x()) << ", y " << num(lo.y()) << " to " << num(hi.y())
             << ", z " << num(lo.z()) << " to " << num(hi.z()) << " m (at rest)\n";
+  }
+  if (!scene.pin_counts.empty()) {
+    row("pins");
+    for (std::size_t p = 0; p < scene.pin_counts.size(); ++p)
+      out << (p ? ", " : "") << scene.pin_counts[p].first << " " << scene.pin_counts[p].second;
+    out << " (knots each took)\n";
   }
   print_camera(out, scene.view);
   row("particles") << np << " (" << pinned << " pinned, " << np - pinned << " free), " << num(total_mass)
