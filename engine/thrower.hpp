@@ -12,6 +12,7 @@ namespace swish {
 enum class ThrowRule {
   kAimed,      // starts drawn as the reference draws them, velocity solved to land at the target
   kReference,  // the reference's rule, literal: velocity (aim - 2 start) * 2
+  kShots,      // starts drawn uniformly in a box (from_lo..from_hi), velocity solved as kAimed's
 };
 
 struct ThrowerSpec {
@@ -30,6 +31,8 @@ struct ThrowerSpec {
   Eigen::Vector3d target_m{2.0, 2.5, 2.0};
   double apex_above_target_m = 1.0;
   double flight_s = 0.0;
+  // Shots: the box the starts are drawn in.
+  Eigen::Vector3d from_lo{-3.0, 1.5, -0.5}, from_hi{-3.0, 2.5, 0.5};
   // What the ball flies through: gravity, and the linear drag c (w - v) of
   // still air (air_drag_n_s_m, wind zero) and of the wind, summed.
   Eigen::Vector3d gravity_m_s2{0.0, -9.8, 0.0};
@@ -46,5 +49,17 @@ std::vector<Throw> seeded_throws(const ThrowerSpec& spec);
 
 // The aimed rule's velocity from `start` through spec.target_m.
 Eigen::Vector3d aimed_velocity(const ThrowerSpec& spec, const Eigen::Vector3d& start);
+
+// Where a ball launched from `start` at `velocity` is after `seconds` under
+// gravity, linear drag and wind as `spec` has them, and the Magnus lift
+// S (spin x v) of a spin kept constant (coefficient_kg = S; 0: none):
+// RK4 in 1,000 steps, for saying how far a solved shot misses when Magnus
+// lift, which the closed form leaves out, bends it.
+Eigen::Vector3d flight_position(const ThrowerSpec& spec, const Eigen::Vector3d& start, const Eigen::Vector3d& velocity,
+                                const Eigen::Vector3d& spin, double coefficient_kg, double seconds);
+
+// The time aimed_velocity takes to the target (the flight time, or the
+// drag-free rise to the apex and fall from it).
+double aimed_flight_s(const ThrowerSpec& spec, const Eigen::Vector3d& start);
 
 }  // namespace swish

@@ -323,9 +323,16 @@ void add_balls(std::vector<SceneKey>& k) {
   k.push_back(with_note(vec3("thrower.aim_m", "m", std::monostate{}, Range::any(),
                              "the reference rule's aim; throws start at aim + (5..9, 5..9, 0..4) m"),
                         "net.origin_m"));
-  k.push_back(choice("thrower.rule", "aimed", {"aimed", "reference"},
+  k.push_back(choice("thrower.rule", "aimed", {"aimed", "reference", "shots"},
                      "aimed: velocity solved to drop through the net's opening; reference: the literal "
-                     "(aim - 2 start) * 2, which mostly overshoots"));
+                     "(aim - 2 start) * 2, which mostly overshoots; shots: from a point drawn in the box "
+                     "from_min_m..from_max_m, velocity solved to pass through target_m"));
+  k.push_back(
+      vec3("thrower.from_min_m", "m", t.from_lo, Range::any(), "shots: the low corner of the box they start in"));
+  k.push_back(vec3("thrower.from_max_m", "m", t.from_hi, Range::any(), "shots: its high corner"));
+  k.push_back(with_note(vec3("thrower.target_m", "m", std::monostate{}, Range::any(),
+                             "aimed and shots: the point the ball's centre passes through, coming down"),
+                        "the centre of the net's top, at its height"));
   k.push_back(number("thrower.apex_above_rim_m", "m", t.apex_above_target_m, Range::non_negative(),
                      "aimed: the ball's path peaks this far above the opening"));
   k.push_back(with_note(number("thrower.flight_s", "s", std::monostate{}, Range::positive(),
@@ -333,8 +340,21 @@ void add_balls(std::vector<SceneKey>& k) {
                         "none: apex_above_rim_m"));
   k.back().excludes = "apex_above_rim_m";
   k.push_back(number("throws[].time_s", "s", 0.0, Range::non_negative(), "when the ball enters"));
-  k.push_back(
-      with_note(vec3("throws[].position_m", "m", std::monostate{}, Range::any(), "where it enters"), "required"));
+  k.push_back(with_note(vec3("throws[].position_m", "m", std::monostate{}, Range::any(), "where it enters"),
+                        "required, or from_m for a shot"));
+  k.push_back(with_note(vec3("throws[].from_m", "m", std::monostate{}, Range::any(),
+                             "a shot: where it starts (with target_m, and apex_m or flight_s; its velocity is solved)"),
+                        "none: not a shot"));
+  k.push_back(with_note(
+      vec3("throws[].target_m", "m", std::monostate{}, Range::any(), "a shot: the point its centre passes through"),
+      "required for a shot"));
+  k.push_back(with_note(number("throws[].apex_m", "m", std::monostate{}, Range::any(),
+                               "a shot: the height its path peaks at (drag aside)"),
+                        "none: flight_s"));
+  k.push_back(with_note(number("throws[].flight_s", "s", std::monostate{}, Range::positive(),
+                               "a shot: the time it takes to the target (instead of apex_m)"),
+                        "none: apex_m"));
+  k.back().excludes = "apex_m";
   k.push_back(vec3("throws[].velocity_m_s", "m/s", Eigen::Vector3d::Zero().eval(), Range::any(), "its velocity"));
   k.push_back(
       vec3("throws[].spin_rad_s", "rad/s", Eigen::Vector3d::Zero().eval(), Range::any(), "its angular velocity"));

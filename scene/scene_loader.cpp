@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -153,7 +154,70 @@ struct PlacedThrow {
   Throw th;
   std::string at, key;     // "scene.toml:30:14: " and "throws.2.position_m"
   bool read_clean = true;  // read without a mistake (a position read as its default is not checked)
+  // A shot: what its velocity was solved for, to say how near it passes.
+  bool shot = false;
+  ThrowerSpec flight;
 };
+
+// What a thrown ball flies through, for solving its launch: gravity, and
+// the linear drag of still air and of the wind.
+ThrowerSpec flight_of(const Model& m) {
+  ThrowerSpec spec;
+  spec.gravity_m_s2 = m.has(Effect::kGravity) ? m.gravity_m_s2 : Eigen::Vector3d::Zero();
+  if (m.has(Effect::kAirDrag)) spec.drag_n_s_m += m.air_drag_n_s_m;
+  if (m.has(Effect::kWind)) {
+    spec.drag_n_s_m += m.wind_drag_n_s_m;
+    spec.drag_force_n = m.wind_drag_n_s_m * m.wind_m_s;
+  }
+  return spec;
+}
+
+// A shot's launch: from from_m through target_m, peaking at apex_m (drag
+// aside) or taking flight_s; false (the mistake noted) when it cannot.
+bool read_shot(TableReader& t, const Model& m, Throw& th, ThrowerSpec& flight) {
+  for (const char* key : {"position_m", "velocity_m_s"})
+    if (t.has(key))
+      t.error(key, std::string("a shot (from_m, target_m) has its ") + key + " solved; give one or the other");
+  if (!t.has("from_m") || !t.has("target_m")) {
+    t.error(t.has("from_m") ? "from_m" : "target_m", "a shot needs from_m and target_m");
+    return false;
+  }
+  th.position_m = t.vec3("from_m", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d target = t.vec3("target_m", Eigen::Vector3d::Zero());
+  flight = flight_of(m);
+  flight.mass_kg = th.mass_kg;
+  flight.target_m = target;
+  const bool apex = t.has("apex_m");
+  if (apex == t.has("flight_s")) {
+    t.error(apex ? "flight_s" : "target_m", "a shot needs apex_m or flight_s (one of them)");
+    return false;
+  }
+  if (apex) {
+    const double y = t.number("apex_m", 0.0);
+    const auto metres = [](double v) {
+      std::ostringstream o;
+      o << v << " m";
+      return o.str();
+    };
+    if (flight.gravity_m_s2.y() >= 0.0) {
+      t.error("apex_m", "a path has an apex only under gravity (effects.gravity is off): give flight_s");
+      return false;
+    }
+    if (y < th.position_m.y() || y < target.y()) {
+      const bool start = y < th.position_m.y();
+      t.error("apex_m", "apex_m " + metres(y) + " is below the shot's " + (start ? "start" : "target") + " at y " +
+                            metres(start ? th.position_m.y() : target.y()) +
+                            ": no path from from_m through target_m peaks there (raise apex_m, or give flight_s)");
+      return false;
+    }
+    flight.apex_above_target_m = y - target.y();
+    flight.flight_s = 0.0;
+  } else {
+    flight.flight_s = t.number("flight_s", 1.0);
+  }
+  th.velocity_m_s = aimed_velocity(flight, th.position_m);
+  return true;
+}
 
 std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const BallDefaults& d) {
   Model& m = scene.model;
@@ -162,7 +226,7 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
   // mistake anywhere before them, their places are not the scene's.
   const std::size_t mistakes_before = root.context().error_count();
   if (auto t = root.table("thrower")) {
-    ThrowerSpec spec;
+    ThrowerSpec spec = flight_of(m);
     spec.seed = static_cast<std::uint32_t>(t->integer("seed"));
     spec.count = t->integer("count");
     spec.first_s = t->number("first_s");
@@ -170,44 +234,61 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
     spec.aim_m = t->vec3("aim_m", scene.net.origin_m);
     spec.radius_m = d.radius_m;
     spec.mass_kg = d.mass_kg;
-    spec.rule = t->choice("rule") == "aimed" ? ThrowRule::kAimed : ThrowRule::kReference;
+    const std::string rule = t->choice("rule");
+    spec.rule = rule == "aimed" ? ThrowRule::kAimed : rule == "shots" ? ThrowRule::kShots : ThrowRule::kReference;
     spec.apex_above_target_m = t->number("apex_above_rim_m");
     spec.flight_s = t->number("flight_s", 0.0);
+    spec.from_lo = t->vec3("from_min_m");
+    spec.from_hi = t->vec3("from_max_m");
+    if ((spec.from_lo.array() > spec.from_hi.array()).any())
+      t->error("from_max_m", "the box's from_max_m must be at least its from_min_m on each axis");
     if (spec.rule == ThrowRule::kReference)
       for (const char* key : {"apex_above_rim_m", "flight_s"})
         if (t->has(key)) t->error(key, "only the aimed rule takes it (thrower.rule = \"aimed\")");
+    // Keys another rule reads: a warning, as another shape's keys are.
+    auto unused = [&](const char* key, const char* who) {
+      if (t->has(key))
+        scene.warnings.push_back(t->location(key) + "thrower." + key + " does nothing under the " + rule + " rule (" +
+                                 who + " only); ignored");
+    };
+    if (spec.rule == ThrowRule::kReference) unused("target_m", "aimed and shots");
+    if (spec.rule != ThrowRule::kShots)
+      for (const char* key : {"from_min_m", "from_max_m"}) unused(key, "shots");
+    if (spec.rule == ThrowRule::kShots) unused("aim_m", "aimed and reference");
     if (t->has("apex_above_rim_m") && t->has("flight_s"))
       t->error("flight_s", "give apex_above_rim_m or flight_s, not both");
-    spec.target_m = opening_centre(m);
-    spec.gravity_m_s2 = m.has(Effect::kGravity) ? m.gravity_m_s2 : Eigen::Vector3d::Zero();
-    if (m.has(Effect::kAirDrag)) spec.drag_n_s_m += m.air_drag_n_s_m;
-    if (m.has(Effect::kWind)) {
-      spec.drag_n_s_m += m.wind_drag_n_s_m;
-      spec.drag_force_n = m.wind_drag_n_s_m * m.wind_m_s;
-    }
+    spec.target_m = t->vec3("target_m", opening_centre(m));
     t->finish();
     const std::vector<Throw> seeded = seeded_throws(spec);
     const bool clean = mistakes_before == 0 && root.context().error_count() == 0;
     for (std::size_t k = 0; k < seeded.size(); ++k)
       throws.push_back({seeded[k], t->where_table(),
                         "thrower (its throw " + std::to_string(k + 1) + " of " + std::to_string(seeded.size()) + ")",
-                        clean});
+                        clean, spec.rule != ThrowRule::kReference, spec});
   }
   for (TableReader& t : root.tables("throws")) {
     const std::size_t before = t.context().error_count();
     Throw th;
     th.time_s = t.number("time_s");
-    th.position_m = t.vec3("position_m", Eigen::Vector3d::Zero());
-    if (!t.has("position_m")) {
-      t.error("position_m", "a throw needs a position_m");
-      continue;
-    }
-    th.velocity_m_s = t.vec3("velocity_m_s");
     th.spin_rad_s = t.vec3("spin_rad_s");
     th.radius_m = t.number("radius_m", d.radius_m);
     th.mass_kg = t.number("mass_kg", d.mass_kg);
+    ThrowerSpec flight;
+    const bool shot = t.has("from_m") || t.has("target_m") || t.has("apex_m") || t.has("flight_s");
+    if (shot) {
+      if (!read_shot(t, m, th, flight)) continue;
+    } else {
+      th.position_m = t.vec3("position_m", Eigen::Vector3d::Zero());
+      if (!t.has("position_m")) {
+        t.error("position_m", "a throw needs a position_m (or, for a shot, from_m and target_m)");
+        continue;
+      }
+      th.velocity_m_s = t.vec3("velocity_m_s");
+    }
     t.finish();
-    throws.push_back({th, t.location("position_m"), t.path() + ".position_m", t.context().error_count() == before});
+    const char* start = shot ? "from_m" : "position_m";
+    throws.push_back(
+        {th, t.location(start), t.path() + "." + start, t.context().error_count() == before, shot, flight});
   }
   std::stable_sort(throws.begin(), throws.end(),
                    [](const PlacedThrow& a, const PlacedThrow& b) { return a.th.time_s < b.th.time_s; });
@@ -228,6 +309,47 @@ std::string metres(double v) {
 // ground. The contact would fling them out in the first step (or, deep
 // enough, hold them on the wrong side), so they are mistakes of the scene,
 // unless it says it means them (world.allow_start_overlaps).
+// How near each solved throw passes its target: exactly, in closed form,
+// unless the Magnus lift (which the solve leaves out) bends a spinning ball.
+void note_shots(const std::vector<PlacedThrow>& throws, Scene& scene) {
+  Model& m = scene.model;
+  const MagnusLift* lift = m.has(Effect::kMagnus) ? find_effect<MagnusLift>(m) : nullptr;
+  const double s = lift ? lift->coefficient_kg : 0.0;
+  double worst = 0.0;
+  std::size_t seeded = 0;
+  for (const PlacedThrow& p : throws) {
+    if (!p.shot) continue;
+    const double t = aimed_flight_s(p.flight, p.th.position_m);
+    const double miss =
+        (flight_position(p.flight, p.th.position_m, p.th.velocity_m_s, p.th.spin_rad_s, s, t) - p.flight.target_m)
+            .norm();
+    if (p.key.starts_with("thrower")) {
+      ++seeded;
+      worst = std::max(worst, miss);
+      continue;
+    }
+    const Eigen::Vector3d& v = p.th.velocity_m_s;
+    const double up = std::atan2(v.y(), std::hypot(v.x(), v.z())) * 180.0 / std::numbers::pi;
+    std::ostringstream o;
+    o.precision(3);
+    o << p.key.substr(0, p.key.rfind('.')) << ": launched at " << v.norm() << " m/s, " << up << " degrees up, " << t
+      << " s to its target; ";
+    if (miss < 1e-3)
+      o << "passes through it";
+    else
+      o << "misses it by " << miss << " m (the Magnus lift bends it; the solve leaves the lift out)";
+    scene.shot_notes.push_back(o.str());
+  }
+  if (seeded > 0) {
+    std::ostringstream o;
+    o.precision(3);
+    o << "thrower: " << seeded << " solved throws; "
+      << (worst < 1e-3 ? std::string("each passes through its target")
+                       : "the worst misses its target by " + std::to_string(worst) + " m (Magnus lift)");
+    scene.shot_notes.push_back(o.str());
+  }
+}
+
 void check_starts(TableReader& root, const Scene& scene, const std::vector<PlacedThrow>& throws) {
   const Model& m = scene.model;
   const double ground = m.ground_y_m, slack = m.epsilon_m;
@@ -377,6 +499,7 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   set_effects(effects, scene, scene.model.throws.size(), !scene.model.capsules.empty());
   if (!allow_start_overlaps) check_starts(root, scene, throws);
   ctx.collect([&] { read_magnus(root, scene.model); });
+  note_shots(throws, scene);
   ctx.collect([&] { read_cell_wind(root, scene.model); });
   ctx.collect([&] { read_monitor(root, scene.model); });
   ctx.collect([&] { read_view(root, scene, folder); });

@@ -75,6 +75,8 @@ struct Scene {
   // rule its springs came by (quads, triangles), for check to say.
   std::vector<std::pair<std::string, std::size_t>> pin_counts;
   std::string weave_rule;
+  // How near each throw whose launch was solved passes its target.
+  std::vector<std::string> shot_notes;
 };
 
 // Loads a scene, applying `overrides` ("key.path=value", as --set gives them)

@@ -30,7 +30,7 @@ add_executable(swish_engine_tests
   engine/effects/magnus_test.cpp
   engine/effects/cell_wind_test.cpp
   scene/scene_loader_test.cpp
-  scene/net_reader_test.cpp
+  scene/net_reader_test.cpp scene/shots_test.cpp
   scene/scene_keys_test.cpp
   scene/starter_test.cpp
   scene/toml_guard_test.cpp)

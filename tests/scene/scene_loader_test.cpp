@@ -225,9 +225,11 @@ TEST(SceneLoader, WhatASetAddsIsBlamedOnTheSet) {
             0u);
   // A new throw without its position: the --set that made the entry.
   EXPECT_EQ(error_of(two, {"throws.1.time_s=0.5"}),
-            "--set throws.1.time_s=0.5: throws.1.position_m: a throw needs a position_m");
+            "--set throws.1.time_s=0.5: throws.1.position_m: a throw needs a position_m (or, for a shot, from_m and "
+            "target_m)");
   EXPECT_EQ(error_of(kMinimal, {"throws.0.spin_rad_s=[0,0,1]"}),
-            "--set throws.0.spin_rad_s=[0,0,1]: throws.0.position_m: a throw needs a position_m");
+            "--set throws.0.spin_rad_s=[0,0,1]: throws.0.position_m: a throw needs a position_m (or, for a shot, "
+            "from_m and target_m)");
   // Two --set into one new table: the first made it.
   const std::string e = error_of(kMinimal, {"extra.a=1", "extra.b=2"});
   EXPECT_EQ(e, "--set extra.a=1: unknown key \"extra\"") << e;

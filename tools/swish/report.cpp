@@ -117,6 +117,7 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
     out << (b ? ", " : ": ") << "t " << num(m.throws[b].time_s) << " s";
   if (m.throws.size() > 6) out << ", ...";
   out << "\n";
+  for (std::size_t k = 0; k < scene.shot_notes.size() && k < 8; ++k) row("") << scene.shot_notes[k] << "\n";
   row("colliders") << "ground plane y = " << num(m.ground_y_m) << " m";
   if (!m.capsules.empty())
     out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
