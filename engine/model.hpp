@@ -97,6 +97,9 @@ struct Model {
   Eigen::VectorXd inv_mass;
   std::vector<std::uint8_t> pinned;
   Eigen::Matrix3Xd rest_position_m;  // initial positions (3 x n_particles), m
+  // Initial velocities (3 x n_particles), m/s, where the net starts moving
+  // (at the end of settling); empty: at rest.
+  Eigen::Matrix3Xd start_velocity_m_s;
 
   // Springs, one set per kind, indexed by SpringKind.
   std::array<SpringSet, kSpringKinds> springs;

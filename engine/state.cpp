@@ -16,7 +16,8 @@ void Rate::resize_like(const State& s) {
 State initial_state(const Model& model) {
   State s;
   s.x = model.rest_position_m;
-  s.v = Eigen::Matrix3Xd::Zero(3, s.x.cols());
+  s.v =
+      model.start_velocity_m_s.cols() == s.x.cols() ? model.start_velocity_m_s : Eigen::Matrix3Xd::Zero(3, s.x.cols());
   s.bx.resize(3, 0);
   s.bv.resize(3, 0);
   s.bq.resize(4, 0);

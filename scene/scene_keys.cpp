@@ -89,6 +89,9 @@ void add_simulation(std::vector<SceneKey>& k) {
   k.push_back(choice("simulation.integrator", integrator_name(m.integrator), integrator_names(),
                      "how each step advances the state (README: Integrators)"));
   k.push_back(number("simulation.dt_s", "s", m.dt_s, Range::positive(), "the time step, at most 1 s"));
+  k.push_back(number("simulation.settle_s", "s", 0.0, Range{0.0, 600.0},
+                     "the net first hangs under gravity this long, unseen; time 0, the first frame and the throws' "
+                     "times count from the end of it"));
   k.push_back(number("simulation.duration_s", "s", Scene().duration_s, Range::non_negative(),
                      "simulated time of a run (--seconds overrides)"));
   k.push_back(number("simulation.cg_tolerance", "", m.cg_tolerance, Range{0.0, 1.0, true, true},

@@ -11,6 +11,8 @@
 #include "engine/effects/cell_wind.hpp"
 #include "engine/effects/magnus.hpp"
 #include "engine/limits.hpp"
+#include "engine/monitor.hpp"
+#include "engine/simulation.hpp"
 #include "engine/thrower.hpp"
 #include "io/text_io.hpp"
 #include "scene/camera_fit.hpp"
@@ -43,6 +45,8 @@ void read_simulation(TableReader& root, Scene& scene) {
     if (t->has(key)) scene.located[std::string("simulation.") + key] = t->location(key);
   if (m.dt_s > 1.0) t->error("dt_s", "a step of more than 1 s is not a time step");
   scene.duration_s = t->number("duration_s");
+  scene.settle_s = t->number("settle_s");
+  if (t->has("settle_s")) scene.located["simulation.settle_s"] = t->location("settle_s");
   m.cg_tolerance = t->number("cg_tolerance");
   m.cg_max_iterations = t->integer("cg_max_iterations");
   m.lg_iterations = t->integer("iterations");
@@ -350,6 +354,25 @@ void note_shots(const std::vector<PlacedThrow>& throws, Scene& scene) {
   }
 }
 
+// simulation.settle_s: the net hangs under the scene's effects (no balls)
+// for that long; where it got to, and how fast it moves there, is where the
+// run starts. A net that blows up meanwhile is the scene's mistake.
+void settle(Scene& scene) {
+  Model quiet = scene.model;
+  quiet.throws.clear();
+  State s = initial_state(quiet);
+  Simulation sim(quiet, s);
+  try {
+    sim.run_until(s, scene.settle_s);
+  } catch (const InstabilityError& e) {
+    const auto at = scene.located.find("simulation.settle_s");
+    throw SceneError((at != scene.located.end() ? at->second : std::string()) +
+                     "simulation.settle_s: the net did not settle: " + e.what());
+  }
+  scene.model.rest_position_m = s.x;
+  scene.model.start_velocity_m_s = s.v;
+}
+
 void check_starts(TableReader& root, const Scene& scene, const std::vector<PlacedThrow>& throws) {
   const Model& m = scene.model;
   const double ground = m.ground_y_m, slack = m.epsilon_m;
@@ -502,6 +525,7 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   note_shots(throws, scene);
   ctx.collect([&] { read_cell_wind(root, scene.model); });
   ctx.collect([&] { read_monitor(root, scene.model); });
+  if (ctx.error_count() == 0 && scene.settle_s > 0.0) ctx.collect([&] { settle(scene); });
   ctx.collect([&] { read_view(root, scene, folder); });
   root.finish();
   ctx.throw_noted();

@@ -59,6 +59,7 @@ struct Scene {
   Model model;
   NetSpec net;              // what the net was built from
   double duration_s = 5.0;  // simulated time a run covers unless told otherwise
+  double settle_s = 0.0;    // the net settled this long before time 0 (done by the loader)
   ViewSpec view;
   SceneAssets assets;
   // Where some keys a command may blame were given: "simulation.dt_s" ->

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 
+#include "engine/simulation.hpp"
+#include "engine/state.hpp"
+
 namespace swish {
 namespace {
 
@@ -361,6 +364,36 @@ TEST(SceneLoader, MissingAssetsAreSaidAtTheirKey) {
   }
   const std::string folder = error_of(std::string(kMinimal) + "[render]\nball_mesh = \"" + SWISH_SOURCE_DIR + "\"\n");
   EXPECT_NE(folder.find(": is a folder, not a file"), std::string::npos) << folder;
+}
+
+}  // namespace
+}  // namespace swish
+
+namespace swish {
+namespace {
+
+// simulation.settle_s: the run starts where the net got to hanging that
+// long, bit for bit, with its velocities; throws count from there; a net
+// that blows up while settling is the scene's located mistake.
+TEST(SceneLoader, TheNetSettlesBeforeTimeZero) {
+  const std::string hammock = std::string(kMinimal) + "pins = [\"edge_x-\", \"edge_x+\"]\n";
+  const Scene plain = load_scene_text(hammock, "scene.toml");
+  State s = initial_state(plain.model);
+  Simulation sim(plain.model, s);
+  sim.run_until(s, 0.5);
+  const Scene settled = load_scene_text(hammock, "scene.toml", {"simulation.settle_s=0.5"});
+  EXPECT_EQ(settled.model.rest_position_m, s.x);
+  EXPECT_EQ(settled.model.start_velocity_m_s, s.v);
+  const State start = initial_state(settled.model);
+  EXPECT_EQ(start.t_s, 0.0);
+  EXPECT_EQ(start.v, s.v);
+  EXPECT_LT(start.x.row(1).minCoeff(), plain.model.rest_position_m.row(1).minCoeff() - 0.01);  // it sagged
+  const std::string e =
+      error_of(std::string(kMinimal) + "[net.structural]\nstiffness_n_m = 1e7\n",
+               {"simulation.integrator=explicit_euler", "simulation.dt_s=0.01", "simulation.settle_s=1"});
+  EXPECT_NE(e.find("--set simulation.settle_s=1: simulation.settle_s: the net did not settle: unstable at t = "),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace
