@@ -14,6 +14,8 @@ add_library(swish_engine STATIC
   contacts/ground_contacts.cpp
   contacts/ball_ball.cpp
   contacts/ball_frame.cpp
+  contacts/obstacle.cpp
+  contacts/obstacle_contacts.cpp
   contacts/ball_net.cpp
   contacts/sweep.cpp
   contacts/keep_sides.cpp

@@ -46,6 +46,10 @@ const char* effect_name(Effect e) {
       return "ball_spin";
     case Effect::kStrainLimit:
       return "strain_limit";
+    case Effect::kBallObstacle:
+      return "ball_obstacle";
+    case Effect::kNetObstacle:
+      return "net_obstacle";
     case Effect::kCount:
       break;
   }

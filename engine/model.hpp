@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/contacts/obstacle.hpp"
+
 namespace swish {
 
 class ForceEffect;
@@ -45,6 +47,8 @@ enum class Effect : int {
   kBallFrame,
   kBallSpin,
   kStrainLimit,
+  kBallObstacle,
+  kNetObstacle,
   kCount
 };
 inline constexpr int kEffectCount = static_cast<int>(Effect::kCount);
@@ -112,8 +116,9 @@ struct Model {
   std::vector<std::array<std::int32_t, 3>> surface;
 
   // Static colliders.
-  double ground_y_m = -1.0;       // ground plane y = ground_y_m, normal +y
-  std::vector<Capsule> capsules;  // the frame
+  double ground_y_m = -1.0;         // ground plane y = ground_y_m, normal +y
+  std::vector<Capsule> capsules;    // the frame
+  std::vector<Obstacle> obstacles;  // [[obstacles]]: planes, boxes, spheres, capsules, meshes
 
   // World constants.
   Eigen::Vector3d gravity_m_s2{0.0, -9.8, 0.0};

@@ -1,5 +1,5 @@
 # The scene loader: the only code that knows TOML.
-add_library(swish_scene STATIC scene_loader.cpp net_reader.cpp net_mesh_file.cpp camera_fit.cpp scene_keys.cpp starter.cpp table_reader.cpp overrides.cpp toml_guard.cpp nearest.cpp data_dir.cpp)
+add_library(swish_scene STATIC scene_loader.cpp net_reader.cpp net_mesh_file.cpp obstacle_reader.cpp camera_fit.cpp scene_keys.cpp starter.cpp table_reader.cpp overrides.cpp toml_guard.cpp nearest.cpp data_dir.cpp)
 target_include_directories(swish_scene PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(assimp CONFIG REQUIRED)
 target_link_libraries(swish_scene PUBLIC swish_engine PRIVATE swish_io tomlplusplus::tomlplusplus assimp::assimp swish_flags)

@@ -120,21 +120,26 @@ void add_effects(std::vector<SceneKey>& k) {
       "balls meet the frame's bars",
       "balls spin: contacts with friction turn them",
       "no string stretches past (1 + net.max_stretch) times its rest length",
+      "balls meet the [[obstacles]]",
+      "knots meet the [[obstacles]]",
   };
   static_assert(std::size(kMeaning) == kEffectCount);
   for (int i = 0; i < kEffectCount; ++i) {
     const auto e = static_cast<Effect>(i);
     const std::string path = std::string("effects.") + effect_name(e);
     std::string with, without;
-    const bool on_with = effect_default(e, 2, true, &with), on_without = effect_default(e, 0, false, &without);
+    const bool on_with = effect_default(e, 2, true, true, &with),
+               on_without = effect_default(e, 0, false, false, &without);
     if (on_with == on_without)
       k.push_back(flag(path, on_with, kMeaning[i]));
     else
       k.push_back(with_note(key(path, KeyType::kBoolean, "", std::monostate{}, kMeaning[i]),
                             std::string("true when the scene has ") +
-                                (e == Effect::kBallBall    ? "two or more balls"
-                                 : e == Effect::kBallFrame ? "balls and a frame (frame.radius_m > 0)"
-                                                           : "balls") +
+                                (e == Effect::kBallBall       ? "two or more balls"
+                                 : e == Effect::kBallFrame    ? "balls and a frame (frame.radius_m > 0)"
+                                 : e == Effect::kBallObstacle ? "balls and [[obstacles]]"
+                                 : e == Effect::kNetObstacle  ? "[[obstacles]]"
+                                                              : "balls") +
                                 ", else false"));
   }
 }
@@ -309,6 +314,43 @@ void add_springs(std::vector<SceneKey>& k) {
                        net_use(NetShape::kFlat)));
 }
 
+void add_obstacles(std::vector<SceneKey>& k) {
+  const Obstacle o;
+  k.push_back(with_note(choice("obstacles[].shape", "plane", {"plane", "box", "sphere", "capsule", "mesh"},
+                               "plane (point_m, normal), box (center_m, size_m, rotation_deg), sphere (center_m, "
+                               "radius_m), capsule (from_m, to_m, radius_m) or mesh (mesh, scale, rotation_deg, "
+                               "translation_m)"),
+                        "required"));
+  k.push_back(number("obstacles[].restitution", "", o.restitution, Range::unit(), "how much of a bounce it returns"));
+  k.push_back(
+      number("obstacles[].friction", "", o.friction, Range::non_negative(), "its Coulomb friction coefficient"));
+  k.push_back(vec3("obstacles[].color", "RGB 0-1", Eigen::Vector3d(0.55, 0.56, 0.6), Range::unit(), "its colour"));
+  k.push_back(
+      with_note(vec3("obstacles[].point_m", "m", std::monostate{}, Range::any(), "plane: a point on it"), "required"));
+  k.push_back(with_note(vec3("obstacles[].normal", "", std::monostate{}, Range::any(),
+                             "plane: its normal, out of the solid side (any length but zero)"),
+                        "required"));
+  k.push_back(with_note(vec3("obstacles[].center_m", "m", std::monostate{}, Range::any(), "box, sphere: its centre"),
+                        "required"));
+  k.push_back(with_note(
+      vec3("obstacles[].size_m", "m", std::monostate{}, Range::positive(), "box: its sizes along its own x, y, z"),
+      "required"));
+  k.push_back(vec3("obstacles[].rotation_deg", "deg", Eigen::Vector3d::Zero(), Range::any(),
+                   "box, mesh: turned about x, then y, then z (degrees)"));
+  k.push_back(
+      with_note(number("obstacles[].radius_m", "m", std::monostate{}, Range::positive(), "sphere, capsule: its radius"),
+                "required"));
+  k.push_back(with_note(vec3("obstacles[].from_m", "m", std::monostate{}, Range::any(), "capsule: one end of its axis"),
+                        "required"));
+  k.push_back(
+      with_note(vec3("obstacles[].to_m", "m", std::monostate{}, Range::any(), "capsule: the other end"), "required"));
+  k.push_back(with_note(key("obstacles[].mesh", KeyType::kText, "", std::monostate{},
+                            "mesh: the file (any mesh assimp reads; relative to the scene file), a two-sided surface"),
+                        "required"));
+  k.push_back(number("obstacles[].scale", "", 1.0, Range::positive(), "mesh: its vertices multiplied by this first"));
+  k.push_back(vec3("obstacles[].translation_m", "m", Eigen::Vector3d::Zero(), Range::any(), "mesh: then moved"));
+}
+
 void add_balls(std::vector<SceneKey>& k) {
   const ThrowerSpec t;
   const Model m;
@@ -417,13 +459,14 @@ std::vector<SceneKey> build_keys() {
   add_net_shape(k);
   add_springs(k);
   add_balls(k);
+  add_obstacles(k);
   add_view(k);
   return k;
 }
 
 }  // namespace
 
-bool effect_default(Effect e, std::size_t balls, bool frame, std::string* why) {
+bool effect_default(Effect e, std::size_t balls, bool frame, bool obstacles, std::string* why) {
   std::string reason = "default";
   bool on = false;
   switch (e) {
@@ -446,6 +489,14 @@ bool effect_default(Effect e, std::size_t balls, bool frame, std::string* why) {
     case Effect::kBallFrame:
       on = balls > 0 && frame;
       reason = on ? "default: balls and a frame" : balls ? "default: no frame" : "default: no balls";
+      break;
+    case Effect::kBallObstacle:
+      on = balls > 0 && obstacles;
+      reason = on ? "default: balls and obstacles" : balls ? "default: no obstacles" : "default: no balls";
+      break;
+    case Effect::kNetObstacle:
+      on = obstacles;
+      reason = on ? "default: the scene has obstacles" : "default: no obstacles";
       break;
     default:
       break;
@@ -554,6 +605,7 @@ const std::vector<SceneSection>& scene_sections() {
       {"balls", "what every ball is made of, unless its throw says"},
       {"thrower", "seeded throws, one ball every interval (a [thrower] table, even empty, throws count balls)"},
       {"throws[]", "throws given one by one ([[throws]], any number, with or beside the thrower)"},
+      {"obstacles[]", "static obstacles the balls and knots meet ([[obstacles]], any number)"},
       {"camera", "where the frames are seen from"},
       {"render", "the assets and what is drawn"},
       {"monitor", "the stability monitor, which stops a run that blows up"},

@@ -69,7 +69,7 @@ const std::vector<SceneKey>& scene_keys();
 // scene has the balls (two for ball_ball) and, for ball_frame, a frame they
 // can meet; drag, wind, Magnus, cell wind and the strain limit off. `why`
 // gets the reason in a few words ("default: 3 balls").
-bool effect_default(Effect e, std::size_t balls, bool frame, std::string* why = nullptr);
+bool effect_default(Effect e, std::size_t balls, bool frame, bool obstacles, std::string* why = nullptr);
 const std::vector<SceneSection>& scene_sections();
 // "simulation, effects, ..., monitor": the sections' paths, for messages.
 std::string scene_section_list();

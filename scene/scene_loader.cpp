@@ -18,6 +18,7 @@
 #include "scene/camera_fit.hpp"
 #include "scene/data_dir.hpp"
 #include "scene/net_reader.hpp"
+#include "scene/obstacle_reader.hpp"
 #include "scene/overrides.hpp"
 #include "scene/scene_keys.hpp"
 #include "scene/table_reader.hpp"
@@ -74,11 +75,11 @@ NamedEffects read_effects(TableReader& root, const ReadContext& ctx, Scene& scen
 
 // The effects on, from what the scene names and the defaults for its balls
 // and frame.
-void set_effects(const NamedEffects& named, Scene& scene, std::size_t balls, bool frame) {
+void set_effects(const NamedEffects& named, Scene& scene, std::size_t balls, bool frame, bool obstacles) {
   std::vector<Effect> on;
   for (int e = 0; e < kEffectCount; ++e) {
     std::string why;
-    const bool def = effect_default(static_cast<Effect>(e), balls, frame, &why);
+    const bool def = effect_default(static_cast<Effect>(e), balls, frame, obstacles, &why);
     if (!named[e]) scene.effect_why[e] = why;
     if (named[e].value_or(def)) on.push_back(static_cast<Effect>(e));
   }
@@ -511,7 +512,7 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   ctx.collect([&] { effects = read_effects(root, ctx, scene); });
   // The aimed thrower needs gravity, drag and wind (no default of theirs
   // depends on the balls); the ball contacts' defaults need the throws.
-  set_effects(effects, scene, 0, false);
+  set_effects(effects, scene, 0, false, false);
   bool allow_start_overlaps = false;
   ctx.collect([&] { read_world(root, scene.model, allow_start_overlaps); });
   ctx.collect([&] { read_net(root, scene, folder); });
@@ -519,7 +520,9 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   ctx.collect([&] { d = read_balls(root, scene.model); });
   std::vector<PlacedThrow> throws;
   ctx.collect([&] { throws = read_throws(root, scene, d); });
-  set_effects(effects, scene, scene.model.throws.size(), !scene.model.capsules.empty());
+  ctx.collect([&] { read_obstacles(root, scene, folder); });
+  set_effects(effects, scene, scene.model.throws.size(), !scene.model.capsules.empty(),
+              !scene.model.obstacles.empty());
   if (!allow_start_overlaps) check_starts(root, scene, throws);
   ctx.collect([&] { read_magnus(root, scene.model); });
   note_shots(throws, scene);

@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 
 #include "engine/contacts/collisions.hpp"
+#include "engine/contacts/contact_response.hpp"
+#include "engine/effects/effect.hpp"
 #include "engine/geometry.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"
@@ -25,6 +27,18 @@ inline double lift_energy(const Model& m, double mass, const Eigen::Vector3d& mo
 // once, kept in buf).
 double longest_string(const Model& m, CollisionBuffers& buf);
 
+// A ball's contact with a static surface (the ground, an obstacle).
+struct SurfaceContact {
+  Vec3 normal;  // out of the surface, towards the ball
+  double gap;   // the ball's surface to it (negative: sunk in)
+  double restitution, friction, rolling_resistance;
+};
+void ball_on_surface(const Model& m, State& s, const BallBody& ball, const SurfaceContact& c, double load_n,
+                     Profile& profile);
+// The forces on the balls of every force effect but the ground's own
+// (what presses a ball on a surface), into buf.bf.
+void ball_loads(const Model& m, const State& s, ForceBuffers& buf);
+
 void net_ground(const Model& m, State& s, Profile& profile);
 void ball_ground(const Model& m, State& s, Profile& profile);
 void ball_ball(const Model& m, State& s, Profile& profile);
@@ -32,5 +46,7 @@ void ball_frame(const Model& m, State& s, Profile& profile);
 void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile);
 void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profile);
 void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profile);
+void ball_obstacles(const Model& m, State& s, Profile& profile);
+void net_obstacles(const Model& m, State& s, Profile& profile);
 
 }  // namespace swish

@@ -11,8 +11,6 @@
 
 namespace swish {
 
-namespace {
-
 // The forces on the balls of every force effect but the ground's own, into
 // buf.bf: what presses each ball on the ground while the derivative cancels
 // it. A ball's force depends on its own state only, so taken once for all
@@ -24,8 +22,6 @@ void ball_loads(const Model& m, const State& s, ForceBuffers& buf) {
   for (const auto& effect : m.forces)
     if (effect->id() != Effect::kBallGround) effect->add_ball_forces(m, s, buf, scratch);
 }
-
-}  // namespace
 
 // Particles and the ground plane: reflect the approaching normal velocity with
 // restitution, and project any particle below the plane back onto it.
@@ -53,53 +49,62 @@ void net_ground(const Model& m, State& s, Profile& profile) {
   profile.count(Effect::kNetGround, s.x.cols());
 }
 
-// A ball within epsilon of the ground: a bounce (or a stop, below the rest
-// speed) when it approaches, pushed out when below; then Coulomb friction
-// and rolling resistance as impulses bounded by what the ground bore over
-// the step (the bounce's impulse and the load for dt): an impulse can take
-// out the whole slip in one step, so a ball comes to rest at any step
-// instead of creeping below a regularisation speed.
+// A ball within epsilon of a static surface (normal n, the ball's gap to
+// it): a bounce (or a stop, below the rest speed) when it approaches, pushed
+// out when sunk in; then Coulomb friction and rolling resistance as
+// impulses bounded by what the surface bore over the step (the bounce's
+// impulse and the load `load_n` along -n for dt): an impulse can take out
+// the whole slip in one step, so a ball comes to rest at any step instead
+// of creeping below a regularisation speed.
+void ball_on_surface(const Model& m, State& s, const BallBody& ball, const SurfaceContact& c, double load_n,
+                     Profile& profile) {
+  const Eigen::Index b = ball.b;
+  const Vec3& n = c.normal;
+  const double vn = s.bv.col(b).dot(n);
+  double support = vn <= 0.0 ? m.dt_s * std::max(0.0, load_n) : 0.0;
+  if (vn < 0.0) {
+    const double jn = normal_impulse(vn, ball.w, c.restitution, m.rest_speed_m_s);
+    apply_ball_impulse(s, ball, n, jn * n);
+    support += jn;
+    ++profile.contacts;
+  }
+  if (support > 0.0) {
+    const bool spin = m.has(Effect::kBallSpin);
+    Vec3 stop;
+    if (spin && stop_if_it_can(s, ball, n, Vec3::Zero(), 0.0, support, c.friction, c.rolling_resistance, &stop)) {
+      // at rest
+    } else if (spin) {
+      if (c.rolling_resistance > 0.0) roll_against(s, ball, n, c.rolling_resistance * ball.radius * support);
+      apply_ball_impulse(s, ball, n,
+                         friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, support, c.friction));
+    } else {
+      const Vec3 slide = s.bv.col(b) - s.bv.col(b).dot(n) * n;
+      const double speed = slide.norm();
+      if (speed > 0.0) s.bv.col(b) -= (std::min(speed, ball.w * c.friction * support) / speed) * slide;
+    }
+  }
+  if (c.gap < 0.0) {
+    profile.projected_j += lift_energy(m, 1.0 / ball.w, -c.gap * n);
+    s.bx.col(b) -= c.gap * n;
+  }
+}
+
+// A ball within epsilon of the ground: ball_on_surface with the ground's
+// normal, the balls' restitution and friction, the ground's rolling
+// resistance.
 void ball_ground(const Model& m, State& s, Profile& profile) {
-  const bool spin = m.has(Effect::kBallSpin);
-  const Vec3 n(0.0, 1.0, 0.0);
   ForceBuffers loads;  // taken when the first ball rests on the ground
   bool have_loads = false;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
     const double gap = s.bx(1, b) - ball.radius - m.ground_y_m;
     if (gap >= m.epsilon_m) continue;
-    const double vn = s.bv(1, b);
-    if (vn <= 0.0 && !have_loads) {
+    if (s.bv(1, b) <= 0.0 && !have_loads) {
       ball_loads(m, s, loads);
       have_loads = true;
     }
-    double support = vn <= 0.0 ? m.dt_s * std::max(0.0, -loads.bf(1, b)) : 0.0;
-    if (vn < 0.0) {
-      const double jn = normal_impulse(vn, ball.w, m.ball_restitution, m.rest_speed_m_s);
-      apply_ball_impulse(s, ball, n, jn * n);
-      support += jn;
-      ++profile.contacts;
-    }
-    if (support > 0.0) {
-      Vec3 stop;
-      if (spin &&
-          stop_if_it_can(s, ball, n, Vec3::Zero(), 0.0, support, m.ball_friction, m.ground_rolling_resistance, &stop)) {
-        // at rest
-      } else if (spin) {
-        if (m.ground_rolling_resistance > 0.0)
-          roll_against(s, ball, n, m.ground_rolling_resistance * ball.radius * support);
-        apply_ball_impulse(
-            s, ball, n, friction_impulse(ball, contact_slide(s, ball, n, Vec3::Zero()), 0.0, support, m.ball_friction));
-      } else {
-        const Vec3 slide(s.bv(0, b), 0.0, s.bv(2, b));
-        const double speed = slide.norm();
-        if (speed > 0.0) s.bv.col(b) -= (std::min(speed, ball.w * m.ball_friction * support) / speed) * slide;
-      }
-    }
-    if (gap < 0.0) {
-      profile.projected_j += lift_energy(m, 1.0 / ball.w, Vec3(0.0, -gap, 0.0));
-      s.bx(1, b) -= gap;
-    }
+    const SurfaceContact c{Vec3(0.0, 1.0, 0.0), gap, m.ball_restitution, m.ball_friction, m.ground_rolling_resistance};
+    ball_on_surface(m, s, ball, c, have_loads ? -loads.bf(1, b) : 0.0, profile);
   }
   profile.count(Effect::kBallGround, s.bx.cols());
 }

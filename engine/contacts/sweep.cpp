@@ -43,7 +43,8 @@ double longest_string(const Model& m, CollisionBuffers& buf) {
 void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profile) {
   if (!buf.have_start || buf.bx0.cols() != s.bx.cols()) return;
   const bool net = m.has(Effect::kBallNet) && s.x.cols() > 0, frame = m.has(Effect::kBallFrame);
-  if (!net && !frame) return;
+  const bool obstacles = m.has(Effect::kBallObstacle) && !m.obstacles.empty();
+  if (!net && !frame && !obstacles) return;
   const double longest = net ? longest_string(m, buf) : 0.0;
   const auto& strings = m.springs[static_cast<int>(SpringKind::kStructural)];
   std::vector<std::int32_t>& near = buf.near;
@@ -59,7 +60,7 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
     const double knot_travel = net ? gather_near(s, buf, c0, c1, ball.radius + m.epsilon_m + 2.0 * longest) : 0.0;
     if (!net) near.clear();
     tests += s.x.cols();
-    if (near.empty() && (!frame || m.capsules.empty())) continue;
+    if (near.empty() && (!frame || m.capsules.empty()) && !obstacles) continue;
     const int steps = static_cast<int>(std::ceil((travel + knot_travel) / sub));
     std::vector<std::uint8_t>& is_near = buf.is_near;
     for (std::int32_t p : near) is_near[static_cast<std::size_t>(p)] = 1;
@@ -82,6 +83,10 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
         if (frame && !touch)
           touch = closing(c, cap.a + closest_on_segment(cap.a, cap.b, c) * (cap.b - cap.a), Vec3::Zero(),
                           ball.radius + cap.radius_m);
+      for (std::size_t o = 0; obstacles && !touch && o < m.obstacles.size(); ++o) {
+        SurfacePoint sp;
+        touch = nearest_surface(m.obstacles[o], c, ball.radius, &sp) && vb.dot(sp.normal) < 0.0;
+      }
       for (std::size_t q = 0; !touch && q < near.size(); ++q)
         touch = closing(c, at(near[q], t), vel(near[q]), ball.radius);
       for (std::size_t q = 0; net && !touch && q < strings.size(); ++q) {

@@ -38,6 +38,8 @@ std::shared_ptr<ForceEffect> make_force_effect(Effect e) {
     case Effect::kBallFrame:
     case Effect::kBallSpin:
     case Effect::kStrainLimit:
+    case Effect::kBallObstacle:
+    case Effect::kNetObstacle:
     case Effect::kCount:
       return nullptr;
   }
