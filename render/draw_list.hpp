@@ -12,8 +12,10 @@ struct Camera {
   float fov_deg = 45.0f;  // vertical field of view
 };
 
-// A mesh drawn with a transform: a ball or a frame part.
-enum class MeshKind { kBall, kCylinder };
+// A mesh drawn with a transform: a ball, a frame part, or one of the
+// renderer's shapes (RenderAssets::shapes: a unit cube, a unit square, each
+// mesh obstacle), by MeshInstance::shape.
+enum class MeshKind { kBall, kCylinder, kShape };
 
 // The textures a material can use.
 enum class Texture { kNone, kBall };
@@ -32,6 +34,7 @@ struct MeshInstance {
   // A body that moves apart from the net (a ball): its shadow gets a screen
   // rectangle of its own (render/shadow_rects.hpp).
   bool own_shadow_rect = false;
+  int shape = -1;  // kShape: which
 };
 
 // A string of the net, drawn as a tube.

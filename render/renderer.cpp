@@ -64,6 +64,7 @@ struct Renderer::Impl {
   RenderOptions opt;
   Programs programs;
   GpuMesh ball, cylinder, ground;
+  std::vector<GpuMesh> shapes;
   GlObject ball_texture, ground_texture;
   GlObject impostor_vao, impostor_vbo, impostor_ibo, empty_vao;
   std::size_t impostor_quads = 0;  // how many quads impostor_ibo holds triangles for
@@ -85,6 +86,7 @@ struct Renderer::Impl {
     ball = upload_mesh(gl, assets.ball);
     cylinder = upload_mesh(gl, assets.cylinder);
     ground = upload_mesh(gl, ground_plane());
+    for (const Mesh& m : assets.shapes) shapes.push_back(upload_mesh(gl, m));
     ball_texture = upload_texture(gl, assets.ball_texture);
     ground_texture = upload_texture(gl, assets.ground_texture);
     empty_vao = GlObject(gl, GlKind::kVertexArray);
@@ -177,7 +179,9 @@ struct Renderer::Impl {
     gl.Enable(GL_CULL_FACE);
     gl.CullFace(GL_BACK);
     for (const MeshInstance& mi : list.meshes) {
-      const GpuMesh& g = mi.mesh == MeshKind::kBall ? ball : cylinder;
+      const GpuMesh& g = mi.mesh == MeshKind::kBall       ? ball
+                         : mi.mesh == MeshKind::kCylinder ? cylinder
+                                                          : shapes.at(static_cast<std::size_t>(mi.shape));
       set(prog, "u_model", mi.model);
       if (!shadow_pass) {
         Mat4 normal = Mat4::Identity();

@@ -22,6 +22,7 @@ struct RenderAssets {
   Mesh cylinder;  // radius 1, y from 0 to 1
   Image ball_texture;
   Image ground_texture;
+  std::vector<Mesh> shapes;  // obstacle_meshes(model) (render/view.hpp)
 };
 
 // The shadow map's size for a frame: about 1.6 texels per pixel of the

@@ -3,6 +3,7 @@
 #include "engine/limits.hpp"
 #include "io/png_io.hpp"
 #include "render/asset_import.hpp"
+#include "render/view.hpp"
 
 namespace swish::render {
 
@@ -39,6 +40,7 @@ RenderAssets load_scene_assets(const Scene& scene, int max_texture_side) {
   } catch (const std::exception& e) {
     fail(s.ground_texture, e);
   }
+  a.shapes = obstacle_meshes(scene.model);
   return a;
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -30,7 +31,121 @@ Eigen::Matrix4f sphere(const Eigen::Vector3f& c, float r, const Eigen::Matrix3f&
   return m;
 }
 
+// Flat-shaded triangles into a mesh (their own corners each).
+void add_triangle(Mesh& m, const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c) {
+  const Eigen::Vector3f n = (b - a).cross(c - a).normalized();
+  for (const Eigen::Vector3f* p : {&a, &b, &c}) {
+    const auto base = static_cast<std::uint32_t>(m.vertices());
+    m.position.insert(m.position.end(), {p->x(), p->y(), p->z()});
+    m.normal.insert(m.normal.end(), {n.x(), n.y(), n.z()});
+    m.uv.insert(m.uv.end(), {0.0f, 0.0f});
+    m.index.push_back(base);
+  }
+}
+
+Mesh unit_cube() {
+  Mesh m;
+  for (int axis = 0; axis < 3; ++axis)
+    for (float side : {-0.5f, 0.5f}) {
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      Eigen::Vector3f c[4];
+      for (int k = 0; k < 4; ++k) {
+        c[k][axis] = side;
+        c[k][u] = (k == 1 || k == 2) ? 0.5f : -0.5f;
+        c[k][w] = (k >= 2) ? 0.5f : -0.5f;
+      }
+      // Turned so that the face looks out of the cube.
+      if (side > 0) {
+        add_triangle(m, c[0], c[1], c[2]);
+        add_triangle(m, c[0], c[2], c[3]);
+      } else {
+        add_triangle(m, c[0], c[2], c[1]);
+        add_triangle(m, c[0], c[3], c[2]);
+      }
+    }
+  return m;
+}
+
+Mesh unit_square() {
+  Mesh m;
+  const Eigen::Vector3f a(-0.5f, 0, -0.5f), b(0.5f, 0, -0.5f), c(0.5f, 0, 0.5f), d(-0.5f, 0, 0.5f);
+  add_triangle(m, a, c, b);
+  add_triangle(m, a, d, c);
+  return m;
+}
+
+Eigen::Matrix4f placed(const Eigen::Vector3f& at, const Eigen::Matrix3f& linear) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<3, 3>(0, 0) = linear;
+  m.block<3, 1>(0, 3) = at;
+  return m;
+}
+
+// Each obstacle as meshes: a box the cube, a plane the square, a sphere and
+// a capsule's ends the ball's mesh untextured, a capsule's side the frame's
+// cylinder, a mesh its own shape.
+void add_obstacles(const Model& model, const ViewSpec& v, DrawList& d,
+                   const std::function<void(Eigen::Vector3f, float)>& grow) {
+  int mesh_shape = 2;
+  for (std::size_t k = 0; k < model.obstacles.size(); ++k) {
+    const Obstacle& o = model.obstacles[k];
+    const Eigen::Vector3f colour =
+        k < v.obstacle_colors.size() ? f(v.obstacle_colors[k]) : Eigen::Vector3f(0.55f, 0.56f, 0.6f);
+    const Material mat{colour, Texture::kNone, 24.0f};
+    const float r = static_cast<float>(o.radius_m);
+    switch (o.shape) {
+      case Obstacle::Shape::kBox:
+        d.meshes.push_back({MeshKind::kShape,
+                            placed(f(o.a), o.rotation.cast<float>() * (2.0f * f(o.half)).asDiagonal()), mat, false, 0});
+        grow(f(o.a), static_cast<float>(o.half.norm()));
+        break;
+      case Obstacle::Shape::kPlane: {
+        const Eigen::Matrix3f turn =
+            Eigen::Quaternionf::FromTwoVectors(Eigen::Vector3f::UnitY(), f(o.b)).toRotationMatrix();
+        d.meshes.push_back({MeshKind::kShape, placed(f(o.a), turn * kPlaneDrawnM), mat, false, 1});
+        break;
+      }
+      case Obstacle::Shape::kSphere:
+        d.meshes.push_back({MeshKind::kBall, sphere(f(o.a), r, Eigen::Matrix3f::Identity()), mat, false});
+        grow(f(o.a), r);
+        break;
+      case Obstacle::Shape::kCapsule:
+        if ((o.b - o.a).norm() > 0.0)
+          d.meshes.push_back({MeshKind::kCylinder, cylinder(f(o.a), f(o.b), r), mat, false});
+        for (const Eigen::Vector3d& end : {o.a, o.b}) {
+          d.meshes.push_back({MeshKind::kBall, sphere(f(end), r, Eigen::Matrix3f::Identity()), mat, false});
+          grow(f(end), r);
+        }
+        break;
+      case Obstacle::Shape::kMesh:
+        d.meshes.push_back({MeshKind::kShape, Eigen::Matrix4f::Identity(), mat, false, mesh_shape++});
+        if (o.mesh) {
+          grow(o.mesh->lo().cast<float>(), 0.0f);
+          grow(o.mesh->hi().cast<float>(), 0.0f);
+        }
+        break;
+    }
+  }
+}
+
 }  // namespace
+
+std::vector<Mesh> obstacle_meshes(const Model& model) {
+  std::vector<Mesh> out{unit_cube(), unit_square()};
+  for (const Obstacle& o : model.obstacles) {
+    if (o.shape != Obstacle::Shape::kMesh || !o.mesh) continue;
+    Mesh m;
+    const auto& v = o.mesh->vertices();
+    for (const auto& t : o.mesh->triangles()) {
+      const Eigen::Vector3f a = f(v[t[0]]), b = f(v[t[1]]), c = f(v[t[2]]);
+      if ((b - a).cross(c - a).squaredNorm() <= 0.0f) continue;
+      add_triangle(m, a, b, c);
+      if (!o.mesh->closed()) add_triangle(m, a, c, b);
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
 
 DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
   DrawList d;
@@ -90,6 +205,7 @@ DrawList make_draw_list(const Model& model, const State& s, const ViewSpec& v) {
         {MeshKind::kBall, sphere(f(s.bx.col(b)), r, rot), {Eigen::Vector3f(1, 1, 1), Texture::kBall, 40.0f}, true});
     grow(f(s.bx.col(b)), r);
   }
+  add_obstacles(model, v, d, grow);
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector3f::Zero();
   d.bounds_min = lo;
   d.bounds_max = hi;

@@ -151,6 +151,7 @@ void warn_starts(Scene& scene) {
     std::size_t inside = 0;
     std::int64_t first = -1;
     for (Eigen::Index p = 0; p < m.rest_position_m.cols(); ++p) {
+      if (m.pinned[static_cast<std::size_t>(p)]) continue;  // held where it is: the obstacle may well hold it
       SurfacePoint sp;
       if (nearest_surface(m.obstacles[k], m.rest_position_m.col(p), 0.0, &sp) && sp.distance < 0.0) {
         if (first < 0) first = p;
@@ -158,7 +159,7 @@ void warn_starts(Scene& scene) {
       }
     }
     if (inside > 0)
-      scene.warnings.push_back(std::to_string(inside) + " of the net's knots start inside " + name + " (knot " +
+      scene.warnings.push_back(std::to_string(inside) + " of the net's free knots start inside " + name + " (knot " +
                                std::to_string(first) + " at " + point_text(m.rest_position_m.col(first)) +
                                "; the contact pushes them out)");
   }

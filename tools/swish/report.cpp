@@ -121,6 +121,17 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   row("colliders") << "ground plane y = " << num(m.ground_y_m) << " m";
   if (!m.capsules.empty())
     out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
+  if (!m.obstacles.empty()) {
+    static const char* const kShape[] = {"plane", "box", "sphere", "capsule", "mesh"};
+    out << "; obstacles:";
+    for (std::size_t k = 0; k < m.obstacles.size(); ++k) {
+      const Obstacle& o = m.obstacles[k];
+      out << (k ? ", " : " ") << kShape[static_cast<int>(o.shape)];
+      if (o.shape == Obstacle::Shape::kMesh && o.mesh)
+        out << " of " << o.mesh->triangles().size() << " triangles ("
+            << (o.mesh->closed() ? "closed: a solid" : "open: a surface") << ")";
+    }
+  }
   out << "\n";
   print_assets(out, scene.assets);
   // Each list grouped by why: named by the scene, by --set, or a default.
