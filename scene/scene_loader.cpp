@@ -357,7 +357,8 @@ void note_shots(const std::vector<PlacedThrow>& throws, Scene& scene) {
 
 // simulation.settle_s: the net hangs under the scene's effects (no balls)
 // for that long; where it got to, and how fast it moves there, is where the
-// run starts. A net that blows up meanwhile is the scene's mistake.
+// run starts. A net that blows up meanwhile stops the command as any
+// unstable run does (exit 1), saying it was while settling.
 void settle(Scene& scene) {
   Model quiet = scene.model;
   quiet.throws.clear();
@@ -367,8 +368,10 @@ void settle(Scene& scene) {
     sim.run_until(s, scene.settle_s);
   } catch (const InstabilityError& e) {
     const auto at = scene.located.find("simulation.settle_s");
-    throw SceneError((at != scene.located.end() ? at->second : std::string()) +
-                     "simulation.settle_s: the net did not settle: " + e.what());
+    throw InstabilityError(e.t_s,
+                           "while the net settled (" + (at != scene.located.end() ? at->second : std::string()) +
+                               "simulation.settle_s), " + e.symptom,
+                           e.cause, e.remedy);
   }
   scene.model.rest_position_m = s.x;
   scene.model.start_velocity_m_s = s.v;

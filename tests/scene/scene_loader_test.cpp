@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "engine/monitor.hpp"
 #include "engine/simulation.hpp"
 #include "engine/state.hpp"
 
@@ -388,12 +389,16 @@ TEST(SceneLoader, TheNetSettlesBeforeTimeZero) {
   EXPECT_EQ(start.t_s, 0.0);
   EXPECT_EQ(start.v, s.v);
   EXPECT_LT(start.x.row(1).minCoeff(), plain.model.rest_position_m.row(1).minCoeff() - 0.01);  // it sagged
-  const std::string e =
-      error_of(std::string(kMinimal) + "[net.structural]\nstiffness_n_m = 1e7\n",
-               {"simulation.integrator=explicit_euler", "simulation.dt_s=0.01", "simulation.settle_s=1"});
-  EXPECT_NE(e.find("--set simulation.settle_s=1: simulation.settle_s: the net did not settle: unstable at t = "),
-            std::string::npos)
-      << e;
+  try {
+    load_scene_text(std::string(kMinimal) + "[net.structural]\nstiffness_n_m = 1e7\n", "scene.toml",
+                    {"simulation.integrator=explicit_euler", "simulation.dt_s=0.01", "simulation.settle_s=1"});
+    ADD_FAILURE() << "no error";
+  } catch (const InstabilityError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("while the net settled (--set simulation.settle_s=1: simulation.settle_s), "),
+              std::string::npos)
+        << what;
+  }
 }
 
 }  // namespace
