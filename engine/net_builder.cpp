@@ -229,14 +229,29 @@ void add_legs(std::vector<Capsule>& capsules, double floor_y) {
     }
 }
 
+// A box edge's name: its two fixed ends in x, y, z order ("x-y+").
+std::string box_edge_name(int axis, int ea, int eb) {
+  const int oa = (axis + 1) % 3, ob = (axis + 2) % 3;
+  const char* xyz = "xyz";
+  std::string a = std::string(1, xyz[oa]) + (ea ? "+" : "-"), b = std::string(1, xyz[ob]) + (eb ? "+" : "-");
+  return oa < ob ? a + b : b + a;
+}
+
+// Whether the spec lets `name` have a bar (no list: every pinned edge).
+bool framed(const NetSpec& spec, const std::string& name) {
+  return spec.frame_edges.empty() || contains(spec.frame_edges, name.c_str());
+}
+
 // The frame of a box: a capsule along each of its 12 edges whose points all
-// exist and are pinned; vertical edges reach down by the leg extension.
+// exist and are pinned (of those frame_edges names); vertical edges reach
+// down by the leg extension.
 void add_box_frame(const NetSpec& spec, const BoxIds& at, NetGeometry& g) {
   const int N[3] = {spec.points[0], spec.points[1], spec.points[2]};
   for (int axis = 0; axis < 3; ++axis) {
     const int oa = (axis + 1) % 3, ob = (axis + 2) % 3;
     for (int ea = 0; ea < 2; ++ea)
       for (int eb = 0; eb < 2; ++eb) {
+        if (!framed(spec, box_edge_name(axis, ea, eb))) continue;
         bool all = true;
         int first = -1, last = -1;
         for (int t = 0; t < N[axis]; ++t) {
@@ -349,16 +364,17 @@ NetGeometry build_flat(const NetSpec& spec) {
 
   // Frame: a bar along each fully pinned edge.
   if (spec.frame_radius_m > 0.0) {
-    auto edge = [&](int u0, int v0, int du, int dv, int n) {
+    auto edge = [&](int u0, int v0, int du, int dv, int n, const char* name) {
+      if (!framed(spec, name)) return;
       for (int t = 0; t < n; ++t)
         if (!g.pinned[static_cast<std::size_t>(id(u0 + t * du, v0 + t * dv))]) return;
       g.capsules.push_back(
           {g.x.col(id(u0, v0)), g.x.col(id(u0 + (n - 1) * du, v0 + (n - 1) * dv)), spec.frame_radius_m});
     };
-    edge(0, 0, 0, 1, nz);
-    edge(nx - 1, 0, 0, 1, nz);
-    edge(0, 0, 1, 0, nx);
-    edge(0, nz - 1, 1, 0, nx);
+    edge(0, 0, 0, 1, nz, "x-");
+    edge(nx - 1, 0, 0, 1, nz, "x+");
+    edge(0, 0, 1, 0, nx, "z-");
+    edge(0, nz - 1, 1, 0, nx, "z+");
     if (spec.frame_legs) add_legs(g.capsules, spec.legs_to_y_m);
   }
   return g;
@@ -388,17 +404,36 @@ NetGeometry build_woven(const NetSpec& spec) {
   g.cells = std::move(w.cells);
   g.flaps = w.flaps;
   g.grid_bends = w.grid_bends;
+  // A knot may have a bar along its loop when the frame has no list, or
+  // it is in a set the list names.
+  std::vector<std::uint8_t> may(static_cast<std::size_t>(g.x.cols()), spec.frame_edges.empty() ? 1 : 0);
+  for (const auto& [name, knots] : g.sets)
+    if (contains(spec.frame_edges, name.c_str()))
+      for (std::int32_t k : knots) may[static_cast<std::size_t>(k)] = 1;
+  auto bar = [&](std::int32_t k) { return g.pinned[static_cast<std::size_t>(k)] && may[static_cast<std::size_t>(k)]; };
   if (spec.frame_radius_m > 0.0)
     for (const auto& loop : w.loops)
       for (std::size_t k = 0; k < loop.size(); ++k) {
         const std::int32_t a = loop[k], b = loop[(k + 1) % loop.size()];
-        if (loop.size() > 1 && g.pinned[static_cast<std::size_t>(a)] && g.pinned[static_cast<std::size_t>(b)])
-          g.capsules.push_back({g.x.col(a), g.x.col(b), spec.frame_radius_m});
+        if (loop.size() > 1 && bar(a) && bar(b)) g.capsules.push_back({g.x.col(a), g.x.col(b), spec.frame_radius_m});
       }
   return g;
 }
 
 }  // namespace
+
+std::vector<std::string> frame_edge_names(const NetSpec& spec) {
+  if (spec.shape == NetShape::kBox) {
+    std::vector<std::string> names;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int ea = 0; ea < 2; ++ea)
+        for (int eb = 0; eb < 2; ++eb) names.push_back(box_edge_name(axis, ea, eb));
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  if (spec.shape == NetShape::kFlat) return {"x-", "x+", "z-", "z+"};
+  return pin_names(spec.shape);
+}
 
 const std::vector<std::string>& face_names() {
   static const std::vector<std::string> names{"x-", "x+", "y-", "y+", "z-", "z+"};

@@ -69,7 +69,9 @@ struct NetSpec {
   double particle_mass_kg = 0.2;  // used when total_mass_kg <= 0
   double total_mass_kg = 0.0;     // if > 0, shared equally by all particles
   std::array<SpringParams, kSpringKinds> springs;
-  double frame_radius_m = 0.05;        // 0: no frame capsules
+  double frame_radius_m = 0.05;  // 0: no frame capsules
+  // Which pinned edges get bars (frame_edge_names); empty: every one.
+  std::vector<std::string> frame_edges;
   double frame_leg_extension_m = 0.5;  // box: vertical frame edges extended downwards
   bool frame_legs = true;              // flat: a leg from each end of the frame's bars down to legs_to_y_m
   double legs_to_y_m = -1.0;           // where flat nets' legs end: the ground (the loader sets it)
@@ -104,5 +106,9 @@ NetGeometry build_net(const NetSpec& spec);
 // loop_0, loop_1, ... beyond these: how many, its build says).
 const std::vector<std::string>& pin_names(NetShape shape);
 const std::vector<std::string>& face_names();
+// The edges a frame may have bars along, by shape: a box's 12 ("x-y+": the
+// edge along z at x's low end and y's high end), a flat net's 4 ("x-"), a
+// woven net's pin sets (its loops' edges within the set).
+std::vector<std::string> frame_edge_names(const NetSpec& spec);
 
 }  // namespace swish

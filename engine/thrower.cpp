@@ -70,8 +70,11 @@ std::vector<Throw> seeded_throws(const ThrowerSpec& spec) {
       const int a = pick(5, 9), b = pick(5, 9), c = pick(0, 4);
       t.position_m = spec.aim_m + Eigen::Vector3d(a, b, c);
     }
+    ThrowerSpec aim = spec;
+    if (spec.rule == ThrowRule::kShots && spec.target_spread_m > 0.0)
+      for (int d : {0, 2}) aim.target_m[d] += spec.target_spread_m * (2.0 * (rng() / 4294967296.0) - 1.0);
     t.velocity_m_s = spec.rule == ThrowRule::kReference ? Eigen::Vector3d((spec.aim_m - 2.0 * t.position_m) * 2.0)
-                                                        : aimed_velocity(spec, t.position_m);
+                                                        : aimed_velocity(aim, t.position_m);
     t.radius_m = spec.radius_m;
     t.mass_kg = spec.mass_kg;
     out.push_back(t);

@@ -31,8 +31,10 @@ struct ThrowerSpec {
   Eigen::Vector3d target_m{2.0, 2.5, 2.0};
   double apex_above_target_m = 1.0;
   double flight_s = 0.0;
-  // Shots: the box the starts are drawn in.
+  // Shots: the box the starts are drawn in, and how far each shot's target
+  // may lie from target_m (drawn in the horizontal square of that half side).
   Eigen::Vector3d from_lo{-3.0, 1.5, -0.5}, from_hi{-3.0, 2.5, 0.5};
+  double target_spread_m = 0.0;
   // What the ball flies through: gravity, and the linear drag c (w - v) of
   // still air (air_drag_n_s_m, wind zero) and of the wind, summed.
   Eigen::Vector3d gravity_m_s2{0.0, -9.8, 0.0};

@@ -314,6 +314,10 @@ void read_net(TableReader& root, Scene& scene, const std::string& folder) {
     n.frame_radius_m = f->number("radius_m");
     n.frame_leg_extension_m = f->number("leg_extension_m");
     n.frame_legs = f->boolean("legs");
+    // A mesh's loops are known once built: any name is taken (one that
+    // names no set frames nothing).
+    n.frame_edges =
+        f->strings("edges", {}, n.shape == NetShape::kMesh ? std::vector<std::string>{} : frame_edge_names(n));
     f->finish();
   }
   n.legs_to_y_m = scene.model.ground_y_m;

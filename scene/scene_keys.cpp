@@ -305,6 +305,12 @@ void add_springs(std::vector<SceneKey>& k) {
   const NetSpec n;
   k.push_back(number("frame.radius_m", "m", n.frame_radius_m, Range::non_negative(),
                      "the frame's bars along the pinned knots (0: no frame)"));
+  k.push_back(with_note(key("frame.edges", KeyType::kStrings, "", std::monostate{},
+                            "which pinned edges get bars: box \"x-y+\" (the edge along z at x's low end and y's "
+                            "high end; a goal's mouth: [\"x-y+\", \"x-z-\", \"x-z+\"]) and the other 11 so named; "
+                            "flat \"x-\", \"x+\", \"z-\", \"z+\"; cylinder, disc and mesh: pin sets (\"top\", "
+                            "\"border\", \"loop_0\", ...), their open edges"),
+                        "every pinned edge"));
   k.push_back(for_nets(number("frame.leg_extension_m", "m", n.frame_leg_extension_m, Range::non_negative(),
                               "the box's vertical frame edges reach this far below the net"),
                        net_use(NetShape::kBox)));
@@ -375,6 +381,8 @@ void add_balls(std::vector<SceneKey>& k) {
   k.push_back(
       vec3("thrower.from_min_m", "m", t.from_lo, Range::any(), "shots: the low corner of the box they start in"));
   k.push_back(vec3("thrower.from_max_m", "m", t.from_hi, Range::any(), "shots: its high corner"));
+  k.push_back(number("thrower.target_spread_m", "m", t.target_spread_m, Range::non_negative(),
+                     "shots: each aims at a point drawn this far (at most, in x and z) from target_m; 0: all at it"));
   k.push_back(with_note(vec3("thrower.target_m", "m", std::monostate{}, Range::any(),
                              "aimed and shots: the point the ball's centre passes through, coming down"),
                         "the centre of the net's top, at its height"));
@@ -390,6 +398,7 @@ void add_balls(std::vector<SceneKey>& k) {
   k.push_back(with_note(vec3("throws[].from_m", "m", std::monostate{}, Range::any(),
                              "a shot: where it starts (with target_m, and apex_m or flight_s; its velocity is solved)"),
                         "none: not a shot"));
+  k.back().excludes = "velocity_m_s";
   k.push_back(with_note(
       vec3("throws[].target_m", "m", std::monostate{}, Range::any(), "a shot: the point its centre passes through"),
       "required for a shot"));

@@ -181,8 +181,10 @@ ThrowerSpec flight_of(const Model& m) {
 // aside) or taking flight_s; false (the mistake noted) when it cannot.
 bool read_shot(TableReader& t, const Model& m, Throw& th, ThrowerSpec& flight) {
   for (const char* key : {"position_m", "velocity_m_s"})
-    if (t.has(key))
+    if (t.has(key)) {
+      t.check(key);
       t.error(key, std::string("a shot (from_m, target_m) has its ") + key + " solved; give one or the other");
+    }
   if (!t.has("from_m") || !t.has("target_m")) {
     t.error(t.has("from_m") ? "from_m" : "target_m", "a shot needs from_m and target_m");
     return false;
@@ -245,6 +247,7 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
     spec.flight_s = t->number("flight_s", 0.0);
     spec.from_lo = t->vec3("from_min_m");
     spec.from_hi = t->vec3("from_max_m");
+    spec.target_spread_m = t->number("target_spread_m");
     if ((spec.from_lo.array() > spec.from_hi.array()).any())
       t->error("from_max_m", "the box's from_max_m must be at least its from_min_m on each axis");
     if (spec.rule == ThrowRule::kReference)
@@ -258,7 +261,7 @@ std::vector<PlacedThrow> read_throws(TableReader& root, Scene& scene, const Ball
     };
     if (spec.rule == ThrowRule::kReference) unused("target_m", "aimed and shots");
     if (spec.rule != ThrowRule::kShots)
-      for (const char* key : {"from_min_m", "from_max_m"}) unused(key, "shots");
+      for (const char* key : {"from_min_m", "from_max_m", "target_spread_m"}) unused(key, "shots");
     if (spec.rule == ThrowRule::kShots) unused("aim_m", "aimed and reference");
     if (t->has("apex_above_rim_m") && t->has("flight_s"))
       t->error("flight_s", "give apex_above_rim_m or flight_s, not both");
@@ -314,13 +317,20 @@ std::string metres(double v) {
 // ground. The contact would fling them out in the first step (or, deep
 // enough, hold them on the wrong side), so they are mistakes of the scene,
 // unless it says it means them (world.allow_start_overlaps).
+std::string num_text(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << v;
+  return o.str();
+}
+
 // How near each solved throw passes its target: exactly, in closed form,
 // unless the Magnus lift (which the solve leaves out) bends a spinning ball.
 void note_shots(const std::vector<PlacedThrow>& throws, Scene& scene) {
   Model& m = scene.model;
   const MagnusLift* lift = m.has(Effect::kMagnus) ? find_effect<MagnusLift>(m) : nullptr;
   const double s = lift ? lift->coefficient_kg : 0.0;
-  double worst = 0.0;
+  double worst = 0.0, spread = 0.0;
   std::size_t seeded = 0;
   for (const PlacedThrow& p : throws) {
     if (!p.shot) continue;
@@ -330,7 +340,10 @@ void note_shots(const std::vector<PlacedThrow>& throws, Scene& scene) {
             .norm();
     if (p.key.starts_with("thrower")) {
       ++seeded;
-      worst = std::max(worst, miss);
+      // Spread shots aim at points of their own: measured against those
+      // only the lift counts, as without a spread.
+      spread = p.flight.target_spread_m;
+      if (spread == 0.0) worst = std::max(worst, miss);
       continue;
     }
     const Eigen::Vector3d& v = p.th.velocity_m_s;
@@ -349,8 +362,9 @@ void note_shots(const std::vector<PlacedThrow>& throws, Scene& scene) {
     std::ostringstream o;
     o.precision(3);
     o << "thrower: " << seeded << " solved throws; "
-      << (worst < 1e-3 ? std::string("each passes through its target")
-                       : "the worst misses its target by " + std::to_string(worst) + " m (Magnus lift)");
+      << (spread > 0.0   ? "each aimed at a point within " + num_text(spread) + " m of target_m in x and z"
+          : worst < 1e-3 ? std::string("each passes through its target")
+                         : "the worst misses its target by " + num_text(worst) + " m (Magnus lift)");
     scene.shot_notes.push_back(o.str());
   }
 }
@@ -524,8 +538,7 @@ Scene load(toml::table& doc, const std::string& name, const std::vector<std::str
   std::vector<PlacedThrow> throws;
   ctx.collect([&] { throws = read_throws(root, scene, d); });
   ctx.collect([&] { read_obstacles(root, scene, folder); });
-  set_effects(effects, scene, scene.model.throws.size(), !scene.model.capsules.empty(),
-              !scene.model.obstacles.empty());
+  set_effects(effects, scene, scene.model.throws.size(), !scene.model.capsules.empty(), !scene.model.obstacles.empty());
   if (!allow_start_overlaps) check_starts(root, scene, throws);
   ctx.collect([&] { read_magnus(root, scene.model); });
   note_shots(throws, scene);

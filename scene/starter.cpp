@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scene/data_dir.hpp"
 #include "scene/scene_keys.hpp"
 
 namespace swish {
@@ -74,6 +75,70 @@ const std::vector<Starter>& starters() {
         {"net.shear.damper_n_s_m", "5.0"},
         {"net.bending.damper_n_s_m", "5.0"},
         {"throws[].position_m", "[0.0, 1.5, 0.0]"}}},
+      {"hoop",
+       "a basketball hoop: a tapering net on a round rim, a backboard, and a shot from the free-throw line",
+       {{"simulation.integrator", "\"implicit_euler\""},
+        {"simulation.duration_s", "2.5"},
+        {"simulation.settle_s", "0.5"},
+        {"world.ground_y_m", "0.0"},
+        {"net.shape", "\"cylinder\""},
+        {"net.origin_m", "[0.0, 3.05, 0.0]"},
+        {"net.radius_m", "0.2375"},
+        {"net.bottom_radius_m", "0.15"},
+        {"net.length_m", "0.42"},
+        {"net.points", "[12, 6]"},
+        {"net.pins", "[\"top\"]"},
+        {"net.total_mass_kg", "0.2"},
+        {"net.structural.stiffness_n_m", "800.0"},
+        {"net.structural.damper_n_s_m", "0.6"},
+        {"net.shear.stiffness_n_m", "60.0"},
+        {"net.shear.damper_n_s_m", "0.2"},
+        {"net.bending.stiffness_n_m", "2.0"},
+        {"net.bending.damper_n_s_m", "0.02"},
+        {"frame.radius_m", "0.009"},
+        {"balls.radius_m", "0.119"},
+        {"balls.mass_kg", "0.62"},
+        {"throws[].time_s", "0.1"},
+        {"throws[].from_m", "[-4.0, 2.1, 0.0]"},
+        {"throws[].target_m", "[0.0, 3.05, 0.0]"},
+        {"throws[].apex_m", "4.25"},
+        {"obstacles[].shape", "\"box\""},
+        {"obstacles[].center_m", "[0.4055, 3.435, 0.0]"},
+        {"obstacles[].size_m", "[0.05, 1.07, 1.83]"},
+        {"obstacles[].color", "[0.93, 0.93, 0.95]"}}},
+      {"disc",
+       "a round trampoline: a disc net pinned round its border, and a ball dropped on it",
+       {{"simulation.integrator", "\"implicit_euler\""},
+        {"simulation.duration_s", "3.0"},
+        {"net.shape", "\"disc\""},
+        {"net.origin_m", "[0.0, 0.0, 0.0]"},
+        {"net.radius_m", "1.5"},
+        {"net.points", "[8, 32]"},
+        {"net.pins", "[\"border\"]"},
+        {"net.total_mass_kg", "3.0"},
+        {"net.structural.damper_n_s_m", "5.0"},
+        {"net.shear.damper_n_s_m", "5.0"},
+        {"net.bending.damper_n_s_m", "5.0"},
+        {"throws[].position_m", "[0.0, 1.5, 0.0]"}}},
+      {"mesh",
+       "a net from a mesh file (swish's own hoop net of diamonds: put yours in its place), and a ball dropped in",
+       {{"simulation.integrator", "\"implicit_euler\""},
+        {"simulation.duration_s", "2.0"},
+        {"net.shape", "\"mesh\""},
+        {"net.mesh", "MESH"},
+        {"net.mesh_translation_m", "[0.0, 3.05, 0.0]"},
+        {"net.pins", "[\"top_loop\"]"},
+        {"net.total_mass_kg", "0.2"},
+        {"net.structural.stiffness_n_m", "800.0"},
+        {"net.structural.damper_n_s_m", "0.6"},
+        {"net.shear.stiffness_n_m", "60.0"},
+        {"net.shear.damper_n_s_m", "0.2"},
+        {"net.bending.stiffness_n_m", "2.0"},
+        {"net.bending.damper_n_s_m", "0.02"},
+        {"frame.radius_m", "0.009"},
+        {"balls.radius_m", "0.119"},
+        {"balls.mass_kg", "0.62"},
+        {"throws[].position_m", "[0.0, 4.0, 0.0]"}}},
   };
   return s;
 }
@@ -157,6 +222,11 @@ std::string starter_scene(const std::string& net, bool defaults_written) {
     for (const std::string& n : starter_nets()) names += (names.empty() ? "" : ", ") + n;
     throw std::invalid_argument("no starter net \"" + net + "\" (" + names + ")");
   }
+  Starter filled = *st;
+  // The mesh starter names swish's own mesh, wherever swish's data is.
+  for (auto& [key, value] : filled.values)
+    if (value == "MESH") value = "\"" + find_data_dir().path + "/assets/nets/hoop_net.obj\"";
+  st = &filled;
   std::ostringstream o;
   o << "# A swish scene, " << st->what << ".\n"
     << "# Written by `swish new --net " << st->name << "`: the keys this scene sets are values, every\n"

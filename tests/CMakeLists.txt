@@ -12,6 +12,7 @@ add_executable(swish_engine_tests
   engine/contacts/ground_contacts_test.cpp
   engine/contacts/ball_net_test.cpp
   engine/contacts/sweep_test.cpp engine/contacts/net_passage_test.cpp engine/contacts/obstacle_test.cpp engine/contacts/obstacle_contacts_test.cpp
+  engine/hoop_shots_test.cpp
   engine/net_builder_test.cpp engine/net_mesh_test.cpp engine/net_shapes_test.cpp
   engine/stable_step_test.cpp
   engine/monitor_test.cpp
@@ -129,6 +130,9 @@ add_test(NAME cli.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/deb_test.sh $
 # what it shortens).
 add_test(NAME cli.readme COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh
          $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR})
+# The same for docs/nets.md ("Write your own net").
+add_test(NAME cli.doc_nets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh
+         $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR} docs/nets.md)
 
 # swish compare end to end (the binary, ffmpeg, GNU parallel): one process,
 # since its tests share one comparison.

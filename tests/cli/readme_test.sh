@@ -16,10 +16,13 @@
 # it (spaces and line breaks aside: the README wraps them). Other ```text
 # blocks (a diagram) are not commands.
 #
-#   tests/cli/readme_test.sh SWISH SOURCE_DIR
+#   tests/cli/readme_test.sh SWISH SOURCE_DIR [PAGE]
+# PAGE (default README.md) is another page of the docs whose commands run so
+# (docs/nets.md).
 set -u
 swish=$1
 src=$2
+page=$src/${3:-README.md}
 real_build=$(cd "$(dirname "$swish")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -33,11 +36,11 @@ awk -v dir="$tmp" '
   /^```sh[ \t]*$/ { n++; f = dir "/block" sprintf("%02d", n) ".sh"; inside = 1; next }
   /^```/ { inside = 0; next }
   inside { print > f }
-' "$src/README.md"
+' "$page"
 
 fail=0 ran=0
 for block in "$tmp"/block*.sh; do
-  [ -e "$block" ] || { echo "FAIL: no sh blocks in README.md"; exit 1; }
+  [ -e "$block" ] || { echo "FAIL: no sh blocks in $page"; exit 1; }
   name=$(basename "$block" .sh)
   if grep -q "ctest" "$block"; then
     echo "skip: $name runs the test suite itself"
@@ -80,7 +83,7 @@ if [ -x "$tmp/prefix/bin/swish" ]; then
   fi
 fi
 # The transcripts.
-if ! python3 - "$src/README.md" "$tmp" <<'PY'; then
+if ! python3 - "$page" "$tmp" <<'PY'; then
 import re, subprocess, sys
 readme, tmp = sys.argv[1], sys.argv[2]
 blocks = re.findall(r"^```text\n(.*?)^```", open(readme).read(), re.S | re.M)
@@ -108,5 +111,5 @@ sys.exit(bad)
 PY
   fail=1
 fi
-[ "$ran" -gt 0 ] || { echo "FAIL: no README block ran"; fail=1; }
+[ "$ran" -gt 0 ] || { echo "FAIL: no block of $page ran"; fail=1; }
 exit $fail

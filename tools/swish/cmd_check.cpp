@@ -16,6 +16,7 @@ namespace swish::cli {
 Runner add_check(CLI::App& app) {
   auto args = std::make_shared<SceneArgs>();
   auto probe_s = std::make_shared<double>(3.0);
+  auto knots = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("check", "Validate a scene; print its model, effects and stable time step");
   add_scene_args(*cmd, *args);
   cmd->add_option("--probe", *probe_s,
@@ -23,9 +24,16 @@ Runner add_check(CLI::App& app) {
                   "(at most the scene's duration) under implicit Euler and keep the worst; 0: at rest only")
       ->default_val(3.0)
       ->check(finite_number(0.0, 1e9));
-  return [args, probe_s]() {
+  cmd->add_flag("--knots", *knots,
+                "List the net's knots instead: index, position at rest (m), pinned, and the named sets each "
+                "belongs to (what net.pins, net.pin_knots and frame.edges choose among), as CSV");
+  return [args, probe_s, knots]() {
     args->apply();
     const Scene scene = load_scene_warned(args->scene, args->set);
+    if (*knots) {
+      print_knots(std::cout, scene);
+      return kExitOk;
+    }
     check_run_size(scene, scene.duration_s, "");
     const double seconds = std::min(*probe_s, scene.duration_s);
     Scene probe = scene;

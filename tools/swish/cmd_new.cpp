@@ -1,4 +1,4 @@
-// swish new FILE.toml --net box|goal|flat|hammock: a starter scene with every
+// swish new FILE.toml --net box|goal|flat|hammock|hoop|disc|mesh: a starter scene with every
 // key, from the key table (scene/starter.hpp).
 
 #include <filesystem>
@@ -26,7 +26,9 @@ Runner add_new(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "new", "Write a starter scene: every section and key, commented with its unit and default, that runs as it is");
   cmd->add_option("file", a->file, "The scene file to write (.toml)")->required()->type_name("FILE.toml");
-  cmd->add_option("--net", a->net, "The net: box (a basket), goal (a football goal), flat (a trampoline), hammock")
+  cmd->add_option("--net", a->net,
+                  "The net: box (a basket), goal (a football goal), flat (a trampoline), hammock, hoop (a "
+                  "basketball hoop and backboard), disc (a round trampoline), mesh (a net from a mesh file)")
       ->check(CLI::IsMember(starter_nets()))
       ->default_val("box");
   cmd->add_flag("--force", a->force, "Replace FILE.toml if it exists");

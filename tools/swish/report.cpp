@@ -76,6 +76,21 @@ std::string net_text(const NetSpec& n, auto vec) {
 
 }  // namespace
 
+void print_knots(std::ostream& out, const Scene& scene) {
+  const Model& m = scene.model;
+  std::vector<std::string> sets(m.n_particles());
+  for (const auto& [name, knots] : build_net(scene.net).sets)
+    for (std::int32_t k : knots)
+      sets[static_cast<std::size_t>(k)] += (sets[static_cast<std::size_t>(k)].empty() ? "" : " ") + name;
+  out << "knot,x_m,y_m,z_m,pinned,sets\n";
+  std::ostringstream o;
+  o.precision(9);
+  for (Eigen::Index k = 0; k < m.rest_position_m.cols(); ++k)
+    o << k << "," << m.rest_position_m(0, k) << "," << m.rest_position_m(1, k) << "," << m.rest_position_m(2, k) << ","
+      << (m.pinned[static_cast<std::size_t>(k)] ? 1 : 0) << "," << sets[static_cast<std::size_t>(k)] << "\n";
+  out << o.str();
+}
+
 void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate& est) {
   const Model& m = scene.model;
   auto row = [&](const std::string& k) -> std::ostream& { return out << std::left << std::setw(12) << k; };

@@ -15,6 +15,8 @@ std::string num(double v, int digits = 4);
 
 // The model, as swish check prints it.
 void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate& est);
+// check --knots: "knot,x_m,y_m,z_m,pinned,sets" and a row per knot.
+void print_knots(std::ostream& out, const Scene& scene);
 
 // The warning check prints when the scene's dt exceeds its integrator's stable
 // step; empty when it does not.
