@@ -55,7 +55,13 @@ struct Reader {
                                  " corners: a net is made of triangles and quads (triangulate or quadrangulate "
                                  "it in the modeller)");
       std::array<std::int32_t, 4> c{-1, -1, -1, -1};
-      for (unsigned k = 0; k < face.mNumIndices; ++k) c[k] = static_cast<std::int32_t>(base + face.mIndices[k]);
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= m->mNumVertices)
+          throw std::runtime_error("face " + std::to_string(f) + " of mesh " + std::to_string(index) +
+                                   " names vertex " + std::to_string(face.mIndices[k]) + " of " +
+                                   std::to_string(m->mNumVertices));
+        c[k] = static_cast<std::int32_t>(base + face.mIndices[k]);
+      }
       faces.push_back(c);
     }
   }
@@ -73,11 +79,16 @@ NetMesh read_net_mesh(const std::string& path, std::uint64_t budget_bytes) {
   Assimp::Importer importer;
   // No triangulation (quads stay quads: their diagonals are the shear
   // springs) and no joining: welding is the net's, with its tolerance.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  // (Not aiProcess_ValidateDataStructure either: it refuses a mesh without
+  // faces before this can say so; the indices are checked here and in
+  // weld_mesh.)
+  const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene || !scene->mRootNode)
     throw std::runtime_error(std::string("not a mesh swish can read (") + importer.GetErrorString() + ")");
   Reader r{scene, {}, {}, 0};
   r.node(scene->mRootNode, aiMatrix4x4());
+  if (r.faces.empty() && r.points.empty() && r.lines == 0)
+    throw std::runtime_error("holds no mesh: no vertices and no faces (is it a mesh file?)");
   if (r.faces.empty())
     throw std::runtime_error(r.lines ? "the mesh has only points and lines, no faces: a net needs triangles or quads"
                                      : "the mesh has no faces: a net needs triangles or quads");

@@ -236,6 +236,9 @@ NetGeometry build_checked(TableReader& t, const NetSpec& n, std::vector<Tie>& ti
     const std::string what = e.what();
     const std::string key = what.substr(0, what.find(':'));
     if (key.size() < what.size() && t.has(key)) throw SceneError(t.location(key) + "net." + what);
+    // A mesh's faults are its file's, said at the key that names it.
+    if (n.shape == NetShape::kMesh && t.has("mesh"))
+      throw SceneError(t.location("mesh") + "net.mesh: " + n.mesh_file + ": " + what);
     throw SceneError(t.where_table() + "net: " + what);
   }
   for (Tie& tie : ties) {
@@ -295,7 +298,18 @@ void read_net(TableReader& root, Scene& scene, const std::string& folder) {
   const std::size_t mistakes_before = root.context().error_count();
   auto t = root.table("net");
   if (!t) root.fail("net", "a scene needs a [net] table");
-  const std::vector<std::string> selector_keys = read_net_shape(*t, n, folder);
+  // A shape that cannot be read is the net's one mistake: the rest of [net]
+  // and [frame] follows from it, and is not read (nor said to be unknown).
+  std::vector<std::string> selector_keys;
+  bool shaped = false;
+  root.context().collect([&] {
+    selector_keys = read_net_shape(*t, n, folder);
+    shaped = true;
+  });
+  if (!shaped) {
+    root.table("frame");
+    return;
+  }
   scene.located["net.origin_m"] = t->has("origin_m") ? t->location("origin_m") : t->where_table();
   n.particle_mass_kg = t->number("particle_mass_kg");
   n.total_mass_kg = t->number("total_mass_kg", 0.0);

@@ -105,7 +105,11 @@ const std::vector<Starter>& starters() {
         {"obstacles[].shape", "\"box\""},
         {"obstacles[].center_m", "[0.4055, 3.435, 0.0]"},
         {"obstacles[].size_m", "[0.05, 1.07, 1.83]"},
-        {"obstacles[].color", "[0.93, 0.93, 0.95]"}}},
+        {"obstacles[].color", "[0.93, 0.93, 0.95]"},
+        {"camera.eye_m", "[-3.2, 3.2, 2.6]"},  // from the shooter's side: the named views look from behind the board
+        {"camera.target_m", "[0.15, 2.85, 0.0]"},
+        {"render.string_radius_m", "0.005"},
+        {"render.knot_radius_m", "0.007"}}},
       {"disc",
        "a round trampoline: a disc net pinned round its border, and a ball dropped on it",
        {{"simulation.integrator", "\"implicit_euler\""},
@@ -138,7 +142,13 @@ const std::vector<Starter>& starters() {
         {"frame.radius_m", "0.009"},
         {"balls.radius_m", "0.119"},
         {"balls.mass_kg", "0.62"},
-        {"throws[].position_m", "[0.0, 4.0, 0.0]"}}},
+        {"throws[].from_m", "[-3.0, 2.2, 0.0]"},
+        {"throws[].target_m", "[0.0, 3.05, 0.0]"},
+        {"throws[].apex_m", "3.8"},
+        {"camera.eye_m", "[-1.5, 3.5, 1.3]"},  // a net taller than wide, and the shot's side
+        {"camera.target_m", "[0.0, 2.9, 0.0]"},
+        {"render.string_radius_m", "0.005"},
+        {"render.knot_radius_m", "0.007"}}},
   };
   return s;
 }

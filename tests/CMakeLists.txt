@@ -193,7 +193,7 @@ add_test(NAME fuzz.snapshot_regressions COMMAND swish_fuzz_snapshot_regressions
 # The bad-input suite: one test per class of what a hostile or careless user
 # can type (tests/cli/bad_input_test.sh says what each asserts).
 set(SWISH_BAD_INPUT_CLASSES sizes work numbers gl_limits assets signals kills outputs faults loader files set_blame
-                            mistakes asset_places starts cli)
+                            mistakes asset_places starts nets cli)
 foreach(class ${SWISH_BAD_INPUT_CLASSES})
   add_test(NAME bad_input.${class} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
            $<TARGET_FILE:swish> ${PROJECT_SOURCE_DIR} ${class})

@@ -556,6 +556,77 @@ starts)
   run 0 "resting on the ground" -- "$swish" check "$basket" --probe 0 --set "throws.0.position_m=[4,-0.7,0]"
   ;;
 
+# Nets from meshes and shapes, pins by selector, obstacles and shots: each
+# bad one a located error in check, simulate and render, nothing written.
+nets)
+  printf '\x01\x02 not a mesh \xff\xfe' >"$tmp/garbage.obj"
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' >"$tmp/points.obj"
+  printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n' >"$tmp/flat.obj"
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n' >"$tmp/fan.obj"
+  printf 'v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nf 1 2 3 4\n' >"$tmp/square.obj"
+  # mesh FILE [MORE...]: a scene whose net is that mesh, one throw.
+  mesh() {
+    local file=$1
+    shift
+    { printf '[net]\nshape = "mesh"\nmesh = "%s"\n' "$file"; printf '%s\n' "$@"
+      printf '[[throws]]\nposition_m = [0.5, 2.0, 0.5]\nradius_m = 0.1\n'; } >"$tmp/mesh.toml"
+  }
+  for pair in "garbage.obj|holds no mesh: no vertices and no faces" "points.obj|the mesh has no faces" "flat.obj|has no area" \
+    "fan.obj|non-manifold edge" "missing.obj|no such file"; do
+    file=${pair%%|*}
+    mesh "$tmp/$file"
+    for cmd in check simulate render; do
+      extra=()
+      [ $cmd = render ] && extra=(-o "$tmp/r")
+      [ $cmd = simulate ] && extra=(-q)
+      run 2 "$cmd: a net from $file" -- "$swish" $cmd "$tmp/mesh.toml" "${extra[@]}"
+      says "mesh.toml:3:8: net.mesh: $tmp/$file: "
+      says "${pair#*|}"
+      absent "$tmp/r"
+    done
+  done
+  # Over the memory budget: refused from the file's size, before reading it.
+  { cat "$tmp/square.obj"; for i in $(seq 2000); do echo "# a comment line of the mesh file, padding it out"; done; } \
+    >"$tmp/big.obj"
+  mesh "$tmp/big.obj"
+  run 2 "a mesh past the memory budget" -- "$swish" check "$tmp/mesh.toml" --memory-budget 1M
+  says "mesh.toml:3:8: net.mesh: $tmp/big.obj: reading this mesh needs about"
+  # Selectors that take nothing, or knots the net lacks.
+  mesh "$tmp/square.obj" '[[net.pin_boxes]]' 'min_m = [5.0, 5.0, 5.0]' 'max_m = [6.0, 6.0, 6.0]'
+  run 2 "a pin box around nothing" -- "$swish" render "$tmp/mesh.toml" -o "$tmp/r"
+  says "mesh.toml:5:9: net.pin_boxes.0.min_m: net.pin_boxes[0] selects no knots (the net's knots lie in x 0 to 1"
+  absent "$tmp/r"
+  mesh "$tmp/square.obj" 'pin_knots = [2, 40]'
+  run 2 "a pinned knot past the net" -- "$swish" check "$tmp/mesh.toml"
+  says "mesh.toml:4:13: net.pin_knots: knot 40: the net has knots 0 to 3"
+  run 2 "a loop the mesh lacks" -- "$swish" check "$src/scenes/hoop.toml" --set 'net.pins=["loop_7"]'
+  says "--set net.pins=[\"loop_7\"]: net.pins: this mesh has no \"loop_7\" (its open edges make 2 loops"
+  run 2 "a cylinder of two knots around" -- "$swish" check "$basket" --set net.shape=\"cylinder\" --set 'net.points=[2,5]'
+  says "net.points: a cylinder needs at least 3 knots around, got 2"
+  # Shots that cannot be made.
+  run 2 "a shot whose apex is below its target" -- "$swish" simulate "$src/scenes/hoop.toml" -q \
+    --set 'throws.0.from_m=[-4,2,0]' --set 'throws.0.target_m=[0,3.05,0]' --set throws.0.apex_m=2.5
+  says "--set throws.0.apex_m=2.5: throws.0.apex_m: apex_m 2.5 m is below the shot's target at y 3.05 m"
+  # Obstacles of no size, or a plane with no normal.
+  for pair in "obstacles.0.size_m=[1,0,1]|obstacles.0.size_m: must be positive" \
+    "obstacles.0.radius_m=-1|obstacles.0.radius_m: must be positive" \
+    "obstacles.0.normal=[0,0,0]|a plane's normal must not be zero"; do
+    set_key=${pair%%|*}
+    shape=box
+    case $set_key in *radius*) shape=sphere ;; *normal*) shape=plane ;; esac
+    run 2 "a $shape obstacle: $set_key" -- "$swish" render "$basket" -o "$tmp/r" --set obstacles.0.shape=\"$shape\" \
+      --set 'obstacles.0.center_m=[9,0,9]' --set 'obstacles.0.point_m=[0,-1,0]' --set 'obstacles.0.size_m=[1,1,1]' \
+      --set obstacles.0.radius_m=1 --set 'obstacles.0.normal=[0,1,0]' --set "$set_key"
+    says "${pair#*|}"
+    absent "$tmp/r"
+  done
+  # A ball or knot that starts inside an obstacle: a warning, and the run.
+  run 0 "a ball inside a sphere obstacle" -- "$swish" check "$src/scenes/cloth.toml" --probe 0 \
+    --set obstacles.0.shape=\"sphere\" --set 'obstacles.0.center_m=[0,2,0]' --set obstacles.0.radius_m=0.5 \
+    --set 'throws.0.position_m=[0,2,0]' --set throws.0.time_s=0
+  says "ball 0 starts at (0, 2, 0), its centre inside obstacles.0 (the contact pushes it out)"
+  ;;
+
 # kill -9 (and SIGSEGV, which no handler catches) of a command while its
 # children work: ffmpeg and the variants' renders end with it, and nothing
 # is left under a name: not the video, not compare's frames folder beside

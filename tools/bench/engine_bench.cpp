@@ -7,6 +7,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/derivative.hpp"
@@ -65,6 +68,82 @@ BENCHMARK(FlatNet)
     ->ArgsProduct({{32, 64, 128}, benchmark::CreateDenseRange(0, kIntegratorCount - 1, 1)})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
+
+// An n x n grid as an OBJ file in a temporary folder, its vertices in a
+// scrambled order; quads, or each split into two triangles; at height y,
+// spanning `size` metres, with a ripple of `ripple` metres.
+std::string grid_obj(int n, bool triangles, double size, double y, double ripple) {
+  const std::string path = "/tmp/swish_bench_grid_" + std::to_string(n) + (triangles ? "t" : "q") + ".obj";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::vector<int> slot(static_cast<std::size_t>(n) * n);
+  for (std::size_t k = 0; k < slot.size(); ++k) slot[k] = static_cast<int>((k * 7919) % slot.size());
+  std::vector<std::array<double, 3>> v(slot.size());
+  for (int u = 0; u < n; ++u)
+    for (int w = 0; w < n; ++w)
+      v[static_cast<std::size_t>(slot[static_cast<std::size_t>(u * n + w)])] = {
+          size * (u / double(n - 1) - 0.5), y + ripple * std::sin(0.7 * u) * std::cos(0.5 * w),
+          size * (w / double(n - 1) - 0.5)};
+  for (const auto& p : v) std::fprintf(f, "v %.9g %.9g %.9g\n", p[0], p[1], p[2]);
+  auto at = [&](int u, int w) { return slot[static_cast<std::size_t>(u * n + w)] + 1; };
+  for (int u = 0; u + 1 < n; ++u)
+    for (int w = 0; w + 1 < n; ++w) {
+      if (triangles) {
+        std::fprintf(f, "f %d %d %d\nf %d %d %d\n", at(u, w), at(u + 1, w), at(u + 1, w + 1), at(u, w),
+                     at(u + 1, w + 1), at(u, w + 1));
+      } else {
+        std::fprintf(f, "f %d %d %d %d\n", at(u, w), at(u + 1, w), at(u + 1, w + 1), at(u, w + 1));
+      }
+    }
+  std::fclose(f);
+  return path;
+}
+
+// The cloth at 71 x 71 knots (5,041) as range(0): 0 the flat net, 1 the
+// same grid read from a quad OBJ (vertices scrambled), 2 a triangulated
+// OBJ of it (a spring across each diagonal, a flap per triangle pair);
+// under integrator range(1). The issue-34 target: 1 within 10 % of 0.
+void MeshNet(benchmark::State& st) {
+  const int kind = static_cast<int>(st.range(0));
+  const auto integ = static_cast<Integrator>(st.range(1));
+  static const char* const kKind[] = {"flat", "quad mesh", "triangle mesh"};
+  st.SetLabel(std::string(integrator_name(integ)) + " " + kKind[kind]);
+  std::vector<std::string> set = {"net.points=[71,71]", "simulation.dt_s=0.0004",
+                                  std::string("simulation.integrator=") + integrator_name(integ)};
+  if (kind > 0) {
+    const Scene flat = load_scene(kScenes + "cloth.toml", set);
+    set = {std::string("simulation.integrator=") + integrator_name(integ),
+           "simulation.dt_s=0.0004",
+           "net.shape=\"mesh\"",
+           "net.mesh=\"" + grid_obj(71, kind == 2, flat.net.size_m.x(), 0.0, 0.0) + "\"",
+           "net.mesh_translation_m=[" + std::to_string(flat.net.origin_m.x()) + "," +
+               std::to_string(flat.net.origin_m.y()) + "," + std::to_string(flat.net.origin_m.z()) + "]",
+           "net.pins=[\"border\"]"};
+  }
+  const Scene sc = load_scene(kScenes + "cloth.toml", set);
+  st.counters["springs"] = static_cast<double>(sc.model.n_springs());
+  run_scene(st, sc, 0.01);
+}
+BENCHMARK(MeshNet)
+    ->ArgsProduct({{0, 1, 2},
+                   {static_cast<int>(Integrator::kSymplecticEuler), static_cast<int>(Integrator::kImplicitEuler)}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// The basket with a ball (explicit Euler, its own integrator), and with
+// range(0) = 1 a rippled sheet of 9,800 triangles just above the ground
+// under it as a mesh obstacle. The issue-34 target: at most 10 % more a step.
+void BasketOverMesh(benchmark::State& st) {
+  const bool mesh = st.range(0) == 1;
+  st.SetLabel(mesh ? "with a 9,800-triangle obstacle" : "without");
+  std::vector<std::string> set = {"thrower.count=1"};
+  if (mesh) {
+    set.push_back("obstacles.0.shape=\"mesh\"");
+    set.push_back("obstacles.0.mesh=\"" + grid_obj(71, true, 8.0, -0.95, 0.02) + "\"");
+  }
+  const Scene sc = load_scene(kScenes + "basket.toml", set);
+  run_scene(st, sc, 1.0);
+}
+BENCHMARK(BasketOverMesh)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The peer net (scenes/peer_net.toml) at n x n knots under implicit Euler,
 // CG capped at range(1) iterations: each benchmark iteration runs the whole
