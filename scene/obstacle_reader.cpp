@@ -6,7 +6,6 @@
 
 #include "engine/limits.hpp"
 #include "scene/net_mesh_file.hpp"
-#include "scene/scene_keys.hpp"
 
 namespace swish {
 

@@ -213,6 +213,11 @@ void add_net_shape(std::vector<SceneKey>& k) {
   SceneKey faces = key("net.faces", KeyType::kStrings, "", n.faces, "the box's faces that have a net");
   faces.choices = face_names();
   k.push_back(for_nets(faces, kBox));
+}
+
+// The round shapes' and the mesh's own keys.
+void add_woven_shapes(std::vector<SceneKey>& k) {
+  const NetSpec n;
   k.push_back(for_nets(
       number("net.radius_m", "m", n.radius_m, Range::positive(), "cylinder: the top ring's radius; disc: its radius"),
       kCylinder | kDisc));
@@ -250,6 +255,11 @@ void add_net_shape(std::vector<SceneKey>& k) {
                               "the spring across each edge two triangles share (between their far corners) "
                               "takes these constants"),
                        kMesh));
+}
+
+// Pins: named sets and selectors.
+void add_pins(std::vector<SceneKey>& k) {
+  const NetSpec n;
   SceneKey pins = with_note(
       key("net.pins", KeyType::kStrings, "", std::monostate{}, "pinned knots, by named set: " + pin_sets_text()),
       "box " + toml_list(n.pins) +
@@ -270,6 +280,12 @@ void add_net_shape(std::vector<SceneKey>& k) {
   k.push_back(
       with_note(vec3("net.pin_nearest[].point_m", "m", std::monostate{}, Range::any(), "the point"), "required"));
   k.push_back(integer("net.pin_nearest[].count", 1, 1, 1 << 20, "how many of the knots nearest to it are pinned"));
+}
+
+// The net's mass and what its strings do.
+void add_net_body(std::vector<SceneKey>& k) {
+  const NetSpec n;
+  const Model m;
   k.push_back(number("net.particle_mass_kg", "kg", n.particle_mass_kg, Range::positive(), "each knot's mass"));
   k.push_back(with_note(number("net.total_mass_kg", "kg", std::monostate{}, Range::positive(),
                                "the net's mass, shared equally by its knots (instead of particle_mass_kg)"),
@@ -466,6 +482,9 @@ std::vector<SceneKey> build_keys() {
   add_effects(k);
   add_world(k);
   add_net_shape(k);
+  add_woven_shapes(k);
+  add_pins(k);
+  add_net_body(k);
   add_springs(k);
   add_balls(k);
   add_obstacles(k);

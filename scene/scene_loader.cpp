@@ -10,7 +10,6 @@
 
 #include "engine/effects/cell_wind.hpp"
 #include "engine/effects/magnus.hpp"
-#include "engine/limits.hpp"
 #include "engine/monitor.hpp"
 #include "engine/simulation.hpp"
 #include "engine/thrower.hpp"

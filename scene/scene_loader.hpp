@@ -23,7 +23,7 @@ struct ViewSpec {
   bool draw_knots = true;
   double string_radius_m = 0.012, knot_radius_m = 0.02;
   Eigen::Vector3d string_color{0.93, 0.93, 0.88}, knot_color{0.85, 0.25, 0.15}, frame_color{0.72, 0.74, 0.78};
-  double ground_tile_m = 2.0;  // one repeat of the ground texture per this many metres
+  double ground_tile_m = 2.0;                    // one repeat of the ground texture per this many metres
   std::vector<Eigen::Vector3d> obstacle_colors;  // one per Model::obstacles
   // The default camera (scene/camera_fit.hpp): where camera.eye_m is not
   // given, the eye (and unless given the target) is fitted to `framing`

@@ -17,7 +17,7 @@ struct Starter {
   std::map<std::string, std::string> values;
 };
 
-const std::vector<Starter>& starters() {
+const std::vector<Starter>& grid_starters() {
   static const std::vector<Starter> s = {
       {"box",
        "a basket: an open-top box net on a frame with legs, and a ball thrown in",
@@ -75,6 +75,13 @@ const std::vector<Starter>& starters() {
         {"net.shear.damper_n_s_m", "5.0"},
         {"net.bending.damper_n_s_m", "5.0"},
         {"throws[].position_m", "[0.0, 1.5, 0.0]"}}},
+  };
+  return s;
+}
+
+// The round and mesh nets' starters.
+const std::vector<Starter>& woven_starters() {
+  static const std::vector<Starter> s = {
       {"hoop",
        "a basketball hoop: a tapering net on a round rim, a backboard, and a shot from the free-throw line",
        {{"simulation.integrator", "\"implicit_euler\""},
@@ -151,6 +158,16 @@ const std::vector<Starter>& starters() {
         {"render.knot_radius_m", "0.007"}}},
   };
   return s;
+}
+
+// Every starter: the grid nets', then the woven ones.
+const std::vector<Starter>& starters() {
+  static const std::vector<Starter> all = [] {
+    std::vector<Starter> v = grid_starters();
+    v.insert(v.end(), woven_starters().begin(), woven_starters().end());
+    return v;
+  }();
+  return all;
 }
 
 // "# kg; default 0.2; each knot's mass" (what a line's comment says).

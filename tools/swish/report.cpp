@@ -74,6 +74,46 @@ std::string net_text(const NetSpec& n, auto vec) {
   return "";
 }
 
+// The net's rows: its shape, a mesh's spring rule, its bounds, its pins.
+void print_net(std::ostream& out, const Scene& scene) {
+  const Model& m = scene.model;
+  auto row = [&](const std::string& k) -> std::ostream& { return out << std::left << std::setw(12) << k; };
+  auto vec = [](const Eigen::Vector3d& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; };
+  row("net") << net_text(scene.net, vec) << ", " << m.capsules.size() << " frame capsules\n";
+  if (!scene.weave_rule.empty()) row("") << "springs from " << scene.weave_rule << "\n";
+  if (m.rest_position_m.cols() > 0) {
+    const Eigen::Vector3d lo = m.rest_position_m.rowwise().minCoeff(), hi = m.rest_position_m.rowwise().maxCoeff();
+    row("") << "bounds x " << num(lo.x()) << " to " << num(hi.x()) << ", y " << num(lo.y()) << " to " << num(hi.y())
+            << ", z " << num(lo.z()) << " to " << num(hi.z()) << " m (at rest)\n";
+  }
+  if (!scene.pin_counts.empty()) {
+    row("pins");
+    for (std::size_t p = 0; p < scene.pin_counts.size(); ++p)
+      out << (p ? ", " : "") << scene.pin_counts[p].first << " " << scene.pin_counts[p].second;
+    out << " (knots each took)\n";
+  }
+}
+
+// The colliders' row: the ground, the frame, the obstacles.
+void print_colliders(std::ostream& out, const Model& m) {
+  out << std::left << std::setw(12) << "colliders";
+  out << "ground plane y = " << num(m.ground_y_m) << " m";
+  if (!m.capsules.empty())
+    out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
+  if (!m.obstacles.empty()) {
+    static const char* const kShape[] = {"plane", "box", "sphere", "capsule", "mesh"};
+    out << "; obstacles:";
+    for (std::size_t k = 0; k < m.obstacles.size(); ++k) {
+      const Obstacle& o = m.obstacles[k];
+      out << (k ? ", " : " ") << kShape[static_cast<int>(o.shape)];
+      if (o.shape == Obstacle::Shape::kMesh && o.mesh)
+        out << " of " << o.mesh->triangles().size() << " triangles ("
+            << (o.mesh->closed() ? "closed: a solid" : "open: a surface") << ")";
+    }
+  }
+  out << "\n";
+}
+
 }  // namespace
 
 void print_knots(std::ostream& out, const Scene& scene) {
@@ -98,21 +138,7 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   const std::size_t np = m.n_particles(), pinned = m.n_pinned();
   double total_mass = 0.0;
   for (Eigen::Index p = 0; p < m.mass_kg.size(); ++p) total_mass += m.mass_kg[p];
-  const NetSpec& n = scene.net;
-  auto vec = [](const Eigen::Vector3d& v) { return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")"; };
-  row("net") << net_text(n, vec) << ", " << m.capsules.size() << " frame capsules\n";
-  if (!scene.weave_rule.empty()) row("") << "springs from " << scene.weave_rule << "\n";
-  if (m.rest_position_m.cols() > 0) {
-    const Eigen::Vector3d lo = m.rest_position_m.rowwise().minCoeff(), hi = m.rest_position_m.rowwise().maxCoeff();
-    row("") << "bounds x " << num(lo.x()) << " to " << num(hi.x()) << ", y " << num(lo.y()) << " to " << num(hi.y())
-            << ", z " << num(lo.z()) << " to " << num(hi.z()) << " m (at rest)\n";
-  }
-  if (!scene.pin_counts.empty()) {
-    row("pins");
-    for (std::size_t p = 0; p < scene.pin_counts.size(); ++p)
-      out << (p ? ", " : "") << scene.pin_counts[p].first << " " << scene.pin_counts[p].second;
-    out << " (knots each took)\n";
-  }
+  print_net(out, scene);
   print_camera(out, scene.view);
   row("particles") << np << " (" << pinned << " pinned, " << np - pinned << " free), " << num(total_mass)
                    << " kg in all, lightest " << num(m.mass_kg.size() ? m.mass_kg.minCoeff() : 0.0) << " kg\n";
@@ -133,21 +159,7 @@ void print_model(std::ostream& out, const Scene& scene, const StabilityEstimate&
   if (m.throws.size() > 6) out << ", ...";
   out << "\n";
   for (std::size_t k = 0; k < scene.shot_notes.size() && k < 8; ++k) row("") << scene.shot_notes[k] << "\n";
-  row("colliders") << "ground plane y = " << num(m.ground_y_m) << " m";
-  if (!m.capsules.empty())
-    out << "; frame of " << m.capsules.size() << " capsules, radius " << num(m.capsules[0].radius_m) << " m";
-  if (!m.obstacles.empty()) {
-    static const char* const kShape[] = {"plane", "box", "sphere", "capsule", "mesh"};
-    out << "; obstacles:";
-    for (std::size_t k = 0; k < m.obstacles.size(); ++k) {
-      const Obstacle& o = m.obstacles[k];
-      out << (k ? ", " : " ") << kShape[static_cast<int>(o.shape)];
-      if (o.shape == Obstacle::Shape::kMesh && o.mesh)
-        out << " of " << o.mesh->triangles().size() << " triangles ("
-            << (o.mesh->closed() ? "closed: a solid" : "open: a surface") << ")";
-    }
-  }
-  out << "\n";
+  print_colliders(out, m);
   print_assets(out, scene.assets);
   // Each list grouped by why: named by the scene, by --set, or a default.
   auto effects = [&](bool state) {
