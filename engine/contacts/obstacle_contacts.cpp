@@ -42,7 +42,16 @@ void net_obstacles(const Model& m, State& s, Profile& profile) {
   double springs_before = 0.0;
   std::int64_t visited = 0;
   const Vec3 g = m.has(Effect::kGravity) ? m.gravity_m_s2 : Vec3::Zero();
-  for (const Obstacle& o : m.obstacles)
+  // The net's box, grown by the farthest reach: an obstacle whose own box
+  // it does not meet is not asked about each knot (a mesh under the net).
+  if (s.x.cols() == 0) return;
+  const double reach_all = m.epsilon_m + 2.0 * m.dt_s * std::sqrt(s.v.colwise().squaredNorm().maxCoeff());
+  const Vec3 net_lo = s.x.rowwise().minCoeff().array() - reach_all;
+  const Vec3 net_hi = s.x.rowwise().maxCoeff().array() + reach_all;
+  for (const Obstacle& o : m.obstacles) {
+    Vec3 lo, hi;
+    obstacle_bounds(o, &lo, &hi);
+    if ((net_hi.array() < lo.array()).any() || (net_lo.array() > hi.array()).any()) continue;
     for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
       if (m.inv_mass[p] == 0.0) continue;
       SurfacePoint sp;
@@ -69,6 +78,7 @@ void net_obstacles(const Model& m, State& s, Profile& profile) {
         s.x.col(p) -= sp.distance * n;
       }
     }
+  }
   if (lifted) profile.projected_j += spring_energy(m, s) - springs_before;
   profile.count(Effect::kNetObstacle, s.x.cols() * static_cast<Eigen::Index>(m.obstacles.size()) + visited);
 }
