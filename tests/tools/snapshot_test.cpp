@@ -189,6 +189,10 @@ TEST(Manifest, ErrorsSayWhereAndWhat) {
   EXPECT_EQ(syntax.rfind("b/manifest.json:", 0), 0u) << syntax;
   EXPECT_NE(syntax.find(":1"), std::string::npos) << syntax;  // a line and a column
   EXPECT_EQ(error_of("[1, 2]"), "b/manifest.json: expected a JSON object");
+  // A number past a double's range: the parser's out_of_range, not its parse_error.
+  const std::string huge = error_of(with("\"fps\": 30", "\"fps\": 1e99999"));
+  EXPECT_EQ(huge.rfind("b/manifest.json: ", 0), 0u) << huge;
+  EXPECT_NE(huge.find("number overflow"), std::string::npos) << huge;
   // Names, not paths: a manifest cannot send a run to read or remove files elsewhere.
   EXPECT_EQ(error_of(with("\"frame_00150.state\"", "\"../../etc/passwd\"")),
             "b/manifest.json: frames[1].state: expected a name such as frame_00015.state, found \"../../etc/passwd\"");

@@ -158,6 +158,10 @@ Manifest parse_manifest(const std::string& text, const std::string& path) {
     if (std::regex_search(what, at, line_col))
       throw std::runtime_error(path + ":" + at[1].str() + ":" + at[2].str() + ": " + at[3].str());
     throw std::runtime_error(path + ": " + what);
+  } catch (const json::exception& e) {
+    // The parser's other complaint: a number past a double's range
+    // (out_of_range 406), found by the fuzzer in session 21.
+    throw std::runtime_error(path + ": " + e.what());
   }
   if (!j.is_object()) throw std::runtime_error(path + ": expected a JSON object");
   const int format = field<int>(j, "format", "", path);
