@@ -35,9 +35,6 @@ struct SurfaceContact {
 };
 void ball_on_surface(const Model& m, State& s, const BallBody& ball, const SurfaceContact& c, double load_n,
                      Profile& profile);
-// The forces on the balls of every force effect but the ground's own
-// (what presses a ball on a surface), into buf.bf.
-void ball_loads(const Model& m, const State& s, ForceBuffers& buf);
 
 void net_ground(const Model& m, State& s, Profile& profile);
 void ball_ground(const Model& m, State& s, Profile& profile);

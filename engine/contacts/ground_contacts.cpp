@@ -11,6 +11,8 @@
 
 namespace swish {
 
+namespace {
+
 // The forces on the balls of every force effect but the ground's own, into
 // buf.bf: what presses each ball on the ground while the derivative cancels
 // it. A ball's force depends on its own state only, so taken once for all
@@ -22,6 +24,8 @@ void ball_loads(const Model& m, const State& s, ForceBuffers& buf) {
   for (const auto& effect : m.forces)
     if (effect->id() != Effect::kBallGround) effect->add_ball_forces(m, s, buf, scratch);
 }
+
+}  // namespace
 
 // Particles and the ground plane: reflect the approaching normal velocity with
 // restitution, and project any particle below the plane back onto it.
