@@ -10,7 +10,7 @@ add_executable(swish_engine_tests
   engine/integrators/explicit_rk_test.cpp
   engine/contacts/ball_ball_test.cpp
   engine/contacts/ground_contacts_test.cpp
-  engine/contacts/ball_net_test.cpp
+  engine/contacts/ball_net_test.cpp engine/contacts/net_contacts_test.cpp
   engine/contacts/sweep_test.cpp engine/contacts/net_passage_test.cpp engine/contacts/obstacle_test.cpp engine/contacts/obstacle_contacts_test.cpp
   engine/hoop_shots_test.cpp
   engine/net_builder_test.cpp engine/net_mesh_test.cpp engine/net_shapes_test.cpp

@@ -6,6 +6,7 @@
 
 #include "engine/contacts/collision_pairs.hpp"
 #include "engine/contacts/contact_response.hpp"
+#include "engine/contacts/net_contacts.hpp"
 #include "engine/geometry.hpp"
 #include "engine/integrators/integrators.hpp"
 
@@ -79,11 +80,15 @@ double undo_approach(const Model& m, State& s, const BallBody& ball, const std::
 }
 
 // One contact of a ball with the net point p = sum_k b_k x_k over n = 1 (a
-// knot), 2 (a string) or 3 (a cell) particles with weights b_k. The impulse on
-// p goes to the particles by their weights, so p's inverse mass is
-// sum_k b_k^2 w_k; a pinned particle (w = 0) takes none.
-void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std::int32_t* idx, const double* b, int n,
-                      CollisionBuffers& buf, Profile& profile) {
+// knot), 2 (a string) or 3 (a cell) particles with weights b_k, the record's,
+// p where the knots are now. The impulse on p goes to the particles by their
+// weights, so p's inverse mass is sum_k b_k^2 w_k; a pinned particle (w = 0)
+// takes none.
+void ball_net_contact(const Model& m, State& s, const BallBody& ball, const ContactRecord& r, CollisionBuffers& buf,
+                      Profile& profile) {
+  const std::int32_t* idx = r.knot.data();
+  const double* b = r.w.data();
+  const int n = r.n;
   Vec3 p = Vec3::Zero(), vp = Vec3::Zero();
   double wk[3], w_point = 0.0;
   for (int k = 0; k < n; ++k) {
@@ -160,62 +165,31 @@ void ball_net_contact(const Model& m, State& s, const BallBody& ball, const std:
 }  // namespace
 
 void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile) {
-  const auto& strings = m.springs[static_cast<int>(SpringKind::kStructural)];
   longest_string(m, buf);
   const Eigen::Index np = s.x.cols();
-  buf.is_near.assign(static_cast<std::size_t>(np), 0);
-  auto near = [&](std::int32_t p) { return buf.is_near[static_cast<std::size_t>(p)] != 0; };
   std::int64_t tests = 0;
   buf.clearance.assign(static_cast<std::size_t>(s.bx.cols()), -1.0);
+  // Impulses applied one after another favour whichever comes first, so the
+  // order flips every step; otherwise a ball on a symmetric net drifts
+  // towards the higher indices.
+  const bool reverse = (s.steps & 1) != 0;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
     // Broad phase: knots within reach of the ball, allowing for stretched strings.
     const double reach = ball.radius + m.epsilon_m + 2.0 * buf.max_string_m;
-    buf.near.clear();
-    const Vec3 c = s.bx.col(b);
-    for (Eigen::Index p = 0; p < np; ++p)
-      if ((s.x.col(p) - c).squaredNorm() < reach * reach) {
-        buf.near.push_back(static_cast<std::int32_t>(p));
-        buf.is_near[static_cast<std::size_t>(p)] = 1;
-      }
-    tests += np;
+    // Each contact answered as it is found, knots, then strings, then cells:
+    // a hit has already turned the ball, so the approaching test keeps a
+    // knot's strings and cells from answering twice.
+    buf.support.clear();
+    const NetSearch found = visit_net_features(m, s, b, reach, reverse, buf.near, [&](const ContactRecord& r) {
+      ball_net_contact(m, s, ball, r, buf, profile);
+    });
+    tests += np + found.tested;
     // How far the centre is from the nearest cell (the cells of far knots count as far).
     const double far = reach - buf.max_string_m;
-    double clearance2 = far * far;
-    if (buf.near.empty()) {
+    if (found.near == 0) {
       buf.clearance[static_cast<std::size_t>(b)] = far;
       continue;
-    }
-    buf.support.clear();
-    // Knots, then strings, then cells: a hit has already turned the ball, so
-    // the approaching test keeps a knot's strings and cells from answering
-    // twice. Impulses applied one after another favour whichever comes first,
-    // so the order flips every step; otherwise a ball on a symmetric net
-    // drifts towards the higher indices.
-    const bool reverse = (s.steps & 1) != 0;
-    auto order = [reverse](std::size_t q, std::size_t n) { return reverse ? n - 1 - q : q; };
-    const double one = 1.0;
-    const std::size_t nk = buf.near.size(), ns = strings.size(), nc = m.cells.size();
-    for (std::size_t q = 0; q < nk; ++q) ball_net_contact(m, s, ball, &buf.near[order(q, nk)], &one, 1, buf, profile);
-    for (std::size_t q = 0; q < ns; ++q) {
-      const std::size_t k = order(q, ns);
-      const std::int32_t ij[2] = {strings.i[k], strings.j[k]};
-      if (!near(ij[0]) && !near(ij[1])) continue;
-      ++tests;
-      const double t = closest_on_segment(s.x.col(ij[0]), s.x.col(ij[1]), c);
-      const double w[2] = {1.0 - t, t};
-      if (t > 0.0 && t < 1.0) ball_net_contact(m, s, ball, ij, w, 2, buf, profile);
-    }
-    for (std::size_t q = 0; q < nc; ++q) {
-      const auto& tri = m.cells[order(q, nc)];
-      if (!near(tri[0]) && !near(tri[1]) && !near(tri[2])) continue;
-      ++tests;
-      const Vec3 w = closest_on_triangle(s.x.col(tri[0]), s.x.col(tri[1]), s.x.col(tri[2]), s.bx.col(b));
-      clearance2 = std::min(
-          clearance2, (w[0] * s.x.col(tri[0]) + w[1] * s.x.col(tri[1]) + w[2] * s.x.col(tri[2]) - c).squaredNorm());
-      // A corner is a knot, answered above; edges and the diagonal are not
-      // all strings, so they count here (a string hit there already separated).
-      if (w.maxCoeff() < 1.0) ball_net_contact(m, s, ball, tri.data(), w.data(), 3, buf, profile);
     }
     // Held where it lies: the step moved it along the net before the
     // contacts answered (on a sloping net, gravity's share along the slope),
@@ -228,9 +202,8 @@ void ball_net(const Model& m, State& s, CollisionBuffers& buf, Profile& profile)
       profile.projected_j += lift_energy(m, 1.0 / ball.w, back);
       s.bx.col(b) += back;
     }
-    buf.clearance[static_cast<std::size_t>(b)] = std::sqrt(clearance2);
-    for (std::int32_t p : buf.near) buf.is_near[static_cast<std::size_t>(p)] = 0;
-    tests += static_cast<std::int64_t>(buf.near.size());
+    buf.clearance[static_cast<std::size_t>(b)] = std::sqrt(std::min(far * far, found.nearest_cell2));
+    tests += static_cast<std::int64_t>(found.near);
   }
   profile.count(Effect::kBallNet, tests);
 }

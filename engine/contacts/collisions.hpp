@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/contacts/contact_response.hpp"
+#include "engine/contacts/net_contacts.hpp"
 #include "engine/model.hpp"
 #include "engine/profile.hpp"
 #include "engine/state.hpp"
@@ -15,9 +16,8 @@ namespace swish {
 
 // Scratch space of the collision stage, reused across steps.
 struct CollisionBuffers {
-  std::vector<std::int32_t> near;     // particles near the current ball
-  std::vector<std::uint8_t> is_near;  // (n_particles)
-  double max_string_m = -1.0;         // longest structural spring, for the broad phase
+  NearKnots near;              // knots near the current ball
+  double max_string_m = -1.0;  // longest structural spring, for the broad phase
   // Where the knots and balls were and how fast they moved when the step
   // began (remember()), for the swept tests of fast balls and the resting
   // contacts' test of whether the pair was approaching before the step.

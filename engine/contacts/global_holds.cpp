@@ -61,7 +61,7 @@ void choose_holds(const Model& m, const State& s, double step, double longest_m,
   Eigen::Matrix3Xd bv_pred(3, static_cast<Eigen::Index>(balls.size()));
   for (std::size_t i = 0; i < balls.size(); ++i)
     bv_pred.col(static_cast<Eigen::Index>(i)) = (balls[i].at - balls[i].from) / step;
-  std::vector<NetContact> found;
+  std::vector<ContactRecord> found;
   find_net_contacts(m, s, v_pred, bv_pred, step, longest_m, found);
   if (found.size() > kMaxHolds) {
     // Past the cap, the deepest are held and the collision stage answers the
@@ -70,12 +70,12 @@ void choose_holds(const Model& m, const State& s, double step, double longest_m,
     // 128 net at 1/30 s, 657 features in reach, the resting ball drifted off
     // centre and was thrown up at 0.6-1.4 m/s.)
     std::stable_sort(found.begin(), found.end(),
-                     [](const NetContact& a2, const NetContact& b2) { return a2.gap_m < b2.gap_m; });
+                     [](const ContactRecord& a2, const ContactRecord& b2) { return a2.gap_m < b2.gap_m; });
     found.resize(kMaxHolds);
   }
   // A cache grown past a few times the contacts is dropped (memory).
   if (h.cache.size() > 4 * kMaxHolds) h.cache.clear();
-  for (const NetContact& c : found) {
+  for (const ContactRecord& c : found) {
     Hold hold;
     hold.ball = c.ball;
     hold.n = c.n;

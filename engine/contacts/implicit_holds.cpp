@@ -1,5 +1,7 @@
 #include "engine/contacts/implicit_holds.hpp"
 
+#include "engine/contacts/net_contacts.hpp"
+
 namespace swish {
 
 namespace {
@@ -46,7 +48,7 @@ void gather_contacts(const Model& m, const State& s, double h, const ForceBuffer
   b.contact_on.assign(nc, 0);
   b.contact_start.assign(n_all + 1, 0);
   const auto np = static_cast<std::size_t>(m.n_particles());
-  for (const NetContact& ct : b.contacts) {
+  for (const ContactRecord& ct : b.contacts) {
     ++b.contact_start[np + static_cast<std::size_t>(ct.ball) + 1];
     for (int k = 0; k < ct.n; ++k)
       ++b.contact_start[static_cast<std::size_t>(ct.knot[static_cast<std::size_t>(k)]) + 1];
@@ -55,7 +57,7 @@ void gather_contacts(const Model& m, const State& s, double h, const ForceBuffer
   b.contact_entry.resize(static_cast<std::size_t>(b.contact_start[n_all]));
   std::vector<std::int32_t> fill(b.contact_start.begin(), b.contact_start.end() - 1);
   for (std::size_t c = 0; c < nc; ++c) {
-    const NetContact& ct = b.contacts[c];
+    const ContactRecord& ct = b.contacts[c];
     const auto ci = static_cast<std::int32_t>(c);
     b.contact_entry[static_cast<std::size_t>(fill[np + static_cast<std::size_t>(ct.ball)]++)] = {ci, -1};
     double w_point = 0.0;
@@ -87,7 +89,7 @@ std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSys
   std::vector<double> impulse(nc, 0.0);
   auto toggle = [&](std::size_t c, bool on) {
     b.contact_on[c] = on ? 1 : 0;
-    const NetContact& ct = b.contacts[c];
+    const ContactRecord& ct = b.contacts[c];
     const double push = (on ? 1.0 : -1.0) * b.contact_c[c] * (b.contact_target[c] + ct.approach_m_s);
     b.rhs.col(np + ct.ball) += push * ct.normal;
     for (int k = 0; k < ct.n; ++k)
@@ -122,7 +124,7 @@ void contact_friction(const Model& m, State& s, const ImplicitSystem& b, NetSupp
     const BallBody ball = ball_body(m, ball_index);
     support.clear();
     for (std::size_t c = 0; c < b.contacts.size(); ++c) {
-      const NetContact& ct = b.contacts[c];
+      const ContactRecord& ct = b.contacts[c];
       if (ct.ball != ball_index || !b.contact_on[c] || !(impulse[c] > 0.0)) continue;
       Eigen::Vector3d vp = Eigen::Vector3d::Zero();
       double w_point = 0.0, wk[3];

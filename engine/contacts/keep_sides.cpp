@@ -22,9 +22,9 @@ struct Crossing {
 };
 
 // The first crossing of the centre's path c0-c1 among the cells whose three
-// knots are marked in buf.is_near.
+// knots are marked in buf.near.flag.
 Crossing first_crossing(const Model& m, const State& s, const CollisionBuffers& buf, const Vec3& c0, const Vec3& c1) {
-  const std::vector<std::uint8_t>& near = buf.is_near;
+  const std::vector<std::uint8_t>& near = buf.near.flag;
   Crossing x;
   for (std::size_t q = 0; q < m.cells.size(); ++q) {
     const auto& t = m.cells[q];
@@ -80,9 +80,9 @@ void keep_sides(const Model& m, State& s, CollisionBuffers& buf, Profile& profil
         for (int k = 0; k < 3; ++k) edge2 = std::max(edge2, (s.x.col(t[k]) - s.x.col(t[(k + 1) % 3])).squaredNorm());
       edge = std::sqrt(edge2);
       profile.count(Effect::kBallNet, static_cast<std::int64_t>(m.cells.size()));
-      buf.is_near.assign(static_cast<std::size_t>(s.x.cols()), 0);
+      buf.near.flag.assign(static_cast<std::size_t>(s.x.cols()), 0);
     }
-    std::vector<std::uint8_t>& near = buf.is_near;
+    std::vector<std::uint8_t>& near = buf.near.flag;
     const double reach = edge + knot_travel + travel;
     bool any = false;
     for (Eigen::Index p = 0; p < s.x.cols(); ++p) {

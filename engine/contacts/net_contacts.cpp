@@ -16,8 +16,37 @@ double longest_net_edge(const Model& m) {
   return longest;
 }
 
+bool make_record(const Model& m, const State& s, Eigen::Index b, const Vec3& c, const std::int32_t* idx,
+                 const double* w, int n, ContactRecord& r) {
+  Vec3 p = Vec3::Zero(), vp = Vec3::Zero();
+  for (int k = 0; k < n; ++k) {
+    p += w[k] * s.x.col(idx[k]);
+    vp += w[k] * s.v.col(idx[k]);
+  }
+  const Vec3 d = c - p;
+  const double dist = d.norm();
+  if (!(dist > 0.0)) return false;
+  r.ball = static_cast<std::int32_t>(b);
+  r.n = n;
+  for (int k = 0; k < n; ++k) {
+    r.knot[static_cast<std::size_t>(k)] = idx[k];
+    r.w[static_cast<std::size_t>(k)] = w[k];
+  }
+  r.point = p;
+  r.normal = d / dist;
+  r.gap_m = dist - m.throws[static_cast<std::size_t>(b)].radius_m;
+  r.approach_m_s = -(s.bv.col(b) - vp).dot(r.normal);
+  r.active = false;
+  return true;
+}
+
+NetSearch ball_net_records(const Model& m, const State& s, Eigen::Index b, double reach, NearKnots& near,
+                           std::vector<ContactRecord>& out) {
+  return visit_net_features(m, s, b, reach, false, near, [&out](const ContactRecord& r) { out.push_back(r); });
+}
+
 void find_net_contacts(const Model& m, const State& s, const Eigen::Matrix3Xd& v_pred, const Eigen::Matrix3Xd& bv_pred,
-                       double h, double longest, std::vector<NetContact>& out) {
+                       double h, double longest, std::vector<ContactRecord>& out) {
   out.clear();
   const Eigen::Index np = s.x.cols();
   if (!m.has(Effect::kBallNet) || np == 0) return;
@@ -27,68 +56,25 @@ void find_net_contacts(const Model& m, const State& s, const Eigen::Matrix3Xd& v
     if (m.inv_mass[p] != 0.0)
       fastest_knot = std::max({fastest_knot, s.v.col(p).squaredNorm(), v_pred.col(p).squaredNorm()});
   fastest_knot = std::sqrt(fastest_knot);
-  const auto& strings = m.springs[static_cast<int>(SpringKind::kStructural)];
-  std::vector<std::uint8_t> near(static_cast<std::size_t>(np), 0);
-  std::vector<std::int32_t> near_list;
+  NearKnots near;
+  std::vector<ContactRecord> found;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const double radius = m.throws[static_cast<std::size_t>(b)].radius_m;
-    const Vec3 c = s.bx.col(b), vb = s.bv.col(b), vb_pred = bv_pred.col(b);
+    const Vec3 vb = s.bv.col(b), vb_pred = bv_pred.col(b);
     const double slack = m.epsilon_m + h * (std::max(vb.norm(), vb_pred.norm()) + fastest_knot) + fall;
-    const double reach = radius + slack + 2.0 * longest;
-    near_list.clear();
-    for (Eigen::Index p = 0; p < np; ++p)
-      if ((s.x.col(p) - c).squaredNorm() < reach * reach) {
-        near[static_cast<std::size_t>(p)] = 1;
-        near_list.push_back(static_cast<std::int32_t>(p));
-      }
-    if (near_list.empty()) continue;
-    // One feature: its point and velocity from the weights; kept when the
-    // ball is within reach of it, now or by the step's end.
-    auto consider = [&](const std::int32_t* idx, const double* w, int n) {
-      Vec3 p = Vec3::Zero(), vp = Vec3::Zero(), vp_pred = Vec3::Zero();
-      for (int k = 0; k < n; ++k) {
-        p += w[k] * s.x.col(idx[k]);
-        vp += w[k] * s.v.col(idx[k]);
-        vp_pred += w[k] * v_pred.col(idx[k]);
-      }
-      const Vec3 d = c - p;
-      const double dist = d.norm();
-      if (!(dist > 0.0)) return;
-      const Vec3 nrm = d / dist;
-      const double approach = -(vb - vp).dot(nrm);
-      const double closing = std::max({0.0, approach, -(vb_pred - vp_pred).dot(nrm)});
-      const double gap = dist - radius;
-      if (gap >= m.epsilon_m + h * closing + fall) return;
-      NetContact ct;
-      ct.ball = static_cast<std::int32_t>(b);
-      ct.n = n;
-      for (int k = 0; k < n; ++k) {
-        ct.knot[static_cast<std::size_t>(k)] = idx[k];
-        ct.w[static_cast<std::size_t>(k)] = w[k];
-      }
-      ct.normal = nrm;
-      ct.gap_m = gap;
-      ct.approach_m_s = approach;
-      ct.active = gap < m.epsilon_m || gap < h * approach;
-      out.push_back(ct);
-    };
-    const double one = 1.0;
-    for (std::int32_t p : near_list) consider(&p, &one, 1);
-    for (std::size_t q = 0; q < strings.size(); ++q) {
-      const std::int32_t ij[2] = {strings.i[q], strings.j[q]};
-      if (!near[static_cast<std::size_t>(ij[0])] && !near[static_cast<std::size_t>(ij[1])]) continue;
-      const double t = closest_on_segment(s.x.col(ij[0]), s.x.col(ij[1]), c);
-      const double w[2] = {1.0 - t, t};
-      if (t > 0.0 && t < 1.0) consider(ij, w, 2);
+    found.clear();
+    ball_net_records(m, s, b, radius + slack + 2.0 * longest, near, found);
+    // Kept when the ball is within reach of the point, now or by the step's
+    // end at the predicted speeds.
+    for (ContactRecord& r : found) {
+      Vec3 vp_pred = Vec3::Zero();
+      for (int k = 0; k < r.n; ++k)
+        vp_pred += r.w[static_cast<std::size_t>(k)] * v_pred.col(r.knot[static_cast<std::size_t>(k)]);
+      const double closing = std::max({0.0, r.approach_m_s, -(vb_pred - vp_pred).dot(r.normal)});
+      if (r.gap_m >= m.epsilon_m + h * closing + fall) continue;
+      r.active = r.gap_m < m.epsilon_m || r.gap_m < h * r.approach_m_s;
+      out.push_back(r);
     }
-    for (const auto& tri : m.cells) {
-      if (!near[static_cast<std::size_t>(tri[0])] && !near[static_cast<std::size_t>(tri[1])] &&
-          !near[static_cast<std::size_t>(tri[2])])
-        continue;
-      const Vec3 w = closest_on_triangle(s.x.col(tri[0]), s.x.col(tri[1]), s.x.col(tri[2]), c);
-      if (w.maxCoeff() < 1.0) consider(tri.data(), w.data(), 3);
-    }
-    for (std::int32_t p : near_list) near[static_cast<std::size_t>(p)] = 0;
   }
 }
 

@@ -17,12 +17,12 @@ namespace {
 // ball's path c0-c1 anywhere along it, into buf.near; returns the farthest
 // any of them moved in the step.
 double gather_near(const State& s, CollisionBuffers& buf, const Vec3& c0, const Vec3& c1, double reach) {
-  buf.near.clear();
+  buf.near.list.clear();
   double knot_travel = 0.0;
   for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
     const double moved = (s.x.col(p) - buf.x0.col(p)).norm();
     if (segment_distance(c0, c1, s.x.col(p)) < reach + moved) {
-      buf.near.push_back(static_cast<std::int32_t>(p));
+      buf.near.list.push_back(static_cast<std::int32_t>(p));
       knot_travel = std::max(knot_travel, moved);
     }
   }
@@ -47,8 +47,8 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
   if (!net && !frame && !obstacles) return;
   const double longest = net ? longest_string(m, buf) : 0.0;
   const auto& strings = m.springs[static_cast<int>(SpringKind::kStructural)];
-  std::vector<std::int32_t>& near = buf.near;
-  buf.is_near.assign(static_cast<std::size_t>(s.x.cols()), 0);
+  std::vector<std::int32_t>& near = buf.near.list;
+  buf.near.flag.assign(static_cast<std::size_t>(s.x.cols()), 0);
   std::int64_t tests = 0;
   for (Eigen::Index b = 0; b < s.bx.cols(); ++b) {
     const BallBody ball = ball_body(m, b);
@@ -62,7 +62,7 @@ void sweep_balls(const Model& m, State& s, CollisionBuffers& buf, Profile& profi
     tests += s.x.cols();
     if (near.empty() && (!frame || m.capsules.empty()) && !obstacles) continue;
     const int steps = static_cast<int>(std::ceil((travel + knot_travel) / sub));
-    std::vector<std::uint8_t>& is_near = buf.is_near;
+    std::vector<std::uint8_t>& is_near = buf.near.flag;
     for (std::int32_t p : near) is_near[static_cast<std::size_t>(p)] = 1;
     auto at = [&](std::int32_t p, double t) -> Vec3 { return buf.x0.col(p) + t * (s.x.col(p) - buf.x0.col(p)); };
     auto vel = [&](std::int32_t p) -> Vec3 { return (s.x.col(p) - buf.x0.col(p)) / m.dt_s; };

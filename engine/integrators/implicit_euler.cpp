@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/contacts/implicit_holds.hpp"
+#include "engine/contacts/net_contacts.hpp"
 #include "engine/derivative.hpp"
 #include "engine/effects/spring_pass.hpp"
 #include "engine/parallel.hpp"

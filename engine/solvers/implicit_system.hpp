@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/contacts/net_contacts.hpp"
+#include "engine/contacts/contact_record.hpp"
 #include "engine/model.hpp"
 
 namespace swish {
@@ -30,7 +30,7 @@ struct ImplicitSystem {
   // Contact c adds C_c J_c^T J_c to the system, J_c v = n . (v_ball - sum_k
   // w_k v_k), and C_c J_c^T (target_c - J_c v0) to the right-hand side while
   // contact_on[c].
-  std::vector<NetContact> contacts;
+  std::vector<ContactRecord> contacts;
   std::vector<double> contact_c, contact_target;
   std::vector<std::uint8_t> contact_on;
   // Per unknown column (n_particles + n_balls), its contacts: entries (contact,
@@ -64,7 +64,7 @@ inline void apply_row(const Model& m, const ImplicitSystem& b, double diag, std:
 // J_c x = n . (x_ball - sum_k w_k x_k) for contact c, column o of x read by read(o, out).
 template <typename Read>
 inline double contact_j(const ImplicitSystem& b, std::size_t c, std::size_t np, Read read) {
-  const NetContact& ct = b.contacts[c];
+  const ContactRecord& ct = b.contacts[c];
   const double n0 = ct.normal.x(), n1 = ct.normal.y(), n2 = ct.normal.z();
   double x[3];
   read(np + static_cast<std::size_t>(ct.ball), x);
@@ -82,7 +82,7 @@ inline void add_contact_rows(const ImplicitSystem& b, std::size_t p, const doubl
        ++e) {
     const auto [c, k] = b.contact_entry[e];
     if (!b.contact_on[static_cast<std::size_t>(c)]) continue;
-    const NetContact& ct = b.contacts[static_cast<std::size_t>(c)];
+    const ContactRecord& ct = b.contacts[static_cast<std::size_t>(c)];
     const double coef =
         b.contact_c[static_cast<std::size_t>(c)] * s_of[c] * (k < 0 ? 1.0 : -ct.w[static_cast<std::size_t>(k)]);
     y[0] += coef * ct.normal.x();

@@ -88,7 +88,7 @@ void build_preconditioner(const Model& m, const ImplicitSystem& b, PcgWorkspace&
          ++e) {
       const auto [c, k] = b.contact_entry[e];
       if (!b.contact_on[static_cast<std::size_t>(c)]) continue;
-      const NetContact& ct = b.contacts[static_cast<std::size_t>(c)];
+      const ContactRecord& ct = b.contacts[static_cast<std::size_t>(c)];
       const double wk = k < 0 ? 1.0 : ct.w[static_cast<std::size_t>(k)];
       const double g = b.contact_c[static_cast<std::size_t>(c)] * wk * wk;
       const Eigen::Vector3d& n = ct.normal;

@@ -115,7 +115,9 @@ TEST(ObstacleContacts, ANetHangsOverAMeshBoxsEdge) {
     for (Eigen::Index p = 0; p < s.x.cols(); ++p) {
       fastest = std::max(fastest, s.v.col(p).norm());
       const bool in = std::abs(s.x(0, p)) < 0.25 && std::abs(s.x(2, p)) < 0.25 && s.x(1, p) > 0.0;
-      if (in) EXPECT_GE(s.x(1, p), 0.5 - 1e-9) << "knot " << p << " in the box";
+      if (in) {
+        EXPECT_GE(s.x(1, p), 0.5 - 1e-9) << "knot " << p << " in the box";
+      }
       // The knots at the near edge lie on it.
       if (std::abs(s.x(0, p) + 0.25) < 0.05) edge_gap = std::min(edge_gap, s.x(1, p) - 0.5);
     }
