@@ -17,6 +17,11 @@ option(SWISH_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 # The command-line sources in two unity groups (tools/CMakeLists.txt); OFF
 # gives a compile command per file (the lint stage's clang-tidy and IWYU).
 option(SWISH_UNITY_CLI "Build the command-line sources in two unity groups" ON)
+# Precompiled headers (cmake/SwishPch.cmake): Eigen and the standard
+# library parsed once per build instead of once per file. OFF for the lint
+# stage's compile commands, so that clang-tidy and IWYU see each file's own
+# includes.
+option(SWISH_PCH "Precompile the headers nearly every file includes" ON)
 
 # Warnings and flags for every swish target, in one place.
 # -ffp-contract=off keeps floating-point results identical whatever the
@@ -84,6 +89,7 @@ if(SWISH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+include(cmake/SwishPch.cmake)
 
 # cpack -G DEB (in BUILD): a Debian package of the install above under /usr;
 # its dependencies are the shared libraries the binary links (dpkg-shlibdeps)

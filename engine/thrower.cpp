@@ -65,14 +65,16 @@ std::vector<Throw> seeded_throws(const ThrowerSpec& spec) {
     if (spec.rule == ThrowRule::kShots) {
       // Uniform in the box, each axis from 32 raw bits.
       for (int d = 0; d < 3; ++d)
-        t.position_m[d] = spec.from_lo[d] + (spec.from_hi[d] - spec.from_lo[d]) * (rng() / 4294967296.0);
+        t.position_m[d] =
+            spec.from_lo[d] + (spec.from_hi[d] - spec.from_lo[d]) * (static_cast<double>(rng()) / 4294967296.0);
     } else {
       const int a = pick(5, 9), b = pick(5, 9), c = pick(0, 4);
       t.position_m = spec.aim_m + Eigen::Vector3d(a, b, c);
     }
     ThrowerSpec aim = spec;
     if (spec.rule == ThrowRule::kShots && spec.target_spread_m > 0.0)
-      for (int d : {0, 2}) aim.target_m[d] += spec.target_spread_m * (2.0 * (rng() / 4294967296.0) - 1.0);
+      for (int d : {0, 2})
+        aim.target_m[d] += spec.target_spread_m * (2.0 * (static_cast<double>(rng()) / 4294967296.0) - 1.0);
     t.velocity_m_s = spec.rule == ThrowRule::kReference ? Eigen::Vector3d((spec.aim_m - 2.0 * t.position_m) * 2.0)
                                                         : aimed_velocity(aim, t.position_m);
     t.radius_m = spec.radius_m;

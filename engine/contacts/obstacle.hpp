@@ -64,7 +64,7 @@ class MeshCollider {
 
  private:
   struct Node {
-    Eigen::Vector3d lo, hi;
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
     std::int32_t first = 0, count = 0;  // a leaf's triangles: order_[first .. first + count)
     std::int32_t left = -1, right = -1;
   };

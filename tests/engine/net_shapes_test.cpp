@@ -122,7 +122,9 @@ TEST(NetShapes, DiscsInRingsAndOnAGrid) {
   const NetGeometry grid = build_net(s);
   for (Eigen::Index k = 0; k < grid.x.cols(); ++k) {
     EXPECT_LE((grid.x.col(k) - s.origin_m).norm(), 1.5 + 1e-9);
-    if (k > 0) EXPECT_LE(grid.x(0, k - 1), grid.x(0, k));
+    if (k > 0) {
+      EXPECT_LE(grid.x(0, k - 1), grid.x(0, k));
+    }
   }
   EXPECT_LE(grid.x.cols(), count_net(s).knots);
   EXPECT_EQ(grid.x.col(set(grid, "centre")[0]), s.origin_m);

@@ -77,7 +77,8 @@ TEST(ImageCompare, OneMissingStringIsReportedByBothMetrics) {
 // On flat images the variances vanish and SSIM is its luminance term,
 // (2 a b + C1) / (a^2 + b^2 + C1), with C1 = 0.01^2.
 TEST(ImageCompare, SsimOfFlatImagesIsTheLuminanceTerm) {
-  for (const auto& [va, vb] : std::vector<std::pair<int, int>>{{100, 100}, {100, 110}, {30, 200}, {0, 255}}) {
+  for (const auto& [va, vb] :
+       std::vector<std::pair<std::uint8_t, std::uint8_t>>{{100, 100}, {100, 110}, {30, 200}, {0, 255}}) {
     const Image a = flat(40, 30, va, va, va), b = flat(40, 30, vb, vb, vb);
     const double x = va / 255.0, y = vb / 255.0, c1 = 1e-4;
     const double expected = (2 * x * y + c1) / (x * x + y * y + c1);

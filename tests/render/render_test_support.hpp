@@ -13,8 +13,11 @@ namespace swish::render::testing_support {
 inline const std::string kAssets = std::string(SWISH_SOURCE_DIR) + "/assets/";
 
 inline RenderAssets assets() {
-  return {load_mesh(kAssets + "ball.obj"), load_mesh(kAssets + "cylinder.obj"), io::read_png(kAssets + "ball.png"),
-          io::read_png(kAssets + "ground.png")};
+  return {load_mesh(kAssets + "ball.obj"),
+          load_mesh(kAssets + "cylinder.obj"),
+          io::read_png(kAssets + "ball.png"),
+          io::read_png(kAssets + "ground.png"),
+          {}};
 }
 
 struct Rgb {
