@@ -6,7 +6,7 @@
 set -euo pipefail
 cells=$1 readme=$2 mode=${3:-check}
 integrators=(explicit_euler symplectic_euler midpoint rk4 implicit_euler local_global)
-scenes=(stiff heavy_damping large_step fast_ball pile long_rest heavy_ball degenerate)
+scenes=(stiff heavy_damping large_step fast_ball pile long_rest heavy_ball degenerate hoop_shots)
 table=$(mktemp)
 trap 'rm -f "$table" "$table.readme"' EXIT
 {

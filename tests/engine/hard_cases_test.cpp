@@ -67,6 +67,10 @@ const HardCase kCases[] = {
     // check's probe at 0.96 ms, within the band where the estimate does not decide.
     {"heavy_ball", per_integrator(D, D, D, B, B, B)},
     {"degenerate", per_integrator(B, B, B, B, B, B)},  // coincident balls, zero-length spring, knots below ground
+    // The hoop's colliders at once (a mesh net, a rim, a board): its light
+    // knots (1.9 g on 800 N/m) put the two first-order explicit ones past
+    // their limits (0.77 and 0.80 ms) at dt 1 ms.
+    {"hoop_shots", per_integrator(D, D, B, B, B, B)},
 };
 
 struct CaseRun {
@@ -219,7 +223,8 @@ TEST_P(LocalGlobalAtLargeStep, OutcomeAsStated) {
 
 INSTANTIATE_TEST_SUITE_P(Suite, LocalGlobalAtLargeStep,
                          ::testing::Combine(::testing::Values("stiff", "heavy_damping", "large_step", "fast_ball",
-                                                              "pile", "long_rest", "heavy_ball", "degenerate"),
+                                                              "pile", "long_rest", "heavy_ball", "degenerate",
+                                                              "hoop_shots"),
                                             ::testing::Values(1, 10)),
                          [](const ::testing::TestParamInfo<std::tuple<const char*, int>>& p) {
                            return std::string(std::get<0>(p.param)) + "_" + std::to_string(std::get<1>(p.param)) +
