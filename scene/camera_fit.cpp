@@ -111,10 +111,58 @@ FittedCamera fit_camera(const Eigen::Matrix3Xd& points, const Eigen::Vector3d& d
   return {c + d * dist, c};
 }
 
+Eigen::Vector3d view_direction(const ViewSpec& view) {
+  Eigen::Vector3d d = camera_view_direction(view.camera_view);
+  if (view.view_turned.find('x') != std::string::npos) d.x() = -d.x();
+  if (view.view_turned.find('z') != std::string::npos) d.z() = -d.z();
+  return d;
+}
+
+namespace {
+
+// Whether an obstacle stands on the line from a to b: a point of it, taken
+// every kSightStep, within half that of a surface or inside a solid. The
+// last kSightEnd before b does not count: what the eye looks at may lie on
+// an obstacle (a net hung over a box).
+constexpr double kSightStep = 0.02, kSightEnd = 0.1;
+bool blocked(const std::vector<Obstacle>& obstacles, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double length = (b - a).norm() - kSightEnd;
+  if (!(length > 0.0)) return false;
+  const Eigen::Vector3d along = (b - a).normalized();
+  const int n = static_cast<int>(std::ceil(length / kSightStep));
+  for (const Obstacle& o : obstacles)
+    for (int k = 0; k <= n; ++k) {
+      SurfacePoint sp;
+      const Eigen::Vector3d p = a + along * (length * k / n);
+      if (nearest_surface(o, p, 0.5 * kSightStep, &sp) && sp.distance < 0.5 * kSightStep) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+void turn_from_obstacles(ViewSpec& view, const std::vector<Obstacle>& obstacles, double aspect) {
+  view.view_turned.clear();
+  if (!view.fit_eye || obstacles.empty() || view.framing.cols() == 0) return;
+  const Eigen::Vector3d middle = 0.5 * (view.framing.rowwise().minCoeff() + view.framing.rowwise().maxCoeff());
+  for (const char* turn : {"", "x", "z", "x and z"}) {
+    ViewSpec v = view;
+    v.view_turned = turn;
+    const Eigen::Vector3d d = view_direction(v), named = camera_view_direction(v.camera_view);
+    // A turn that changes nothing (front has no x to turn) is not tried.
+    if (*turn != '\0' && (d - named).norm() < 1e-12) continue;
+    const ViewSpec fitted = framed_view(v, aspect);
+    if (!blocked(obstacles, fitted.eye_m, fitted.target_m) && !blocked(obstacles, fitted.eye_m, middle)) {
+      view.view_turned = turn;
+      return;
+    }
+  }
+}
+
 ViewSpec framed_view(const ViewSpec& view, double aspect) {
   if (!view.fit_eye) return view;
   ViewSpec v = view;
-  Eigen::Vector3d direction = camera_view_direction(v.camera_view);
+  Eigen::Vector3d direction = view_direction(v);
   if (v.camera_view == "top" && v.framing.cols() > 0) {
     // Straight down, the frame's width along the scene's longer side: tilted
     // 1 degree off the shorter one, so that the camera's up is the world's

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/contacts/obstacle.hpp"
 #include "engine/model.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -39,6 +40,15 @@ struct FittedCamera {
 // gives it.
 FittedCamera fit_camera(const Eigen::Matrix3Xd& points, const Eigen::Vector3d& direction, double fov_deg, double aspect,
                         double margin = 0.1, const std::optional<Eigen::Vector3d>& fixed_target = std::nullopt);
+
+// The direction a fitted view looks from: camera_view's, turned round as
+// view_turned says.
+Eigen::Vector3d view_direction(const ViewSpec& view);
+
+// Chooses view.view_turned for `obstacles` (view_direction then takes it):
+// the first of camera_view's direction and its turns in x, z, and both
+// whose fitted eye (for `aspect`) sees the target and the framing's middle.
+void turn_from_obstacles(ViewSpec& view, const std::vector<Obstacle>& obstacles, double aspect);
 
 // `view` for a frame of width / height `aspect`: its fitted parts refitted
 // (the fit keeps the scene in view whatever the frame's shape); a view whose

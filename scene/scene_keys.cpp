@@ -443,7 +443,8 @@ void add_view(std::vector<SceneKey>& k) {
                         "fitted with the eye; net.origin_m when eye_m is given"));
   k.push_back(choice("camera.view", v.camera_view, camera_view_names(),
                      "the direction a fitted eye looks from: three_quarter (from +x +z, 30 degrees above), front "
-                     "(from +z), side (from +x), top; nothing when eye_m is given"));
+                     "(from +z), side (from +x), top, each turned round in x or z where an obstacle stands in the way; "
+                     "nothing when eye_m is given"));
   k.push_back(number("camera.fov_deg", "degrees", v.fov_deg, Range{1.0, 170.0}, "vertical field of view"));
   const char* const kAssets[][3] = {{"ball_mesh", "ball.obj", "the balls' mesh (any format assimp reads)"},
                                     {"ball_texture", "ball.png", "the balls' texture (PNG)"},

@@ -447,6 +447,7 @@ void read_view(TableReader& root, Scene& scene, const std::string& folder) {
   // have: it is not run anyway.
   if (v.fit_eye && root.context().error_count() == 0) {
     v.framing = framing_points(scene.model, scene.duration_s);
+    turn_from_obstacles(v, scene.model.obstacles, 16.0 / 9.0);
     v = framed_view(v, 16.0 / 9.0);
   }
   // A path the scene gives is relative to the scene file; by default

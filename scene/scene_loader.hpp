@@ -32,6 +32,10 @@ struct ViewSpec {
   std::string camera_view = "three_quarter";
   bool fit_eye = true, fit_target = true;
   Eigen::Matrix3Xd framing;  // the net at rest, the frame, the throws' flights
+  // camera_view's direction, turned round in x and/or z where an obstacle
+  // stood between the eye and what it looks at ("x", "z", "x and z";
+  // empty: as named).
+  std::string view_turned;
 };
 
 // An asset file the scene names: its path (resolved against the scene

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "render/camera.hpp"
 #include "scene/scene_loader.hpp"
@@ -116,6 +118,54 @@ TEST(CameraFit, ShippedScenesAndStartersFillASensiblePartOfTheFrame) {
       }
     }
   }
+}
+
+// Whether the line from a to b passes inside an obstacle (sampled every
+// centimetre, the last 10 cm before b aside).
+bool passes_inside(const std::vector<Obstacle>& obstacles, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double length = (b - a).norm() - 0.1;
+  for (const Obstacle& o : obstacles)
+    for (double t = 0.0; t < length; t += 0.01) {
+      SurfacePoint sp;
+      if (nearest_surface(o, a + (b - a).normalized() * t, 0.005, &sp) && sp.distance < 0.0) return true;
+    }
+  return false;
+}
+
+// The hoop without its camera: from +x (three_quarter, side) the named
+// views would look through the backboard; the fit turns them round to the
+// shooter's side, and from every named view the eye sees the net.
+TEST(CameraFit, AViewThatAnObstacleBlocksIsTurnedRound) {
+  std::ifstream in(std::string(SWISH_SOURCE_DIR) + "/scenes/hoop.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string toml = text.str();
+  toml = toml.substr(0, toml.find("[camera]"));
+  const std::string mesh = "\"../assets/nets/hoop_net.obj\"";
+  std::string absolute = "\"";
+  absolute += SWISH_SOURCE_DIR;
+  absolute += "/assets/nets/hoop_net.obj\"";
+  toml.replace(toml.find(mesh), mesh.size(), absolute);
+  const Scene scene = load_scene_text(toml, "hoop without a camera");
+  ASSERT_TRUE(scene.view.fit_eye);
+  EXPECT_EQ(scene.view.view_turned, "x");
+  EXPECT_LT(scene.view.eye_m.x(), 0.0);  // the shooter's side
+  for (const std::string& view : camera_view_names()) {
+    ViewSpec v = scene.view;
+    v.camera_view = view;
+    turn_from_obstacles(v, scene.model.obstacles, 16.0 / 9.0);
+    const ViewSpec fitted = framed_view(v, 16.0 / 9.0);
+    EXPECT_FALSE(passes_inside(scene.model.obstacles, fitted.eye_m, fitted.target_m)) << view;
+    // Unturned, three_quarter and side look through the board.
+    v.view_turned.clear();
+    const ViewSpec straight = framed_view(v, 16.0 / 9.0);
+    if (view == "three_quarter" || view == "side") {
+      EXPECT_TRUE(passes_inside(scene.model.obstacles, straight.eye_m, straight.target_m)) << view;
+    }
+  }
+  // Without obstacles nothing turns.
+  const Scene basket = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/cloth.toml");
+  EXPECT_TRUE(basket.view.view_turned.empty());
 }
 
 TEST(CameraFit, TheReferenceBasketKeepsItsCamera) {

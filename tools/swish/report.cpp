@@ -41,7 +41,10 @@ void print_camera(std::ostream& out, const ViewSpec& v) {
   out << std::left << std::setw(12) << "camera"
       << "eye " << vec(v.eye_m) << " m, target " << vec(v.target_m) << " m, fov " << num(v.fov_deg) << " degrees: "
       << (v.fit_eye
-              ? "fitted from " + v.camera_view + " to the net, the frame and the throws' flights" +
+              ? "fitted from " + v.camera_view +
+                    (v.view_turned.empty() ? ""
+                                           : " turned round in " + v.view_turned + " (an obstacle was in the way)") +
+                    " to the net, the frame and the throws' flights" +
                     (v.fit_target ? "" : " about the scene's target") + " (for 16:9; refitted to the frame's aspect)"
               : std::string("the scene's eye_m"))
       << "\n";
