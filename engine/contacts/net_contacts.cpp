@@ -72,7 +72,16 @@ void find_net_contacts(const Model& m, const State& s, const Eigen::Matrix3Xd& v
         vp_pred += r.w[static_cast<std::size_t>(k)] * v_pred.col(r.knot[static_cast<std::size_t>(k)]);
       const double closing = std::max({0.0, r.approach_m_s, -(vb_pred - vp_pred).dot(r.normal)});
       if (r.gap_m >= m.epsilon_m + h * closing + fall) continue;
-      r.active = r.gap_m < m.epsilon_m || r.gap_m < h * r.approach_m_s;
+      // On from the start: touching (sunk in, its row holds it from sinking
+      // deeper), or closing its gap within the step at the start's speed
+      // (its row lets it close no more than the gap). A contact in the
+      // tolerance band that closes slower is not: its row's target, the
+      // gap closed within the step, would pull the ball and the net together
+      // at gap / h, faster the shorter the step (the disc trampoline was
+      // thrown up at 46 m/s at 2.48 s, each halving of the step doubling the
+      // pull); the active set takes it in if the step's velocities would
+      // close it past touching.
+      r.active = r.gap_m <= 0.0 || r.gap_m < h * r.approach_m_s;
       out.push_back(r);
     }
   }

@@ -69,7 +69,8 @@ NetSearch ball_net_records(const Model& m, const State& s, Eigen::Index b, doubl
 // can close in the step at the start's speeds or at the speeds v_pred,
 // bv_pred (the knots' and balls', predicted for the step's end: a net
 // sprung back by its tension closes on a ball faster than it moved at the
-// start). Those touching or closing at the start's speeds are active.
+// start). Those touching or closing their gap within the step at the
+// start's speeds are active.
 // `longest` is longest_net_edge(m).
 void find_net_contacts(const Model& m, const State& s, const Eigen::Matrix3Xd& v_pred, const Eigen::Matrix3Xd& bv_pred,
                        double h, double longest, std::vector<ContactRecord>& out);

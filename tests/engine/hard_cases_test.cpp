@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -78,7 +79,7 @@ struct CaseRun {
   double stop_t_s = 0.0;
   std::string message;
   std::vector<std::string> failures;  // broken "bounded" conditions, each once
-  double worst_energy_excess_j = -1e300;
+  double worst_energy_excess_j = -1e300, worst_energy_at_s = 0.0;
   double deepest_below_ground_m = 0.0;
 
   void fail(const std::string& what) {
@@ -108,7 +109,11 @@ CaseRun run_case(const Scene& sc) {
       if (m.has(Effect::kStrainLimit) && max_string_stretch(m, s) > (1.0 + m.max_stretch) * 1.001)
         run.fail("a string stretched past " + std::to_string(1.0 + m.max_stretch) + " times its rest length");
       if (s.steps % 10 == 0) {
-        const double excess = energy(m, s).total() - (sim.monitor().start_energy_j() + sim.monitor().injected_j());
+        // Less rounding: a net at rest (settled before time 0) sums to its
+        // start's energy within a few ulps of the budget, above or below.
+        const double budget = sim.monitor().start_energy_j() + sim.monitor().injected_j();
+        const double excess = energy(m, s).total() - budget - 1e-12 * std::max(1.0, std::abs(budget));
+        if (excess > run.worst_energy_excess_j) run.worst_energy_at_s = s.t_s;
         run.worst_energy_excess_j = std::max(run.worst_energy_excess_j, excess);
       }
     }
@@ -119,7 +124,8 @@ CaseRun run_case(const Scene& sc) {
   }
   if (!run.stopped) {
     if (run.worst_energy_excess_j > 0.0)
-      run.fail("energy rose " + std::to_string(run.worst_energy_excess_j) + " J above what was put in");
+      run.fail("energy rose " + std::to_string(run.worst_energy_excess_j * 1e6) + " uJ above what was put in, at " +
+               std::to_string(run.worst_energy_at_s) + " s");
     if (run.deepest_below_ground_m > m.epsilon_m)
       run.fail("a particle sank " + std::to_string(run.deepest_below_ground_m) + " m below the ground");
   }
@@ -201,6 +207,32 @@ std::string pair_name(const ::testing::TestParamInfo<Pair>& param) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Suite, HardCases, ::testing::ValuesIn(all_pairs()), pair_name);
+
+// Every shipped scene (scenes/*.toml) runs its whole duration under its own
+// integrator and step, bounded as a hard case is: a scene swish ships that
+// the monitor stops, or that puts energy in or a ball through the net, is
+// broken. (The disc trampoline blew up at 2.48 s under its own implicit
+// Euler for a session before this test.) The peer net's 10 s under
+// local-global, 20 s of the suite, is LocalGlobal.HoldsTheBallOnThePeerNet's.
+std::vector<std::string> shipped_scenes() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SWISH_SOURCE_DIR) + "/scenes"))
+    if (e.path().extension() == ".toml" && e.path().stem() != "peer_net") out.push_back(e.path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class ShippedScenes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenes, RunTheirWholeDurationBounded) {
+  const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/" + GetParam() + ".toml");
+  const CaseRun run = run_case(sc);
+  EXPECT_FALSE(run.stopped) << run.message;
+  for (const auto& f : run.failures) ADD_FAILURE() << f;
+}
+
+INSTANTIATE_TEST_SUITE_P(Suite, ShippedScenes, ::testing::ValuesIn(shipped_scenes()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // Local-global at dt 1/60 s on every hard case, at its default iterations
 // (10) and at one, stated beforehand: bounded on every one. Two were open
