@@ -163,6 +163,23 @@ TEST(NetContacts, TheSolvesKeepWhatTheStepCanReachAndActivateWhatTouches) {
   const auto hit = std::find_if(kept.begin(), kept.end(), [](const ContactRecord& r) { return r.n == 3; });
   ASSERT_NE(hit, kept.end());
   EXPECT_TRUE(hit->active);
+  // In the tolerance band (0.005 m above, epsilon 0.01 m) and still: kept,
+  // but not on, since its row's target (the gap closed within the step)
+  // would pull the ball down at 0.3 m/s.
+  Model band = square({0.7, 0.205, 0.2}, {0, 0, 0}, 0.2);
+  const State sb = with_all_balls(band);
+  find_net_contacts(band, sb, sb.v, sb.bv, h, longest_net_edge(band), kept);
+  const auto in_band = std::find_if(kept.begin(), kept.end(), [](const ContactRecord& r) { return r.n == 3; });
+  ASSERT_NE(in_band, kept.end());
+  EXPECT_NEAR(in_band->gap_m, 0.005, 1e-15);
+  EXPECT_FALSE(in_band->active);
+  // Sunk in: on.
+  Model sunk = square({0.7, 0.19, 0.2}, {0, 0, 0}, 0.2);
+  const State ss = with_all_balls(sunk);
+  find_net_contacts(sunk, ss, ss.v, ss.bv, h, longest_net_edge(sunk), kept);
+  const auto under = std::find_if(kept.begin(), kept.end(), [](const ContactRecord& r) { return r.n == 3; });
+  ASSERT_NE(under, kept.end());
+  EXPECT_TRUE(under->active);
   // Parting: nothing but what touches.
   Model up = square({0.7, 0.25, 0.2}, {0, 4, 0}, 0.2);
   const State su = with_all_balls(up);
