@@ -16,6 +16,7 @@
 
 #include "engine/simulation.hpp"
 #include "engine/state.hpp"
+#include "tests/scene/scene_errors.hpp"
 
 namespace swish {
 namespace {
@@ -37,14 +38,7 @@ struct Folder {
   }
 };
 
-std::string error_of(const std::string& text, const std::string& name = "scene.toml") {
-  try {
-    load_scene_text(text, name);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 // The flat net of kFlat below: 9 x 5 knots a quarter metre apart, whose
 // every coordinate a float holds exactly (assimp reads single precision),

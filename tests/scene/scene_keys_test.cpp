@@ -10,18 +10,12 @@
 #include <set>
 
 #include "scene/scene_loader.hpp"
+#include "tests/scene/scene_errors.hpp"
 
 namespace swish {
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    load_scene_text(text, "scene.toml");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 const char* kFlat = "[net]\nshape = \"flat\"\nsize_m = [1.0, 1.0]\npoints = [4, 4]\n";
 

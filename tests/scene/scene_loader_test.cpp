@@ -9,20 +9,14 @@
 #include "engine/monitor.hpp"
 #include "engine/simulation.hpp"
 #include "engine/state.hpp"
+#include "tests/scene/scene_errors.hpp"
 
 namespace swish {
 namespace {
 
 const std::string kScenes = std::string(SWISH_SOURCE_DIR) + "/scenes/";
 
-std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    load_scene_text(text, "scene.toml", overrides);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 const char* kMinimal = R"([simulation]
 dt_s = 0.001

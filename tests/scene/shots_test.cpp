@@ -10,6 +10,7 @@
 #include "engine/state.hpp"
 #include "engine/thrower.hpp"
 #include "scene/scene_loader.hpp"
+#include "tests/scene/scene_errors.hpp"
 
 namespace swish {
 namespace {
@@ -23,14 +24,7 @@ std::string scene(const std::string& integrator, const std::string& more) {
          more;
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    load_scene_text(text, "scene.toml");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 // The ball's centre at time t of a run, and the highest it got.
 struct Flight {
