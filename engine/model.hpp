@@ -149,8 +149,10 @@ struct Model {
   double dt_s = 0.001;
   double cg_tolerance = 1e-8;  // implicit Euler: relative residual of the CG solve
   int cg_max_iterations = 200;
-  int lg_iterations = 10;    // local_global: local-global iterations a step
-  bool lg_chebyshev = true;  // local_global: Chebyshev acceleration of the iterations (Wang 2015)
+  int lg_iterations = 10;       // local_global: local-global iterations a step (at most, with a tolerance)
+  bool lg_chebyshev = true;     // local_global: Chebyshev acceleration of the iterations (Wang 2015)
+  int lg_anderson = 0;          // local_global: Anderson acceleration's window (0: off; on, it replaces Chebyshev)
+  double lg_tolerance_m = 0.0;  // local_global: the iterations stop when one moves no knot this far (0: never)
 
   MonitorSettings monitor;
 

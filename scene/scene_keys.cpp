@@ -99,9 +99,17 @@ void add_simulation(std::vector<SceneKey>& k) {
   k.push_back(integer("simulation.cg_max_iterations", m.cg_max_iterations, 1, 100000,
                       "implicit_euler: most conjugate-gradient iterations a solve may take"));
   k.push_back(integer("simulation.iterations", m.lg_iterations, 1, 10000,
-                      "local_global: local-global iterations a step (more: closer to implicit Euler)"));
+                      "local_global: local-global iterations a step, at most with simulation.tolerance_m (more: "
+                      "closer to implicit Euler)"));
   k.push_back(flag("simulation.chebyshev", m.lg_chebyshev,
                    "local_global: Chebyshev acceleration of the iterations (Wang 2015)"));
+  k.push_back(integer("simulation.anderson", m.lg_anderson, 0, 50,
+                      "local_global: Anderson acceleration's window, the iterates it fits (0: off; on, it replaces "
+                      "Chebyshev)"));
+  k.push_back(number("simulation.tolerance_m", "m", m.lg_tolerance_m, Range::non_negative(),
+                     "local_global: the iterations stop when each knot is estimated within this of the step's "
+                     "solution (the last plain update over one minus the measured rate; simulation.iterations caps "
+                     "them; 0: they all run)"));
 }
 
 void add_effects(std::vector<SceneKey>& k) {

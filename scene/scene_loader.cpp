@@ -51,6 +51,8 @@ void read_simulation(TableReader& root, Scene& scene) {
   m.cg_max_iterations = t->integer("cg_max_iterations");
   m.lg_iterations = t->integer("iterations");
   m.lg_chebyshev = t->boolean("chebyshev");
+  m.lg_anderson = t->integer("anderson");
+  m.lg_tolerance_m = t->number("tolerance_m");
   t->finish();
 }
 

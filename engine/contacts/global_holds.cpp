@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/contacts/net_contacts.hpp"
 
@@ -179,6 +180,30 @@ void apply_holds(const std::vector<HeldBall>& balls, GlobalHolds& h, Eigen::Matr
         x_rows.noalias() += *hd.column[static_cast<std::size_t>(a)] *
                             (hd.w[static_cast<std::size_t>(a)] * lambda[j] * hd.normal).transpose();
   }
+}
+
+Eigen::Matrix3Xd held_ball_centres(const std::vector<HeldBall>& balls, const GlobalHolds& h) {
+  Eigen::Matrix3Xd c(3, static_cast<Eigen::Index>(balls.size()));
+  for (std::size_t i = 0; i < balls.size(); ++i) c.col(static_cast<Eigen::Index>(i)) = balls[i].at;
+  for (std::size_t k = 0; k < h.holds.size(); ++k) {
+    const Hold& hd = h.holds[k];
+    c.col(hd.ball) -= (h.lambda[k] / balls[static_cast<std::size_t>(hd.ball)].mass_kg) * hd.normal;
+  }
+  return c;
+}
+
+double least_hold_gap(const std::vector<HeldBall>& balls, const GlobalHolds& h,
+                      const Eigen::Matrix<double, Eigen::Dynamic, 3>& x_rows, const Eigen::Matrix3Xd& centres) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Hold& hd : h.holds) {
+    Eigen::Vector3d p = hd.fixed;
+    for (int a = 0; a < hd.n; ++a)
+      if (hd.row[static_cast<std::size_t>(a)] >= 0)
+        p += hd.w[static_cast<std::size_t>(a)] * x_rows.row(hd.row[static_cast<std::size_t>(a)]).transpose();
+    least =
+        std::min(least, hd.normal.dot(p - centres.col(hd.ball)) - balls[static_cast<std::size_t>(hd.ball)].radius_m);
+  }
+  return least;
 }
 
 Eigen::Matrix3Xd hold_impulses(const GlobalHolds& h, std::size_t n_balls, double step) {

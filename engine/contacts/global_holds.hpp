@@ -67,6 +67,15 @@ void choose_holds(const Model& m, const State& s, double h, double longest_m, co
 void apply_holds(const std::vector<HeldBall>& balls, GlobalHolds& holds,
                  Eigen::Matrix<double, Eigen::Dynamic, 3>& x_rows);
 
+// Where the holds' last forces put each ball: its coasting centre moved by
+// -sum lambda n / m_b (3 x n_balls).
+Eigen::Matrix3Xd held_ball_centres(const std::vector<HeldBall>& balls, const GlobalHolds& holds);
+
+// The least gap over the holds between the net's points at x_rows and the
+// balls' centres (3 x n_balls), m: negative where a point is inside its ball.
+double least_hold_gap(const std::vector<HeldBall>& balls, const GlobalHolds& holds,
+                      const Eigen::Matrix<double, Eigen::Dynamic, 3>& x_rows, const Eigen::Matrix3Xd& centres);
+
 // Each ball's push from the net over the step, N s (3 x n_balls), given h.
 Eigen::Matrix3Xd hold_impulses(const GlobalHolds& holds, std::size_t n_balls, double h);
 

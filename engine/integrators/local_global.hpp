@@ -23,6 +23,8 @@ struct LocalGlobalBuffers {
   // side and the local step), rest length.
   std::vector<double> h2ks, hkd, rest;
   const Eigen::Matrix3Xd* x0 = nullptr;          // the knots at the step's start (during a step)
+  const Eigen::Matrix3Xd* v0 = nullptr;          // their velocities there
+  double drag = 0.0;                             // the linear drag on every body, N s/m
   Eigen::Matrix3Xd base;                         // per knot: the right-hand side's part fixed over the step
   Eigen::Matrix3Xd x, x_prev, x_next;            // iterates (pinned knots where they are)
   Eigen::Matrix<double, Eigen::Dynamic, 3> rhs;  // per free knot: the global solve's right-hand side
@@ -36,6 +38,8 @@ struct LocalGlobalBuffers {
   // Chebyshev: the plain iteration's spectral radius, measured when the
   // matrix is factored (negative: not measured yet).
   double rho = -1.0;
+  // Anderson: per free row, the step's objective at the iterate (summed in row order).
+  std::vector<double> energy_row;
 };
 
 // One step of implicit Euler for the net, solved by `model.lg_iterations`

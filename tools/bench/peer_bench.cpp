@@ -37,6 +37,8 @@
 namespace {
 
 constexpr double kPlaneY = 1.0, kRadius = 0.1, kEpsilon = 0.005;
+// The cap on iterations a step where a tolerance stops them.
+constexpr int kMostIterations = 3000;
 
 // Bullet's scalar (float in Debian's libbullet-dev) from a double.
 btScalar bt(double v) { return static_cast<btScalar>(v); }
@@ -55,13 +57,19 @@ struct Config {
   std::string engine;  // "Bullet" or "swish"
   int n = 64;
   double dt_s = 0.001;
-  int iterations = 0;  // Bullet: position iterations; swish: local-global iterations
+  int iterations = 0;        // Bullet: position iterations; swish: local-global iterations (at most, with a tolerance)
+  int anderson = 0;          // swish: Anderson's window (0: Chebyshev in steps without a ball, as by default)
+  double tolerance_m = 0.0;  // swish: the iterations' tolerance (0: all of them run)
   std::string label() const {
     std::ostringstream o;
     o << engine << " " << n << "x" << n << " dt "
       << (dt_s < 0.01 ? std::to_string(dt_s).substr(0, 5)
-                      : "1/" + std::to_string(static_cast<int>(std::lround(1.0 / dt_s))))
-      << ", " << iterations << (engine == "Bullet" ? " position iterations" : " iterations");
+                      : "1/" + std::to_string(static_cast<int>(std::lround(1.0 / dt_s))));
+    if (tolerance_m > 0.0)
+      o << ", tolerance " << tolerance_m * 1e3 << " mm (at most " << iterations << " iterations)";
+    else
+      o << ", " << iterations << (engine == "Bullet" ? " position iterations" : " iterations");
+    if (anderson > 0) o << ", Anderson " << anderson;
     return o.str();
   }
 };
@@ -136,11 +144,12 @@ Outcome run_bullet(const Config& c, double seconds) {
 }
 
 Outcome run_swish(const Config& c, double seconds) {
-  const swish::Scene sc =
-      swish::load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
-                        {"simulation.integrator=local_global", "simulation.dt_s=" + std::to_string(c.dt_s),
-                         "simulation.iterations=" + std::to_string(c.iterations),
-                         "net.points=[" + std::to_string(c.n) + "," + std::to_string(c.n) + "]"});
+  const swish::Scene sc = swish::load_scene(
+      std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
+      {"simulation.integrator=local_global", "simulation.dt_s=" + std::to_string(c.dt_s),
+       "simulation.iterations=" + std::to_string(c.iterations), "simulation.anderson=" + std::to_string(c.anderson),
+       "simulation.tolerance_m=" + std::to_string(c.tolerance_m),
+       "net.points=[" + std::to_string(c.n) + "," + std::to_string(c.n) + "]"});
   const swish::Model& m = sc.model;
   swish::State s = swish::initial_state(m);
   swish::Simulation sim(m, s);
@@ -191,8 +200,10 @@ int main(int argc, char** argv) {
   for (int n : sizes) {
     configs.push_back({"Bullet", n, 0.001, 4});
     configs.push_back({"Bullet", n, 0.001, 10});
-    for (double dt : {1.0 / 60.0, 1.0 / 30.0})
+    for (double dt : {1.0 / 60.0, 1.0 / 30.0}) {
       for (int it : {1, 2, 3, 5, 10}) configs.push_back({"swish", n, dt, it});
+      for (double tol : {1e-3, 3e-4}) configs.push_back({"swish", n, dt, kMostIterations, 5, tol});
+    }
   }
   std::vector<Outcome> best(configs.size());
   for (int r = 0; r < rounds; ++r)

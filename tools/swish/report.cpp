@@ -253,8 +253,14 @@ LocalGlobalReport local_global_report(const Model& m) {
 
 void print_local_global(std::ostream& out, const Model& m, const LocalGlobalReport& r) {
   if (!r.applies) return;
-  out << std::left << std::setw(12) << "iterations" << m.lg_iterations << " a step"
-      << (m.lg_chebyshev ? " (Chebyshev in steps without a ball on the net)" : "")
+  const std::string how = m.lg_anderson > 0 ? " (Anderson, window " + std::to_string(m.lg_anderson) + ")"
+                          : m.lg_chebyshev  ? " (Chebyshev in steps without a ball on the net)"
+                                            : "";
+  out << std::left << std::setw(12) << "iterations" << (m.lg_tolerance_m > 0.0 ? "at most " : "") << m.lg_iterations
+      << " a step" << how
+      << (m.lg_tolerance_m > 0.0
+              ? ", stopping within " + num(1000.0 * m.lg_tolerance_m, 3) + " mm of the step's solution"
+              : "")
       << "; each plain one shrinks a step's error by " << num(r.rho, 4) << " here (measured at rest, dt " << num(m.dt_s)
       << " s): " << m.lg_iterations << " leave " << num(100.0 * r.left, 3) << "% of it, " << r.needed
       << " would leave 10%\n";

@@ -16,6 +16,7 @@
 #include "engine/derivative.hpp"
 #include "engine/energy.hpp"
 #include "engine/integrators/integrators.hpp"
+#include "engine/parallel.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "tests/engine/test_models.hpp"
@@ -165,6 +166,127 @@ TEST(LocalGlobal, ChebyshevIsNoWorseThanPlainAtAnyStep) {
     EXPECT_LE(fast, plain + 1e-9 * motion)
         << "dt " << h << ": plain " << plain << " m, Chebyshev " << fast << " m, of the step's " << motion << " m";
   }
+}
+
+// One step with Anderson acceleration (window 5) and a tolerance.
+State anderson_step(Model m, int most, double tolerance_m, const State& from, double h, Profile& prof) {
+  m.lg_iterations = most;
+  m.lg_anderson = 5;
+  m.lg_tolerance_m = tolerance_m;
+  State s = from;
+  IntegratorBuffers buf;
+  integrate(Integrator::kLocalGlobal, m, s, h, buf, prof);
+  return s;
+}
+
+// A stiff chain at a film's step converges slowly (each plain iteration
+// leaves most of the error); Anderson reaches the same step, the plain
+// iterations' fixed point, in a small fraction of their iterations.
+TEST(LocalGlobalAnderson, ReachesThePlainFixedPointInFewIterations) {
+  for (double damper : {0.0, 5.0}) {
+    Model m = swinging_chain(24, damper);
+    // Stiff: each plain iteration leaves most of a step's error.
+    m.springs[0].stiffness_n_m = 2e5;
+    m.set_effects(damper > 0.0 ? std::vector<Effect>{Effect::kGravity, Effect::kSprings, Effect::kDampers}
+                               : std::vector<Effect>{Effect::kGravity, Effect::kSprings});
+    const double h = 1.0 / 30.0;
+    State s = initial_state(m);
+    for (int n = 0; n < 5; ++n) s = one_step(m, 400, false, s, h);
+    const State converged = one_step(m, 400000, false, s, h);
+    ASSERT_LT(backward_euler_residual(m, s, converged, h), 1e-8) << "the reference is converged";
+    Profile prof;
+    const State fast = anderson_step(m, 20000, 1e-10, s, h, prof);
+    const double off = (fast.x - converged.x).cwiseAbs().maxCoeff();
+    EXPECT_LT(off, 1e-7) << "damper " << damper;
+    EXPECT_LT(prof.solver_iterations, 4000) << "damper " << damper << ": against the plain iterations' 400,000";
+    // The plain iterations at Anderson's count are far off.
+    const double plain =
+        (one_step(m, static_cast<int>(prof.solver_iterations), false, s, h).x - converged.x).cwiseAbs().maxCoeff();
+    EXPECT_GT(plain, 100.0 * off) << "damper " << damper << ", " << prof.solver_iterations << " iterations";
+  }
+}
+
+// The tolerance estimates each knot's distance from the step's solution (the
+// update over one minus the measured rate) and stops the iterations there:
+// a tolerance ten times tighter lands at least three times closer, within
+// a few times the tolerance (the probe's rate is an estimate), and takes no
+// fewer iterations.
+TEST(LocalGlobalAnderson, TheToleranceSetsTheDistanceFromTheSolution) {
+  for (bool anderson : {false, true}) {
+    const Model m = swinging_chain(16, 2.0);
+    const double h = 1.0 / 60.0;
+    State s = initial_state(m);
+    for (int n = 0; n < 5; ++n) s = one_step(m, 400, false, s, h);
+    const State converged = one_step(m, 20000, false, s, h);
+    std::int64_t last = 0;
+    double last_off = 1e300;
+    for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+      Model mt = m;
+      mt.lg_iterations = 20000;
+      mt.lg_chebyshev = false;
+      mt.lg_anderson = anderson ? 5 : 0;
+      mt.lg_tolerance_m = tol;
+      State t = s;
+      IntegratorBuffers buf;
+      Profile prof;
+      integrate(Integrator::kLocalGlobal, mt, t, h, buf, prof);
+      const double off = (t.x - converged.x).colwise().norm().maxCoeff();
+      EXPECT_LT(off, 10.0 * tol) << (anderson ? "Anderson" : "plain") << ", tolerance " << tol << " m";
+      EXPECT_LT(off, last_off / 3.0) << (anderson ? "Anderson" : "plain") << ", tolerance " << tol << " m";
+      last_off = off;
+      EXPECT_LT(prof.solver_iterations, 20000) << "the tolerance stopped it";
+      EXPECT_GE(prof.solver_iterations, last) << "a tighter tolerance takes no fewer";
+      last = prof.solver_iterations;
+    }
+  }
+}
+
+// The safeguard: a ball dropped onto the peer net at 1/60 s under Anderson
+// and a tolerance is held, and the scene's energy (kinetic, gravity,
+// springs) never rises above what it started with.
+TEST(LocalGlobalAnderson, HoldsTheBallAndGainsNoEnergy) {
+  for (const char* tol : {"0.001", "0.01"}) {
+    const Scene sc = load_scene(
+        std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
+        {"net.points=[24,24]", "simulation.integrator=local_global", "simulation.dt_s=0.016666666666666666",
+         "simulation.iterations=500", "simulation.anderson=5", std::string("simulation.tolerance_m=") + tol});
+    const Model& m = sc.model;
+    State s = initial_state(m);
+    Simulation sim(m, s);
+    PassageWatch passage(m);
+    passage.look(s);
+    while (s.n_balls() == 0) sim.step(s);  // the ball is thrown at the first step
+    const double start = energy(m, s).total();
+    double highest = start, lowest_margin = 1e300;
+    while (s.t_s < 2.0) {
+      sim.step(s);
+      EXPECT_TRUE(passage.look(s).empty()) << "tolerance " << tol << ", t " << s.t_s;
+      highest = std::max(highest, energy(m, s).total());
+      lowest_margin = std::min(lowest_margin, s.bx(1, 0) - s.x.row(1).minCoeff());
+    }
+    EXPECT_LE(highest, start + 1e-9 * std::abs(start)) << "tolerance " << tol << ": the energy rose (J)";
+    EXPECT_GT(lowest_margin, 0.0) << "tolerance " << tol;
+    EXPECT_LT(s.bv.col(0).norm(), 0.1) << "tolerance " << tol << ": settled";
+  }
+}
+
+// The step's objective is summed per knot in a fixed order, so the result
+// does not depend on the thread count.
+TEST(LocalGlobalAnderson, TheThreadCountChangesNoBit) {
+  const Scene sc = load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
+                              {"simulation.integrator=local_global", "simulation.dt_s=0.016666666666666666",
+                               "simulation.iterations=200", "simulation.anderson=5", "simulation.tolerance_m=0.001"});
+  std::vector<State> ends;
+  const int before = thread_count();
+  for (int threads : {1, 2}) {
+    set_thread_count(threads);
+    State s = initial_state(sc.model);
+    Simulation sim(sc.model, s);
+    while (s.t_s < 0.6) sim.step(s);
+    ends.push_back(s);
+  }
+  set_thread_count(before);
+  EXPECT_EQ(state_hash(ends[0]), state_hash(ends[1]));
 }
 
 TEST(LocalGlobal, FactorsOncePerStepLength) {
