@@ -101,6 +101,28 @@ bool moves_too_far(const Model& m, const State& s, double h, const ImplicitBuffe
 // light knots gaining energy at dt 4 ms (the monitor stopped it), 0.3 none,
 // and no ordinary scene comes near either.
 constexpr double kSplitMotion = 0.3;
+
+// The solve's first guess: the last two steps' solutions extrapolated,
+// 2 dv_n - dv_(n-1), where both were steps of this length with these
+// unknowns; else the last solution as it is. (The solver scales the guess
+// by what lowers its energy, never below zero: pcg.cpp.) Over a smooth
+// stretch the extrapolation's error is the second difference: on the
+// basket at 1 ms it took 18% fewer CG iterations than the last solution.
+void first_guess(ImplicitSystem& sys, double h, Eigen::Index n_all) {
+  const bool extrapolate =
+      sys.dv.cols() == n_all && sys.dv_before.cols() == n_all && sys.h_dv == h && sys.h_before == h;
+  if (sys.dv.cols() == n_all) {
+    if (extrapolate) {
+      sys.dv_before = 2.0 * sys.dv - sys.dv_before;
+      sys.dv.swap(sys.dv_before);
+    } else {
+      sys.dv_before = sys.dv;
+    }
+  } else {
+    sys.dv_before.resize(3, 0);
+  }
+  sys.h_before = sys.dv.cols() == n_all ? sys.h_dv : 0.0;
+}
 constexpr int kMaxSplits = 8;
 
 void step_once(const Model& m, State& s, double h, ImplicitBuffers& b, Profile& prof, int splits) {
@@ -122,12 +144,15 @@ void step_once(const Model& m, State& s, double h, ImplicitBuffers& b, Profile& 
   spread_blocks(m, b);
   if (b.longest_edge_m < 0.0) b.longest_edge_m = longest_net_edge(m);
   gather_contacts(m, s, h, b.forces, b.longest_edge_m, sys, n_all);
+  first_guess(sys, h, static_cast<Eigen::Index>(n_all));
   const std::vector<double> impulse = solve_with_holds(m, s, sys, b.pcg, drag, n_all, prof);
+  sys.h_dv = h;
 
   if (splits < kMaxSplits && terms.stiffness && moves_too_far(m, s, h, b, kSplitMotion)) {
     // Nothing of s has changed yet: take the step as two halves.
     ++prof.split_steps;
     sys.dv.setZero();
+    sys.h_dv = 0.0;
     step_once(m, s, 0.5 * h, b, prof, splits + 1);
     step_once(m, s, 0.5 * h, b, prof, splits + 1);
     return;

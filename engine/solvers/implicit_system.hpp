@@ -27,6 +27,10 @@ struct SpringBlock {
 struct ImplicitSystem {
   std::vector<SpringBlock> adj_block;  // the springs' blocks, per adjacency entry of the Model
   Eigen::Matrix3Xd rhs, dv;            // right-hand side and solution (3 x (n_particles + n_balls))
+  // The warm start's history: the step before dv's solution, and the step
+  // lengths the two were solved at (0: no solution to go on from).
+  Eigen::Matrix3Xd dv_before;
+  double h_dv = 0.0, h_before = 0.0;
   // Contact c adds C_c J_c^T J_c to the system, J_c v = n . (v_ball - sum_k
   // w_k v_k), and C_c J_c^T (target_c - J_c v0) to the right-hand side while
   // contact_on[c].
