@@ -27,6 +27,7 @@ add_library(swish_engine STATIC
   solvers/pcg.cpp
   solvers/global_matrix.cpp
   contacts/implicit_holds.cpp
+  contacts/held_friction.cpp
   contacts/global_holds.cpp
   energy.cpp
   thrower.cpp

@@ -10,7 +10,7 @@ add_executable(swish_engine_tests
   engine/integrators/explicit_rk_test.cpp
   engine/contacts/ball_ball_test.cpp
   engine/contacts/ground_contacts_test.cpp
-  engine/contacts/ball_net_test.cpp engine/contacts/net_contacts_test.cpp
+  engine/contacts/ball_net_test.cpp engine/contacts/net_contacts_test.cpp engine/contacts/friction_energy_test.cpp
   engine/contacts/sweep_test.cpp engine/contacts/net_passage_test.cpp engine/contacts/obstacle_test.cpp engine/contacts/obstacle_contacts_test.cpp
   engine/hoop_shots_test.cpp
   engine/net_builder_test.cpp engine/net_mesh_test.cpp engine/net_shapes_test.cpp
@@ -84,7 +84,7 @@ target_link_libraries(swish_render_tests PRIVATE swish_render swish_scene swish_
 target_compile_definitions(swish_render_tests PRIVATE SWISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(swish_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/compare_test.cpp tools/snapshot_test.cpp)
+add_executable(swish_tools_tests tools/accuracy_study_test.cpp tools/contact_measures_test.cpp tools/compare_test.cpp tools/snapshot_test.cpp)
 target_link_libraries(swish_tools_tests PRIVATE swish_test_models swish_accuracy swish_compare swish_snapshot GTest::gtest GTest::gtest_main
                       swish_flags)
 gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -92,7 +92,7 @@ gtest_discover_tests(swish_tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS un
 # The accuracy study of the reference basket at a reduced size, so that its
 # plots are always produced.
 add_test(NAME accuracy.basket_reduced COMMAND bash -c
-         "rm -rf ${CMAKE_BINARY_DIR}/accuracy-basket && $<TARGET_FILE:swish> accuracy ${PROJECT_SOURCE_DIR}/scenes/basket.toml --seconds 0.2 --dt 2e-3,1e-3 --repeats 1 -o ${CMAKE_BINARY_DIR}/accuracy-basket && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/work_precision.png && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/convergence.png && grep -q implicit_euler ${CMAKE_BINARY_DIR}/accuracy-basket/runs.csv")
+         "rm -rf ${CMAKE_BINARY_DIR}/accuracy-basket && $<TARGET_FILE:swish> accuracy ${PROJECT_SOURCE_DIR}/scenes/basket.toml --seconds 0.2 --dt 2e-3,1e-3 --repeats 1 -o ${CMAKE_BINARY_DIR}/accuracy-basket && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/work_precision.png && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/convergence.png && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/contact.png && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/contact_work_precision.png && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/iterations.png && test -s ${CMAKE_BINARY_DIR}/accuracy-basket/implicit_iterations.png && grep -q Through.contact ${CMAKE_BINARY_DIR}/accuracy-basket/table.md && grep -q implicit_euler ${CMAKE_BINARY_DIR}/accuracy-basket/runs.csv")
 
 # The command line: exit codes, messages, nothing written on bad input.
 add_test(NAME cli.swish COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/swish_cli_test.sh

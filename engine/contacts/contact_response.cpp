@@ -95,15 +95,22 @@ void NetSupport::add(const std::int32_t* knot, const double* share, int n, doubl
   n_sum += jn * normal;
 }
 
-Vec3 stop_on_net(const Model& m, State& s, const BallBody& ball, const NetSupport& support) {
+Vec3 stop_on_net(const Model& m, State& s, const BallBody& ball, const NetSupport& support,
+                 Eigen::Matrix3Xd* reaction) {
   if (!m.has(Effect::kBallSpin) || !(support.total > 0.0) || !(support.n_sum.norm() > 0.0)) return Vec3::Zero();
   Vec3 j;
   if (!stop_if_it_can(s, ball, support.n_sum.normalized(), support.v_sum / support.total, 0.0, support.total,
                       m.ball_friction, m.net_rolling_resistance, &j))
     return Vec3::Zero();
   for (const NetSupport::Entry& e : support.entries)
-    for (int k = 0; k < e.n; ++k)
-      s.v.col(e.knot[static_cast<std::size_t>(k)]) -= (e.share[static_cast<std::size_t>(k)] * e.jn / support.total) * j;
+    for (int k = 0; k < e.n; ++k) {
+      const auto knot = e.knot[static_cast<std::size_t>(k)];
+      const double dv = e.share[static_cast<std::size_t>(k)] * e.jn / support.total;  // per unit of j
+      if (reaction)
+        reaction->col(knot) -= (m.mass_kg[knot] * dv) * j;
+      else
+        s.v.col(knot) -= dv * j;
+    }
   return ball.w * j;
 }
 

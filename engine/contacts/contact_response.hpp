@@ -78,7 +78,10 @@ struct NetSupport {
 // contact's share. A ball lying on several knots, strings and cells would
 // otherwise keep creeping, each contact's own budget too small to stop it.
 // Returns the ball's change of velocity (zero when it was not stopped).
-Eigen::Vector3d stop_on_net(const Model& m, State& s, const BallBody& ball, const NetSupport& support);
+// With `reaction`, the knots' side is added there as momentum (3 x n, for
+// the caller to give through its own system) instead of to their velocities.
+Eigen::Vector3d stop_on_net(const Model& m, State& s, const BallBody& ball, const NetSupport& support,
+                            Eigen::Matrix3Xd* reaction = nullptr);
 
 // The contact point's tangential velocity relative to a surface moving at v_other.
 Eigen::Vector3d contact_slide(const State& s, const BallBody& ball, const Eigen::Vector3d& n,

@@ -1,5 +1,6 @@
 #include "engine/contacts/implicit_holds.hpp"
 
+#include "engine/contacts/held_friction.hpp"
 #include "engine/contacts/net_contacts.hpp"
 
 namespace swish {
@@ -82,6 +83,25 @@ void gather_contacts(const Model& m, const State& s, double h, const ForceBuffer
   }
 }
 
+namespace {
+
+// A ball no contact row holds is a row of its own, (m_b + h c_drag) dv = rhs:
+// its exact answer replaces the CG's, which a loose tolerance leaves off by
+// as much as it leaves the knots (a 5 kg ball on the peer net fell at 9.80 to
+// 9.90 m/s^2 and gained 0.05 J in 0.3 s of flight).
+void settle_free_balls(const Model& m, ImplicitSystem& b, double drag) {
+  const auto np = static_cast<Eigen::Index>(m.n_particles());
+  const Eigen::Index nb = b.rhs.cols() - np;
+  std::vector<std::uint8_t> held(static_cast<std::size_t>(nb), 0);
+  for (std::size_t c = 0; c < b.contacts.size(); ++c)
+    if (b.contact_on[c]) held[static_cast<std::size_t>(b.contacts[c].ball)] = 1;
+  for (Eigen::Index i = 0; i < nb; ++i)
+    if (!held[static_cast<std::size_t>(i)])
+      b.dv.col(np + i) = b.rhs.col(np + i) / ball_diag(m, static_cast<std::size_t>(i), drag);
+}
+
+}  // namespace
+
 std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSystem& b, PcgWorkspace& w, double drag,
                                      std::size_t n_all, Profile& prof) {
   const auto np = static_cast<Eigen::Index>(m.n_particles());
@@ -99,6 +119,7 @@ std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSys
     // The contacts' rows change the diagonal blocks: rebuilt for each set.
     build_preconditioner(m, b, w, drag, n_all);
     solve_filtered(m, b, w, drag, prof);
+    settle_free_balls(m, b, drag);
     int changed = 0;
     for (std::size_t c = 0; c < nc; ++c) {
       // The impulse the contact gives (on), or would need to give (off).
@@ -117,34 +138,38 @@ std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSys
   return impulse;
 }
 
-void contact_friction(const Model& m, State& s, const ImplicitSystem& b, NetSupport& support,
+bool contact_friction(const Model& m, State& s, ImplicitSystem& b, NetSupport& support,
                       const std::vector<double>& impulse) {
-  if (!m.has(Effect::kBallSpin)) return;
-  for (Eigen::Index ball_index = 0; ball_index < s.bx.cols(); ++ball_index) {
-    const BallBody ball = ball_body(m, ball_index);
-    support.clear();
-    for (std::size_t c = 0; c < b.contacts.size(); ++c) {
-      const ContactRecord& ct = b.contacts[c];
-      if (ct.ball != ball_index || !b.contact_on[c] || !(impulse[c] > 0.0)) continue;
-      Eigen::Vector3d vp = Eigen::Vector3d::Zero();
-      double w_point = 0.0, wk[3];
-      for (int k = 0; k < ct.n; ++k) {
-        const auto i = static_cast<std::size_t>(k);
-        vp += ct.w[i] * s.v.col(ct.knot[i]);
-        wk[k] = ct.w[i] * m.inv_mass[ct.knot[i]];
-        w_point += ct.w[i] * wk[k];
-      }
-      Eigen::Vector3d j;
-      if (!stop_if_it_can(s, ball, ct.normal, vp, w_point, impulse[c], m.ball_friction, m.net_rolling_resistance, &j)) {
-        j = friction_impulse(ball, contact_slide(s, ball, ct.normal, vp), w_point, impulse[c], m.ball_friction);
-        roll_against(s, ball, ct.normal, m.net_rolling_resistance * ball.radius * impulse[c]);
-        apply_ball_impulse(s, ball, ct.normal, j);
-      }
-      for (int k = 0; k < ct.n; ++k) s.v.col(ct.knot[static_cast<std::size_t>(k)]) -= wk[k] * j;
-      support.add(ct.knot.data(), wk, ct.n, impulse[c], vp, Eigen::Vector3d::Zero(), ct.normal);
+  if (!m.has(Effect::kBallSpin)) return false;
+  std::vector<HeldContact> held;
+  for (std::size_t c = 0; c < b.contacts.size(); ++c) {
+    const ContactRecord& ct = b.contacts[c];
+    if (!b.contact_on[c] || !(impulse[c] > 0.0)) continue;
+    HeldContact h{ct.ball, ct.n, ct.knot, ct.w, ct.normal, impulse[c], 0.0};
+    for (int k = 0; k < ct.n; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      h.mobility += ct.w[i] * (ct.w[i] * m.inv_mass[ct.knot[i]]);
     }
-    stop_on_net(m, s, ball, support);
+    held.push_back(h);
   }
+  Eigen::Matrix3Xd reaction;
+  const bool any = held_friction(m, s, held, support, reaction);
+  b.reaction.setZero(3, b.rhs.cols());
+  b.reaction.leftCols(reaction.cols()) = reaction;
+  return any;
+}
+
+void reaction_through_system(const Model& m, State& s, ImplicitSystem& b, PcgWorkspace& w, double drag, Profile& prof) {
+  const auto np = static_cast<Eigen::Index>(m.n_particles());
+  const Eigen::Index nb = b.rhs.cols() - np;
+  Eigen::Matrix3Xd kept = b.dv;  // the step's solution: the next step's first guess starts from it
+  b.dv.setZero(3, b.rhs.cols());
+  b.rhs.swap(b.reaction);
+  solve_filtered(m, b, w, drag, prof);
+  s.v += b.dv.leftCols(np);
+  s.bv += b.dv.rightCols(nb);
+  b.rhs.swap(b.reaction);
+  b.dv.swap(kept);
 }
 
 }  // namespace swish

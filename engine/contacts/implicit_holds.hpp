@@ -32,9 +32,22 @@ std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSys
                                      std::size_t n_all, Profile& prof);
 
 // Friction and rolling resistance at each contact that pushed, from its
-// impulse (the collision stage's rules), on the new velocities; `support`
-// is scratch for one ball's contacts.
-void contact_friction(const Model& m, State& s, const ImplicitSystem& b, NetSupport& support,
+// impulse (the collision stage's rules), on the balls' new velocities;
+// `support` is scratch for one ball's contacts. The net's side of the
+// friction impulses is not given to the knots but summed in b.reaction (a
+// momentum per column) for the caller to give through the step's own
+// system (reaction_through_system). Returns whether there is any.
+bool contact_friction(const Model& m, State& s, ImplicitSystem& b, NetSupport& support,
                       const std::vector<double>& impulse);
+
+// The net's reaction to friction, b.reaction, through the step's system: the
+// velocities change by A^-1 of it (one more solve, from zero, with the
+// contacts' rows as they ended), not by the knots' free inverse mass times
+// it. A light knot on stiff springs moves over a step as A says, not as a
+// free particle: given the free-mass reaction, the peer net's knots were
+// thrown sideways far enough to stretch their springs by many times the
+// energy the friction took (with spin, 27.8 J from 20.3 J in 0.37 s; h^2 k
+// / m = 166). b.dv and the warm start's history are kept.
+void reaction_through_system(const Model& m, State& s, ImplicitSystem& b, PcgWorkspace& w, double drag, Profile& prof);
 
 }  // namespace swish

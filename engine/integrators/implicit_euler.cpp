@@ -159,7 +159,7 @@ void step_once(const Model& m, State& s, double h, ImplicitBuffers& b, Profile& 
   }
   s.v += sys.dv.leftCols(np);
   s.bv += sys.dv.rightCols(nb);
-  contact_friction(m, s, sys, b.support, impulse);
+  if (contact_friction(m, s, sys, b.support, impulse)) reaction_through_system(m, s, sys, b.pcg, drag, prof);
   s.x += h * s.v;
   for (Eigen::Index i = 0; i < nb; ++i) {
     const Throw& t = m.throws[static_cast<std::size_t>(i)];

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/contacts/held_friction.hpp"
 #include "engine/contacts/net_contacts.hpp"
 #include "engine/derivative.hpp"
 #include "engine/parallel.hpp"
@@ -395,6 +396,57 @@ void begin_step(const Model& m, const State& s, double h, LocalGlobalBuffers& b,
   b.x = s.x;
 }
 
+// Friction at the holds that pushed (held_friction.hpp), after the step:
+// the balls take their side; the net's goes through A, as the holds' own
+// forces do: an impulse J on a free knot's row r changes every free knot's
+// velocity by A^-1 e_r J (the holds' cached columns) and its place by h
+// times that. The point's mobility along the surface is its weights
+// through those columns, sum w_i w_l (A^-1)_(r_i r_l).
+void hold_friction(const Model& m, State& s, double h, LocalGlobalBuffers& b) {
+  const GlobalHolds& g = b.holds;
+  const std::vector<std::int32_t>& knot_of = b.matrix.knot_of();
+  std::vector<HeldContact> held;
+  for (std::size_t k = 0; k < g.holds.size(); ++k) {
+    const Hold& hd = g.holds[k];
+    HeldContact c;
+    c.ball = hd.ball;
+    c.normal = -hd.normal;  // from the point towards the ball
+    c.impulse = g.lambda[k] / h;
+    c.n = 0;
+    if (!(c.impulse > 0.0)) continue;
+    for (int i = 0; i < hd.n; ++i) {
+      const auto a = static_cast<std::size_t>(i);
+      if (hd.row[a] < 0) continue;  // pinned: it does not move
+      c.knot[static_cast<std::size_t>(c.n)] = knot_of[static_cast<std::size_t>(hd.row[a])];
+      c.w[static_cast<std::size_t>(c.n)] = hd.w[a];
+      ++c.n;
+      for (int l = 0; l < hd.n; ++l) {
+        const auto e = static_cast<std::size_t>(l);
+        if (hd.row[e] >= 0) c.mobility += hd.w[a] * hd.w[e] * hd.column[a]->coeff(hd.row[e]);
+      }
+    }
+    held.push_back(c);
+  }
+  if (!held_friction(m, s, held, b.support, b.reaction)) return;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> dv =
+      Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(static_cast<Eigen::Index>(knot_of.size()), 3);
+  std::vector<std::uint8_t> done(knot_of.size(), 0);
+  for (const Hold& hd : g.holds)
+    for (int i = 0; i < hd.n; ++i) {
+      const std::int32_t r = hd.row[static_cast<std::size_t>(i)];
+      if (r < 0 || done[static_cast<std::size_t>(r)]) continue;
+      done[static_cast<std::size_t>(r)] = 1;
+      const Eigen::Vector3d j = b.reaction.col(knot_of[static_cast<std::size_t>(r)]);
+      if (j.squaredNorm() > 0.0) dv.noalias() += *hd.column[static_cast<std::size_t>(i)] * j.transpose();
+    }
+  for (std::size_t r = 0; r < knot_of.size(); ++r) {
+    const std::int32_t p = knot_of[r];
+    const Eigen::Vector3d d = dv.row(static_cast<Eigen::Index>(r)).transpose();
+    s.v.col(p) += d;
+    s.x.col(p) += h * d;
+  }
+}
+
 }  // namespace
 
 double local_global_rate(const Model& m, double h) {
@@ -444,6 +496,7 @@ void local_global(const Model& m, State& s, double h, LocalGlobalBuffers& b, Pro
     if (i < nb) s.bv.col(i) += b.ball_impulse.col(i) / t.mass_kg;
     s.bw.col(i) += h * b.forces.btau.col(i) / ball_inertia(t.mass_kg, t.radius_m);
   }
+  if (!b.holds.empty()) hold_friction(m, s, h, b);
   s.bx += h * s.bv;
   rotate_orientations(s, h);
 }

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "engine/contacts/contact_response.hpp"
 #include "engine/contacts/global_holds.hpp"
 #include "engine/effects/effect.hpp"
 #include "engine/model.hpp"
@@ -35,6 +36,8 @@ struct LocalGlobalBuffers {
   const State* start = nullptr;                  // the step's start and length (during a step)
   double h = 0.0;
   Eigen::Matrix3Xd ball_impulse;  // the net's push on each ball over the step, N s
+  NetSupport support;             // friction at the holds: one ball's contacts (scratch)
+  Eigen::Matrix3Xd reaction;      // friction's reaction on the knots, N s (scratch)
   // Chebyshev: the plain iteration's spectral radius, measured when the
   // matrix is factored (negative: not measured yet).
   double rho = -1.0;

@@ -174,3 +174,80 @@ TEST(ImplicitSplit, OrdinaryScenesRarelyHalve) {
 
 }  // namespace
 }  // namespace swish
+
+namespace swish {
+namespace {
+
+// Friction's reaction on the net goes to knots with their mobility over the
+// step (a light knot on stiff springs moves as a heavy one), so friction
+// takes energy and never gives it. On the peer net with spin, a 1 kg and a
+// 5 kg ball, dropped straight and thrown in sliding and spinning, never
+// raise the scene's energy above what it had once the ball was in: with the
+// free knots' inverse mass, the straight drop gained 7.5 J of 20.3 in 0.37 s.
+TEST(ImplicitFriction, ABallOnAStiffFineNetGainsNoEnergy) {
+  struct Case {
+    const char* mass;
+    const char* velocity;
+    const char* spin;
+  };
+  for (const Case& c : {Case{"1.0", "[0.0,0.0,0.0]", "[0.0,0.0,0.0]"}, Case{"5.0", "[0.0,0.0,0.0]", "[0.0,0.0,0.0]"},
+                        Case{"1.0", "[0.6,-1.0,0.3]", "[0.0,30.0,20.0]"}}) {
+    const Scene sc =
+        load_scene(std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
+                   {"net.points=[40,40]", "effects.ball_spin=true", std::string("balls.mass_kg=") + c.mass,
+                    std::string("throws.0.velocity_m_s=") + c.velocity, std::string("throws.0.spin_rad_s=") + c.spin});
+    const Model& m = sc.model;
+    ASSERT_TRUE(m.has(Effect::kBallSpin));
+    State s = initial_state(m);
+    Simulation sim(m, s);
+    while (s.n_balls() == 0) sim.step(s);
+    const double start = energy(m, s).total();
+    double highest = start;
+    double lowest_y = s.bx(1, 0);
+    while (s.t_s < 1.2) {
+      sim.step(s);
+      highest = std::max(highest, energy(m, s).total());
+      lowest_y = std::min(lowest_y, s.bx(1, 0));
+    }
+    EXPECT_LE(highest, start + 1e-9 * std::abs(start))
+        << c.mass << " kg, thrown at " << c.velocity << " m/s, spin " << c.spin << ": rose " << highest - start << " J";
+    EXPECT_LT(lowest_y - m.throws[0].radius_m, 1.0) << c.mass << " kg: the ball reached the net";
+    EXPECT_GT(lowest_y, 0.8) << c.mass << " kg: and did not go through it";
+  }
+}
+
+}  // namespace
+}  // namespace swish
+
+namespace swish {
+namespace {
+
+// A ball no contact holds is a row of the system of its own: it falls at g
+// exactly, however loose the CG that solves the net beside it (the peer
+// net's 1e-3 and 10 iterations once left a 5 kg ball falling at 9.80 to
+// 9.90 m/s^2, gaining energy in flight).
+TEST(ImplicitEuler, ABallInFlightFallsAtExactlyG) {
+  for (const char* mass : {"1.0", "5.0"}) {
+    const Scene sc = load_scene(
+        std::string(SWISH_SOURCE_DIR) + "/scenes/peer_net.toml",
+        {"net.points=[24,24]", std::string("balls.mass_kg=") + mass, "throws.0.velocity_m_s=[0.3,0.5,-0.2]"});
+    const Model& m = sc.model;
+    ASSERT_EQ(m.integrator, Integrator::kImplicitEuler);
+    State s = initial_state(m);
+    Simulation sim(m, s);
+    sim.step(s);
+    ASSERT_EQ(s.n_balls(), 1);
+    const double h = m.dt_s;
+    for (int k = 0; k < 150; ++k) {
+      const Eigen::Vector3d v = s.bv.col(0), x = s.bx.col(0);
+      sim.step(s);
+      const Eigen::Vector3d v_next = v + h * m.gravity_m_s2;
+      ASSERT_LT((s.bv.col(0) - v_next).norm(), 1e-12) << mass << " kg, step " << k;
+      ASSERT_LT((s.bx.col(0) - (x + h * v_next)).norm(), 1e-12) << mass << " kg, step " << k;
+    }
+    EXPECT_GT(s.bx(1, 0) - m.throws[0].radius_m, 1.0) << "still in flight";
+  }
+}
+
+}  // namespace
+}  // namespace swish
