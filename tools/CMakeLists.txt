@@ -1,5 +1,5 @@
 # The accuracy study: a library, so that its logic has tests of its own.
-add_library(swish_accuracy STATIC accuracy/accuracy_study.cpp)
+add_library(swish_accuracy STATIC accuracy/accuracy_study.cpp accuracy/contact_measures.cpp)
 target_link_libraries(swish_accuracy PUBLIC swish_engine PRIVATE swish_io swish_flags)
 
 # The comparison's plan, layout and tiling: a library for the same reason.

@@ -57,7 +57,7 @@ TEST(AccuracyStudy, PlotsAnyFolderNameAndTheScriptMovesWithIt) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   write_plots(st, "it's a \"spring\"", dir.string());
-  for (const char* png : {"work_precision.png", "convergence.png"})
+  for (const char* png : {"work_precision.png", "convergence.png", "contact.png", "contact_work_precision.png"})
     EXPECT_GT(std::filesystem::file_size(dir / png), 1000u) << png;
   std::ifstream in(dir / "plots.gp");
   const std::string script((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -90,7 +90,7 @@ TEST(AccuracyStudy, TheIterationsKnobMeasuresLocalGlobalPerCount) {
   spec.knob_iterations = {1, 4, 32};
   spec.knob_dt_s = 1e-2;
   const Study st = run_study(m, spec);
-  ASSERT_EQ(st.knob.size(), 6u);
+  ASSERT_EQ(st.knob.size(), 9u);
   for (const accuracy::Run& r : st.knob) {
     EXPECT_TRUE(r.stable) << r.iterations;
     EXPECT_EQ(r.integrator, Integrator::kLocalGlobal);
@@ -100,6 +100,14 @@ TEST(AccuracyStudy, TheIterationsKnobMeasuresLocalGlobalPerCount) {
   EXPECT_TRUE(st.knob[3].chebyshev);
   EXPECT_LT(st.knob[2].rms_end_m, st.knob[0].rms_end_m) << "32 iterations against 1";
   EXPECT_LT(st.knob[5].rms_end_m, st.knob[3].rms_end_m) << "Chebyshev: 32 iterations against 1";
+  // Then n substeps of one iteration: the step over n.
+  for (int k = 0; k < 3; ++k) {
+    const accuracy::Run& r = st.knob[static_cast<std::size_t>(6 + k)];
+    EXPECT_EQ(r.substeps, r.iterations);
+    EXPECT_EQ(r.iterations, st.knob[static_cast<std::size_t>(k)].iterations);
+    EXPECT_NEAR(r.dt_s, 1e-2 / r.iterations, 1e-12);
+  }
+  EXPECT_LT(st.knob[8].rms_end_m, st.knob[6].rms_end_m) << "32 substeps against 1";
   const std::string csv = ::testing::TempDir() + "/knob.csv";
   write_csv(st, csv);
   std::ifstream in(csv);
@@ -129,6 +137,7 @@ TEST(AccuracyStudy, TheReferenceCheckFailsWhenTheReferenceIsTooCoarse) {
   StudySpec spec = spring_spec();
   spec.integrators = {Integrator::kRK4};
   spec.reference_dt_s = 5e-3;  // coarser than the runs it should judge
+  spec.max_refinements = 0;    // and not refined
   const Study st = run_study(m, spec);
   EXPECT_FALSE(st.reference_converged);
 }

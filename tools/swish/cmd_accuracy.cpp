@@ -24,7 +24,7 @@ struct AccuracyArgs : SceneArgs {
   std::string dts = "1e-2:1e-5";
   std::string out = "accuracy";
   double seconds = 1.0;
-  int repeats = 3, samples = 10;
+  int repeats = 3, samples = 10, refine = 2;
   bool force = false;
 };
 
@@ -78,8 +78,10 @@ Runner add_accuracy(CLI::App& app) {
   add_scene_args(*cmd, *a);
   cmd->add_option("--integrators", a->integrators, "Comma-separated integrators (default: all six)");
   cmd->add_option("--iterations", a->iterations,
-                  "Local-global's iterations as a second knob: error against cost at --iterations-dt for each "
-                  "count, with and without Chebyshev (iterations.png); none to skip; only with local_global")
+                  "Iterations as a second knob, at --iterations-dt: local-global's n iterations (plain and "
+                  "Chebyshev) against n substeps of one (iterations.png), implicit Euler's n CG iterations against n "
+                  "substeps of one (implicit_iterations.png), error against cost; none to skip; only with "
+                  "local_global or implicit_euler")
       ->default_val("1,2,5,10,20");
   cmd->add_option("--iterations-dt", a->iterations_dt, "The step of the iterations knob, s")
       ->check(finite_number(1e-9, 1.0))
@@ -95,7 +97,14 @@ Runner add_accuracy(CLI::App& app) {
   cmd->add_option("--error-times", a->samples, "Times, evenly over --seconds, at which the errors are measured")
       ->check(CLI::Range(1, 1000))
       ->default_val(10);
-  cmd->add_option("-o,--output", a->out, "Folder for runs.csv, table.md, work_precision.png, convergence.png")
+  cmd->add_option("--refine", a->refine,
+                  "Times the reference's step (RK4 at a quarter of the smallest --dt) may be halved while it has not "
+                  "converged, in the trajectory or a quantity through contact")
+      ->check(CLI::Range(0, 6))
+      ->default_val(2);
+  cmd->add_option("-o,--output", a->out,
+                  "Folder for runs.csv, table.md, work_precision.png, convergence.png, contact.png, "
+                  "contact_work_precision.png")
       ->default_val("accuracy");
   cmd->add_flag("--force", a->force,
                 "Write into an -o folder that is not empty (an earlier study's files are replaced)");
@@ -109,12 +118,16 @@ Runner add_accuracy(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw SceneError(e.what());
     }
-    if (std::find(spec.integrators.begin(), spec.integrators.end(), Integrator::kLocalGlobal) != spec.integrators.end())
+    const auto studied = [&spec](Integrator integ) {
+      return std::find(spec.integrators.begin(), spec.integrators.end(), integ) != spec.integrators.end();
+    };
+    if (studied(Integrator::kLocalGlobal) || studied(Integrator::kImplicitEuler))
       spec.knob_iterations = parse_iterations(a->iterations);
     spec.knob_dt_s = a->iterations_dt;
     spec.seconds = a->seconds;
     spec.repeats = a->repeats;
     spec.samples = a->samples;
+    spec.max_refinements = a->refine;
     // The finest run is the RK4 reference at a quarter of the smallest step.
     Scene finest = scene;
     finest.model.integrator = Integrator::kRK4;
@@ -122,30 +135,51 @@ Runner add_accuracy(CLI::App& app) {
     check_run_size(finest, spec.seconds, "--dt " + a->dts + " --seconds " + num(a->seconds));
     OutputFolder out("-o", a->out, a->force);
     out.keep();
-    std::cerr << "swish accuracy: " << spec.integrators.size() * spec.dts_s.size() + 2 * spec.knob_iterations.size()
-              << " runs of " << spec.seconds << " s, and two RK4 references\n";
+    const bool lg_knob = studied(Integrator::kLocalGlobal) && !spec.knob_iterations.empty();
+    const bool implicit_knob = studied(Integrator::kImplicitEuler) && !spec.knob_iterations.empty();
+    std::cerr << "swish accuracy: "
+              << spec.integrators.size() * spec.dts_s.size() +
+                     (3 * lg_knob + 2 * implicit_knob) * spec.knob_iterations.size()
+              << " runs of " << spec.seconds << " s, and two RK4 references (up to " << a->refine
+              << " more if they differ)\n";
     const accuracy::Study st = accuracy::run_study(scene.model, spec);
     accuracy::write_csv(st, a->out + "/runs.csv");
     accuracy::write_markdown(st, scene.path, a->out + "/table.md");
     accuracy::write_plots(st, scene.path, a->out);
-    std::cout << "reference   RK4 at dt " << st.reference_dt_s << " s; against twice that step it differs by "
-              << st.reference_check_m << " m: " << (st.reference_converged ? "converged" : "NOT converged")
+    std::cout << "reference   RK4 at dt " << st.reference_dt_s << " s"
+              << (st.refinements ? " (halved " + std::to_string(st.refinements) + " times)" : std::string())
+              << "; against twice that step the trajectory differs by " << st.reference_check_m
+              << " m: " << (st.reference_converged ? "converged" : "NOT converged")
               << " (it must be 10x below the median error, " << st.median_error_m << " m)\n";
+    std::cout << "contact    ";
+    for (int q = 0; q < accuracy::kQuantityCount; ++q) {
+      const accuracy::QuantityCheck& c = st.quantities[static_cast<std::size_t>(q)];
+      if (c.applies)
+        std::cout << " " << accuracy::quantity_name(static_cast<accuracy::Quantity>(q))
+                  << (c.converged ? " converged" : " NOT converged") << ";";
+    }
+    std::cout << "\n";
+    auto order_text = [](double order) {
+      return std::isnan(order) ? std::string("-") : (std::ostringstream() << std::setprecision(3) << order).str();
+    };
     for (Integrator integ : spec.integrators) {
-      const double order = accuracy::fitted_order(st, integ);
       int unstable = 0;
       for (const auto& r : st.runs) unstable += r.integrator == integ && !r.stable;
       std::cout << std::left << std::setw(18) << integrator_name(integ) << " order "
-                << (std::isnan(order) ? std::string("-")
-                                      : (std::ostringstream() << std::setprecision(3) << order).str())
-                << (unstable ? ", unstable at " + std::to_string(unstable) + " of the steps" : "") << "\n";
+                << order_text(accuracy::fitted_order(st, integ)) << "; through contact:";
+      for (int q = 0; q < accuracy::kQuantityCount; ++q) {
+        const auto quantity = static_cast<accuracy::Quantity>(q);
+        if (st.quantities[static_cast<std::size_t>(q)].applies)
+          std::cout << " " << accuracy::quantity_name(quantity) << " "
+                    << order_text(accuracy::fitted_order(st, integ, quantity));
+      }
+      std::cout << (unstable ? "; unstable at " + std::to_string(unstable) + " of the steps" : "") << "\n";
     }
-    std::cout << "written     " << a->out << "/runs.csv, table.md, work_precision.png, convergence.png"
-              << (st.knob.empty() ? "" : ", iterations.png") << "\n";
-    if (!st.reference_converged)
-      std::cerr << "swish accuracy: warning: the reference has not converged: errors below " << st.reference_check_m
-                << " m cannot be told apart (with contact, trajectories are not smooth; "
-                   "a smaller --dt range, or a scene without contact, shows the orders)\n";
+    std::cout << "written     " << a->out
+              << "/runs.csv, table.md, work_precision.png, convergence.png, contact.png, contact_work_precision.png"
+              << (lg_knob ? ", iterations.png" : "") << (implicit_knob ? ", implicit_iterations.png" : "") << "\n";
+    for (const std::string& why : accuracy::unconverged(st))
+      std::cerr << "swish accuracy: warning: the reference has not converged in the " << why << "\n";
     return kExitOk;
   };
 }
