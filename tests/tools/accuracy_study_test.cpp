@@ -103,6 +103,8 @@ TEST(AccuracyStudy, TheIterationsKnobMeasuresLocalGlobalPerCount) {
   // Then n substeps of one iteration: the step over n.
   for (int k = 0; k < 3; ++k) {
     const accuracy::Run& r = st.knob[static_cast<std::size_t>(6 + k)];
+    EXPECT_TRUE(r.substepping);
+    EXPECT_FALSE(st.knob[static_cast<std::size_t>(k)].substepping);
     EXPECT_EQ(r.substeps, r.iterations);
     EXPECT_EQ(r.iterations, st.knob[static_cast<std::size_t>(k)].iterations);
     EXPECT_NEAR(r.dt_s, 1e-2 / r.iterations, 1e-12);

@@ -1,6 +1,6 @@
 // The quantities through contact against closed forms: a ball dropped on the
 // ground (its first contact's time and place, the energy its bounce loses),
-// a falling knot's lowest point, and the study's orders and reference on a
+// a falling knot's sag, and the study's orders and reference on a
 // scene whose trajectory error does not converge but whose quantities do.
 
 #include "tools/accuracy/contact_measures.hpp"
@@ -35,7 +35,7 @@ Model dropped_ball(double d, double r, Integrator integrator, double dt) {
 ContactMeasures follow(const Model& m, double seconds) {
   State s = initial_state(m);
   Simulation sim(m, s);
-  ContactFollower follower(m);
+  ContactFollower follower(m, s);
   const double e0 = energy(m, s).total();
   while (s.t_s < seconds - 0.5 * m.dt_s) {
     sim.step(s);
@@ -59,7 +59,7 @@ TEST(ContactMeasures, ADroppedBallsFirstContactIsWhereAndWhenItFalls) {
       EXPECT_NEAR(c.first_contact_m[0].x(), 0.3, 1e-12);
       EXPECT_NEAR(c.first_contact_m[0].z(), -0.2, 1e-12);
       EXPECT_NEAR(c.first_contact_m[0].y(), r, m.epsilon_m + 2 * v * dt);
-      EXPECT_EQ(c.lowest_knot_m, 0.0) << "no knots";
+      EXPECT_EQ(c.deepest_sag_m, 0.0) << "no knots";
     }
   }
 }
@@ -74,7 +74,7 @@ TEST(ContactMeasures, TheEnergyLostIsTheBouncesShare) {
   EXPECT_NEAR(c.energy_lost_j, (1 - e * e) * mass * g * d, 0.02 * mass * g * d);
 }
 
-TEST(ContactMeasures, AFallingKnotsLowestPoint) {
+TEST(ContactMeasures, AFallingKnotsSag) {
   Eigen::Matrix3Xd x(3, 2);
   x.col(0) = Eigen::Vector3d(0, 2.0, 0);
   x.col(1) = Eigen::Vector3d(1, 3.0, 0);
@@ -82,7 +82,7 @@ TEST(ContactMeasures, AFallingKnotsLowestPoint) {
   m.integrator = Integrator::kRK4;  // exact on a parabola
   m.dt_s = 1e-3;
   const ContactMeasures c = follow(m, 0.5);
-  EXPECT_NEAR(c.lowest_knot_m, 2.0 - 0.5 * 9.8 * 0.25, 1e-9);
+  EXPECT_NEAR(c.deepest_sag_m, 0.5 * 9.8 * 0.25, 1e-9);
   EXPECT_TRUE(c.first_contact_s.empty());
 }
 
@@ -141,7 +141,7 @@ TEST(ContactMeasures, TheStudyFitsOrdersThroughContactAndRefinesItsReference) {
               2 * r.dt_s + 2 * st.reference_dt_s)
         << integrator_name(r.integrator) << " at " << r.dt_s;
   }
-  EXPECT_FALSE(st.quantities[static_cast<std::size_t>(Quantity::kLowestKnot)].applies) << "no net";
+  EXPECT_FALSE(st.quantities[static_cast<std::size_t>(Quantity::kDeepestSag)].applies) << "no net";
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ Trajectory simulate(const Model& base, Integrator integ, double dt, const StudyS
   Trajectory t;
   t.energy_start = energy(m, s).total();
   Simulation sim(m, s);
-  ContactFollower follower(m);
+  ContactFollower follower(m, s);
   const auto start = std::chrono::steady_clock::now();
   try {
     for (int k = 1; k <= spec.samples; ++k) {
@@ -108,7 +108,7 @@ std::array<bool, kQuantityCount> applicable(const Model& model, const ContactMea
       std::any_of(ref.first_contact_s.begin(), ref.first_contact_s.end(), [](double t) { return !std::isnan(t); });
   on[static_cast<std::size_t>(Quantity::kFirstContactTime)] = touched;
   on[static_cast<std::size_t>(Quantity::kFirstContactPlace)] = touched;
-  on[static_cast<std::size_t>(Quantity::kLowestKnot)] = model.n_particles() > 0;
+  on[static_cast<std::size_t>(Quantity::kDeepestSag)] = model.n_particles() > 0;
   on[static_cast<std::size_t>(Quantity::kRestHeight)] = !ref.end_height_m.empty();
   on[static_cast<std::size_t>(Quantity::kEnergyLost)] = true;
   return on;
@@ -164,23 +164,13 @@ bool all_converged(const Study& st) {
                      [](const QuantityCheck& c) { return !c.applies || c.converged; });
 }
 
-}  // namespace
-
-Study run_study(const Model& model, const StudySpec& spec) {
-  if (spec.dts_s.empty() || spec.integrators.empty()) throw std::invalid_argument("nothing to study");
-  Study st;
-  const double smallest = *std::min_element(spec.dts_s.begin(), spec.dts_s.end());
-  st.reference_dt_s = snap(spec.reference_dt_s > 0 ? spec.reference_dt_s : smallest / 4, spec.seconds, spec.samples);
-  Trajectory ref = simulate(model, Integrator::kRK4, st.reference_dt_s, spec, true);
-  Trajectory check = simulate(model, Integrator::kRK4, 2 * st.reference_dt_s, spec, true);
-  if (!ref.stable)
-    throw std::runtime_error("the reference (RK4 at dt " + std::to_string(st.reference_dt_s) +
-                             " s) is not stable: " + ref.message);
-  // Each run once, followed (its errors are judged against the reference
-  // below), then timed.
+// The study's runs: each once, followed (its errors are judged against the
+// reference afterwards), then timed; the followed trajectories are kept.
+struct Runs {
+  const StudySpec& spec;
   std::vector<Trajectory> warm;
-  warm.reserve(spec.integrators.size() * spec.dts_s.size() + 5 * spec.knob_iterations.size());
-  auto measure = [&](const Model& base, Integrator integ, double dt) {
+
+  Run measure(const Model& base, Integrator integ, double dt) {
     Run r;
     r.integrator = integ;
     r.dt_s = dt;
@@ -196,17 +186,13 @@ Study run_study(const Model& model, const StudySpec& spec) {
     for (int k = 0; k < spec.repeats; ++k) r.wall_s = std::min(r.wall_s, simulate(base, integ, dt, spec, false).wall_s);
     if (spec.repeats < 1) r.wall_s = t.wall_s;
     return r;
-  };
-  for (Integrator integ : spec.integrators)
-    for (double nominal : spec.dts_s)
-      st.runs.push_back(measure(model, integ, snap(nominal, spec.seconds, spec.samples)));
-  // The knob: local-global at its step with n iterations (plain, then
-  // Chebyshev) against n substeps of one iteration; implicit Euler (when
-  // studied) with n CG iterations against n substeps of one. Equal n, about
-  // equal cost.
-  auto knob = [&](Integrator integ, int n, bool chebyshev, int substeps) {
+  }
+
+  // One run of the knob: n iterations a step (local-global's, plain or
+  // Chebyshev, or implicit Euler's CG iterations), or n substeps of one.
+  Run knob(const Model& model, Integrator integ, int n, bool chebyshev, bool substepping) {
     Model m = model;
-    const int per_step = substeps > 1 ? 1 : n;
+    const int substeps = substepping ? n : 1, per_step = substepping ? 1 : n;
     if (integ == Integrator::kLocalGlobal) {
       m.lg_iterations = per_step;
       m.lg_chebyshev = chebyshev;
@@ -215,25 +201,51 @@ Study run_study(const Model& model, const StudySpec& spec) {
       m.cg_max_iterations = per_step;
       m.cg_tolerance = 0.0;
     }
-    st.knob.push_back(measure(m, integ, snap(spec.knob_dt_s / substeps, spec.seconds, spec.samples)));
-    st.knob.back().iterations = n;
-    st.knob.back().chebyshev = chebyshev;
-    st.knob.back().substeps = substeps;
-  };
-  const auto studied = [&spec](Integrator integ) {
-    return std::find(spec.integrators.begin(), spec.integrators.end(), integ) != spec.integrators.end();
-  };
+    Run r = measure(m, integ, snap(spec.knob_dt_s / substeps, spec.seconds, spec.samples));
+    r.iterations = n;
+    r.chebyshev = chebyshev;
+    r.substeps = substeps;
+    r.substepping = substepping;
+    return r;
+  }
+};
+
+// The knob: local-global at its step with n iterations (plain, then
+// Chebyshev) against n substeps of one iteration; implicit Euler (when
+// studied) with n CG iterations against n substeps of one. Equal n, about
+// equal cost.
+void run_knob(const Model& model, const StudySpec& spec, Runs& runs, Study& st) {
   for (const Integrator integ : {Integrator::kLocalGlobal, Integrator::kImplicitEuler}) {
-    if (!studied(integ)) continue;
+    if (std::find(spec.integrators.begin(), spec.integrators.end(), integ) == spec.integrators.end()) continue;
     for (const bool chebyshev : {false, true}) {
       if (chebyshev && integ != Integrator::kLocalGlobal) continue;
-      for (const int n : spec.knob_iterations) knob(integ, n, chebyshev, 1);
+      for (const int n : spec.knob_iterations) st.knob.push_back(runs.knob(model, integ, n, chebyshev, false));
     }
-    for (const int n : spec.knob_iterations) knob(integ, n, false, n);
+    for (const int n : spec.knob_iterations) st.knob.push_back(runs.knob(model, integ, n, false, true));
   }
-  std::vector<const Trajectory*> runs;
-  for (const Trajectory& t : warm) runs.push_back(&t);
-  judge(st, model, ref, check, runs);
+}
+
+}  // namespace
+
+Study run_study(const Model& model, const StudySpec& spec) {
+  if (spec.dts_s.empty() || spec.integrators.empty()) throw std::invalid_argument("nothing to study");
+  Study st;
+  const double smallest = *std::min_element(spec.dts_s.begin(), spec.dts_s.end());
+  st.reference_dt_s = snap(spec.reference_dt_s > 0 ? spec.reference_dt_s : smallest / 4, spec.seconds, spec.samples);
+  Trajectory ref = simulate(model, Integrator::kRK4, st.reference_dt_s, spec, true);
+  Trajectory check = simulate(model, Integrator::kRK4, 2 * st.reference_dt_s, spec, true);
+  if (!ref.stable)
+    throw std::runtime_error("the reference (RK4 at dt " + std::to_string(st.reference_dt_s) +
+                             " s) is not stable: " + ref.message);
+  Runs runs{spec, {}};
+  runs.warm.reserve(spec.integrators.size() * spec.dts_s.size() + 5 * spec.knob_iterations.size());
+  for (Integrator integ : spec.integrators)
+    for (double nominal : spec.dts_s)
+      st.runs.push_back(runs.measure(model, integ, snap(nominal, spec.seconds, spec.samples)));
+  run_knob(model, spec, runs, st);
+  std::vector<const Trajectory*> followed;
+  for (const Trajectory& t : runs.warm) followed.push_back(&t);
+  judge(st, model, ref, check, followed);
   // Not converged: halve the reference's step (the old reference its check)
   // while the spec allows.
   while (!all_converged(st) && st.refinements < spec.max_refinements) {
@@ -247,7 +259,7 @@ Study run_study(const Model& model, const StudySpec& spec) {
     ref = std::move(finer);
     st.reference_dt_s *= 0.5;
     ++st.refinements;
-    judge(st, model, ref, check, runs);
+    judge(st, model, ref, check, followed);
   }
   return st;
 }
@@ -382,7 +394,8 @@ void write_contact_markdown(const Study& st, std::ostream& o) {
     if (st.quantities[static_cast<std::size_t>(q)].applies) on.push_back(q);
   o << "\n## Through contact\n\nEach quantity is a function of the continuous motion, so its error shrinks with "
        "the step through contact too: a ball's first contact (the first step at which something other than gravity "
-       "pushed it harder than gravity does: its time and its centre then), the lowest height any knot reached, the "
+       "pushed it harder than gravity does: its time and its centre then), the farthest any knot went from where it "
+       "began (the net's deepest sag), the "
        "balls' heights at the end, and the energy lost (what the start and the throws brought, less the end's). "
        "Errors are against the reference; fitted orders over the runs whose error is above 10x the reference's "
        "check.\n\n| quantity | reference check | median error | converged |\n| --- | ---: | ---: | --- |\n";
@@ -544,7 +557,7 @@ void plot_knob(const Study& st, Integrator integ, const std::string& title, cons
   for (const Curve& c : curves) {
     std::ostringstream data;
     for (const Run& r : st.knob)
-      if (r.integrator == integ && r.chebyshev == c.chebyshev && (r.substeps > 1) == c.substeps && r.stable &&
+      if (r.integrator == integ && r.chebyshev == c.chebyshev && r.substepping == c.substeps && r.stable &&
           r.rms_end_m > 0) {
         data << std::setprecision(10) << r.wall_s << " " << r.rms_end_m << " " << r.iterations << "\n";
         most = std::max(most, r.iterations);
@@ -594,7 +607,7 @@ std::vector<Integrator> write_contact_series(const Study& st, const std::string&
 void plot_contact(const Study& st, const std::string& title, const std::string& dir, std::ofstream& gp) {
   const std::vector<Integrator> series = write_contact_series(st, dir);
   // The quantities that apply and have an error to draw (all zero: every
-  // run agrees with the reference, as a still net's lowest point does).
+  // run agrees with the reference, as the sag of a net that does not move does).
   std::vector<int> on;
   for (int q = 0; q < kQuantityCount; ++q) {
     const auto i = static_cast<std::size_t>(q);

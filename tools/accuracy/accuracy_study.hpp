@@ -33,9 +33,10 @@ struct StudySpec {
 
 struct Run {
   Integrator integrator;
-  int iterations = 0;      // the knob's count n (local-global's or the CG's iterations; 0 in the dt sweep)
-  bool chebyshev = false;  // the knob's runs: with Chebyshev
-  int substeps = 1;        // the knob's runs: the knob's step taken as this many substeps of one iteration
+  int iterations = 0;        // the knob's count n (local-global's or the CG's iterations; 0 in the dt sweep)
+  bool chebyshev = false;    // the knob's runs: with Chebyshev
+  int substeps = 1;          // the knob's runs: the knob's step taken as this many substeps ...
+  bool substepping = false;  // ... of one iteration each (the substeps series, n = 1 included)
   double dt_s = 0.0;
   bool stable = true;
   double stopped_at_s = 0.0;       // when the stability monitor stopped it

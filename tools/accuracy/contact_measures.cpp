@@ -25,8 +25,8 @@ const char* quantity_name(Quantity q) {
       return "first_contact_time";
     case Quantity::kFirstContactPlace:
       return "first_contact_place";
-    case Quantity::kLowestKnot:
-      return "lowest_knot";
+    case Quantity::kDeepestSag:
+      return "deepest_sag";
     case Quantity::kRestHeight:
       return "end_height";
     case Quantity::kEnergyLost:
@@ -43,8 +43,8 @@ const char* quantity_label(Quantity q) {
       return "first contact's time (s)";
     case Quantity::kFirstContactPlace:
       return "first contact's place (m)";
-    case Quantity::kLowestKnot:
-      return "net's lowest point (m)";
+    case Quantity::kDeepestSag:
+      return "net's deepest sag (m)";
     case Quantity::kRestHeight:
       return "balls' height at the end (m)";
     case Quantity::kEnergyLost:
@@ -72,17 +72,14 @@ std::vector<double> ContactMeasures::errors(const ContactMeasures& ref) const {
       at(Quantity::kRestHeight) = std::max(at(Quantity::kRestHeight), std::abs(end_height_m[b] - ref.end_height_m[b]));
     }
   }
-  at(Quantity::kLowestKnot) = std::abs(lowest_knot_m - ref.lowest_knot_m);
+  at(Quantity::kDeepestSag) = std::abs(deepest_sag_m - ref.deepest_sag_m);
   at(Quantity::kEnergyLost) = std::abs(energy_lost_j - ref.energy_lost_j);
   return e;
 }
 
 void ContactFollower::observe(const State& s) {
-  if (s.x.cols() > 0) {
-    const double low = s.x.row(1).minCoeff();
-    m_.lowest_knot_m = have_lowest_ ? std::min(m_.lowest_knot_m, low) : low;
-    have_lowest_ = true;
-  }
+  if (s.x.cols() > 0 && s.x.cols() == start_x_.cols())
+    m_.deepest_sag_m = std::max(m_.deepest_sag_m, (s.x - start_x_).colwise().norm().maxCoeff());
   const double h = s.t_s - last_t_;
   const Eigen::Vector3d g = model_.gravity_m_s2;
   // Harder than gravity: an acceleration off g by more than |g| (or 1 m/s^2

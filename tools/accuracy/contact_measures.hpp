@@ -15,7 +15,7 @@
 namespace swish::accuracy {
 
 // The quantities, in the order of ContactMeasures::errors.
-enum class Quantity { kFirstContactTime, kFirstContactPlace, kLowestKnot, kRestHeight, kEnergyLost, kCount };
+enum class Quantity { kFirstContactTime, kFirstContactPlace, kDeepestSag, kRestHeight, kEnergyLost, kCount };
 inline constexpr int kQuantityCount = static_cast<int>(Quantity::kCount);
 // Short name (a CSV column's stem) and a label with its unit, per Quantity.
 const char* quantity_name(Quantity q);
@@ -28,7 +28,7 @@ struct ContactMeasures {
   // it never touched anything.
   std::vector<double> first_contact_s;
   std::vector<Eigen::Vector3d> first_contact_m;
-  double lowest_knot_m = 0.0;        // the lowest any knot went over the run (height, m)
+  double deepest_sag_m = 0.0;        // the farthest any knot went from where the run began, m
   std::vector<double> end_height_m;  // each ball's centre height at the end, m
   double energy_lost_j = 0.0;        // the energy at the start and what throws brought, less the end's
   std::vector<double> errors(const ContactMeasures& reference) const;  // per Quantity, against a reference
@@ -37,16 +37,16 @@ struct ContactMeasures {
 // Follows a run: observe() after every step, finish() at the end.
 class ContactFollower {
  public:
-  explicit ContactFollower(const Model& model) : model_(model) {}
+  // start: the run's first state (the knots' places the sag is measured from).
+  ContactFollower(const Model& model, const State& start) : model_(model), start_x_(start.x) {}
   void observe(const State& s);
   ContactMeasures finish(const State& s, double energy_start_j, double injected_j, double energy_end_j);
 
  private:
   const Model& model_;
   ContactMeasures m_;
-  Eigen::Matrix3Xd last_bv_;
+  Eigen::Matrix3Xd start_x_, last_bv_;
   double last_t_ = 0.0;
-  bool have_lowest_ = false;
 };
 
 }  // namespace swish::accuracy

@@ -69,6 +69,67 @@ std::vector<int> parse_iterations(const std::string& text) {
   return out;
 }
 
+// The study the options ask for.
+accuracy::StudySpec study_spec(const AccuracyArgs& a) {
+  accuracy::StudySpec spec;
+  spec.integrators = parse_integrators(a.integrators);
+  try {
+    spec.dts_s = accuracy::parse_dts(a.dts);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(e.what());
+  }
+  const auto studied = [&spec](Integrator integ) {
+    return std::find(spec.integrators.begin(), spec.integrators.end(), integ) != spec.integrators.end();
+  };
+  if (studied(Integrator::kLocalGlobal) || studied(Integrator::kImplicitEuler))
+    spec.knob_iterations = parse_iterations(a.iterations);
+  spec.knob_dt_s = a.iterations_dt;
+  spec.seconds = a.seconds;
+  spec.repeats = a.repeats;
+  spec.samples = a.samples;
+  spec.max_refinements = a.refine;
+  return spec;
+}
+
+// What the study found, on standard output (its warnings on standard error).
+void print_study(const accuracy::Study& st, const accuracy::StudySpec& spec, const std::string& out, bool lg_knob,
+                 bool implicit_knob) {
+  std::cout << "reference   RK4 at dt " << st.reference_dt_s << " s"
+            << (st.refinements ? " (halved " + std::to_string(st.refinements) + " times)" : std::string())
+            << "; against twice that step the trajectory differs by " << st.reference_check_m
+            << " m: " << (st.reference_converged ? "converged" : "NOT converged")
+            << " (it must be 10x below the median error, " << st.median_error_m << " m)\n";
+  std::cout << "contact    ";
+  for (int q = 0; q < accuracy::kQuantityCount; ++q) {
+    const accuracy::QuantityCheck& c = st.quantities[static_cast<std::size_t>(q)];
+    if (c.applies)
+      std::cout << " " << accuracy::quantity_name(static_cast<accuracy::Quantity>(q))
+                << (c.converged ? " converged" : " NOT converged") << ";";
+  }
+  std::cout << "\n";
+  auto order_text = [](double order) {
+    return std::isnan(order) ? std::string("-") : (std::ostringstream() << std::setprecision(3) << order).str();
+  };
+  for (Integrator integ : spec.integrators) {
+    int unstable = 0;
+    for (const auto& r : st.runs) unstable += r.integrator == integ && !r.stable;
+    std::cout << std::left << std::setw(18) << integrator_name(integ) << " order "
+              << order_text(accuracy::fitted_order(st, integ)) << "; through contact:";
+    for (int q = 0; q < accuracy::kQuantityCount; ++q) {
+      const auto quantity = static_cast<accuracy::Quantity>(q);
+      if (st.quantities[static_cast<std::size_t>(q)].applies)
+        std::cout << " " << accuracy::quantity_name(quantity) << " "
+                  << order_text(accuracy::fitted_order(st, integ, quantity));
+    }
+    std::cout << (unstable ? "; unstable at " + std::to_string(unstable) + " of the steps" : "") << "\n";
+  }
+  std::cout << "written     " << out
+            << "/runs.csv, table.md, work_precision.png, convergence.png, contact.png, contact_work_precision.png"
+            << (lg_knob ? ", iterations.png" : "") << (implicit_knob ? ", implicit_iterations.png" : "") << "\n";
+  for (const std::string& why : accuracy::unconverged(st))
+    std::cerr << "swish accuracy: warning: the reference has not converged in the " << why << "\n";
+}
+
 }  // namespace
 
 Runner add_accuracy(CLI::App& app) {
@@ -111,23 +172,10 @@ Runner add_accuracy(CLI::App& app) {
   return [a]() {
     a->apply();
     const Scene scene = load_scene_warned(a->scene, a->set);
-    accuracy::StudySpec spec;
-    spec.integrators = parse_integrators(a->integrators);
-    try {
-      spec.dts_s = accuracy::parse_dts(a->dts);
-    } catch (const std::invalid_argument& e) {
-      throw SceneError(e.what());
-    }
+    const accuracy::StudySpec spec = study_spec(*a);
     const auto studied = [&spec](Integrator integ) {
       return std::find(spec.integrators.begin(), spec.integrators.end(), integ) != spec.integrators.end();
     };
-    if (studied(Integrator::kLocalGlobal) || studied(Integrator::kImplicitEuler))
-      spec.knob_iterations = parse_iterations(a->iterations);
-    spec.knob_dt_s = a->iterations_dt;
-    spec.seconds = a->seconds;
-    spec.repeats = a->repeats;
-    spec.samples = a->samples;
-    spec.max_refinements = a->refine;
     // The finest run is the RK4 reference at a quarter of the smallest step.
     Scene finest = scene;
     finest.model.integrator = Integrator::kRK4;
@@ -146,40 +194,7 @@ Runner add_accuracy(CLI::App& app) {
     accuracy::write_csv(st, a->out + "/runs.csv");
     accuracy::write_markdown(st, scene.path, a->out + "/table.md");
     accuracy::write_plots(st, scene.path, a->out);
-    std::cout << "reference   RK4 at dt " << st.reference_dt_s << " s"
-              << (st.refinements ? " (halved " + std::to_string(st.refinements) + " times)" : std::string())
-              << "; against twice that step the trajectory differs by " << st.reference_check_m
-              << " m: " << (st.reference_converged ? "converged" : "NOT converged")
-              << " (it must be 10x below the median error, " << st.median_error_m << " m)\n";
-    std::cout << "contact    ";
-    for (int q = 0; q < accuracy::kQuantityCount; ++q) {
-      const accuracy::QuantityCheck& c = st.quantities[static_cast<std::size_t>(q)];
-      if (c.applies)
-        std::cout << " " << accuracy::quantity_name(static_cast<accuracy::Quantity>(q))
-                  << (c.converged ? " converged" : " NOT converged") << ";";
-    }
-    std::cout << "\n";
-    auto order_text = [](double order) {
-      return std::isnan(order) ? std::string("-") : (std::ostringstream() << std::setprecision(3) << order).str();
-    };
-    for (Integrator integ : spec.integrators) {
-      int unstable = 0;
-      for (const auto& r : st.runs) unstable += r.integrator == integ && !r.stable;
-      std::cout << std::left << std::setw(18) << integrator_name(integ) << " order "
-                << order_text(accuracy::fitted_order(st, integ)) << "; through contact:";
-      for (int q = 0; q < accuracy::kQuantityCount; ++q) {
-        const auto quantity = static_cast<accuracy::Quantity>(q);
-        if (st.quantities[static_cast<std::size_t>(q)].applies)
-          std::cout << " " << accuracy::quantity_name(quantity) << " "
-                    << order_text(accuracy::fitted_order(st, integ, quantity));
-      }
-      std::cout << (unstable ? "; unstable at " + std::to_string(unstable) + " of the steps" : "") << "\n";
-    }
-    std::cout << "written     " << a->out
-              << "/runs.csv, table.md, work_precision.png, convergence.png, contact.png, contact_work_precision.png"
-              << (lg_knob ? ", iterations.png" : "") << (implicit_knob ? ", implicit_iterations.png" : "") << "\n";
-    for (const std::string& why : accuracy::unconverged(st))
-      std::cerr << "swish accuracy: warning: the reference has not converged in the " << why << "\n";
+    print_study(st, spec, a->out, lg_knob, implicit_knob);
     return kExitOk;
   };
 }
