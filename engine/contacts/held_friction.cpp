@@ -4,8 +4,8 @@ namespace swish {
 
 bool held_friction(const Model& m, State& s, const std::vector<HeldContact>& contacts, NetSupport& support,
                    Eigen::Matrix3Xd& reaction) {
+  if (!m.has(Effect::kBallSpin) || contacts.empty()) return false;
   reaction.setZero(3, static_cast<Eigen::Index>(m.n_particles()));
-  if (!m.has(Effect::kBallSpin)) return false;
   bool any = false;
   for (Eigen::Index ball_index = 0; ball_index < s.bx.cols(); ++ball_index) {
     const BallBody ball = ball_body(m, ball_index);

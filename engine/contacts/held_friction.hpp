@@ -38,7 +38,8 @@ struct HeldContact {
 // rolling resistance can, else a Coulomb impulse and rolling resistance;
 // then, over all of a ball's contacts as one support, stop it if they can
 // together (stop_on_net). The net's side goes into `reaction` (3 x
-// n_particles, set to zero first). Returns whether there is any.
+// n_particles, set to zero first when there are contacts). Returns whether
+// there is any; `reaction` is meaningful only then.
 bool held_friction(const Model& m, State& s, const std::vector<HeldContact>& contacts, NetSupport& support,
                    Eigen::Matrix3Xd& reaction);
 

@@ -152,11 +152,7 @@ bool contact_friction(const Model& m, State& s, ImplicitSystem& b, NetSupport& s
     }
     held.push_back(h);
   }
-  Eigen::Matrix3Xd reaction;
-  const bool any = held_friction(m, s, held, support, reaction);
-  b.reaction.setZero(3, b.rhs.cols());
-  b.reaction.leftCols(reaction.cols()) = reaction;
-  return any;
+  return held_friction(m, s, held, support, b.reaction);
 }
 
 void reaction_through_system(const Model& m, State& s, ImplicitSystem& b, PcgWorkspace& w, double drag, Profile& prof) {
@@ -164,11 +160,12 @@ void reaction_through_system(const Model& m, State& s, ImplicitSystem& b, PcgWor
   const Eigen::Index nb = b.rhs.cols() - np;
   Eigen::Matrix3Xd kept = b.dv;  // the step's solution: the next step's first guess starts from it
   b.dv.setZero(3, b.rhs.cols());
-  b.rhs.swap(b.reaction);
+  // The step's right-hand side is spent: it becomes the reaction's (none on the balls).
+  b.rhs.leftCols(np) = b.reaction;
+  b.rhs.rightCols(nb).setZero();
   solve_filtered(m, b, w, drag, prof);
   s.v += b.dv.leftCols(np);
   s.bv += b.dv.rightCols(nb);
-  b.rhs.swap(b.reaction);
   b.dv.swap(kept);
 }
 

@@ -35,7 +35,7 @@ std::vector<double> solve_with_holds(const Model& m, const State& s, ImplicitSys
 // impulse (the collision stage's rules), on the balls' new velocities;
 // `support` is scratch for one ball's contacts. The net's side of the
 // friction impulses is not given to the knots but summed in b.reaction (a
-// momentum per column) for the caller to give through the step's own
+// momentum per knot) for the caller to give through the step's own
 // system (reaction_through_system). Returns whether there is any.
 bool contact_friction(const Model& m, State& s, ImplicitSystem& b, NetSupport& support,
                       const std::vector<double>& impulse);

@@ -37,8 +37,8 @@ struct ImplicitSystem {
   std::vector<ContactRecord> contacts;
   std::vector<double> contact_c, contact_target;
   std::vector<std::uint8_t> contact_on;
-  // Friction's reaction on the net (contact_friction), a momentum per
-  // column, given through the system (reaction_through_system).
+  // Friction's reaction on the knots (contact_friction), a momentum per
+  // knot (3 x n_particles), given through the system (reaction_through_system).
   Eigen::Matrix3Xd reaction;
   // Per unknown column (n_particles + n_balls), its contacts: entries (contact,
   // slot k, or -1 for the ball) at contact_entry[contact_start[p] .. contact_start[p + 1]).
